@@ -1,0 +1,117 @@
+#pragma once
+// Monolithic u–p solver of the finite-strain biphasic tissue with volumetric growth:
+// Q2–Q1 Taylor–Hood, backward Euler, Newton with a compaction-point line search,
+// adaptive time steps with cut-back, UMFPACK with optional reuse of the factorisation.
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include "forward/BiphasicMaterial.h"
+#include "forward/GrowthLaw.h"
+#include "forward/PointHistory.h"
+#include "forward/Scene.h"
+#include "forward/SolverParameters.h"
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  // A solve that cannot go on (time step below its minimum, cut-backs exhausted): the message says why.
+  struct SolverFailure : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  // Counters and timings of a run, for progress and benchmarks.
+  struct SolverStatistics
+  {
+    unsigned int steps = 0, newton_iterations = 0, cutbacks = 0, factorisations = 0, line_search_halvings = 0;
+    double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
+  };
+
+  class BiphasicSolver
+  {
+  public:
+    BiphasicSolver(const Scene &scene, const MaterialParameters &material, const GrowthParameters &growth,
+                   const SolverParameters &solver);
+
+    // Runs the scene to its end time; at_output is called after each requested output time.
+    void run(const std::function<void(const BiphasicSolver &)> &at_output = {});
+
+    // --- state ---
+    double time() const { return time_; }
+    const dealii::DoFHandler<3> &dof_handler() const { return dof_; }
+    const dealii::Vector<double> &solution() const { return solution_; }
+    const dealii::FESystem<3> &fe() const { return fe_; }
+    const dealii::Quadrature<3> &quadrature() const { return cell_quadrature_; }
+    const BiphasicMaterial &material() const { return material_; }
+    const std::vector<PointHistory> &history() const { return history_; }
+    const PointHistory &history(unsigned int cell, unsigned int q) const { return history_[cell * n_q_ + q]; }
+    const SolverStatistics &statistics() const { return stats_; }
+    const dealii::Triangulation<3> &triangulation() const { return tria_; }
+
+    // Consistent reaction [nN]: the internal-force residual summed over the dofs of one
+    // displacement component on one boundary part.
+    double reaction(dealii::types::boundary_id boundary, unsigned int component) const;
+
+    // --- pieces exposed for tests and benchmarks ---
+    // Assembles the residual (and the Jacobian when asked) at the given state;
+    // returns false if any quadrature point is at or beyond the compaction point.
+    bool assemble(const dealii::Vector<double> &state, bool with_jacobian);
+    const dealii::Vector<double> &residual() const { return residual_; }
+    const dealii::SparseMatrix<double> &jacobian() const { return jacobian_; }
+    // Prepares the step to t_new with length dt (constraints, predictor) without solving it.
+    void begin_step(double t_new, double dt);
+    dealii::Vector<double> &mutable_solution() { return solution_; }
+    void factorise();
+    void solve_linear(dealii::Vector<double> &update) const;
+    dealii::types::global_dof_index n_displacement_dofs() const { return n_u_; }
+
+  private:
+    bool newton(unsigned int &iterations);
+    void commit_step(bool grow);
+    void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;
+    void residual_scales(double &su, double &sp) const;
+
+    const Scene &scene_;
+    BiphasicMaterial material_;
+    GrowthLaw growth_;
+    SolverParameters prm_;
+
+    dealii::Triangulation<3> tria_;
+    dealii::FESystem<3> fe_;
+    dealii::DoFHandler<3> dof_;
+    dealii::QGauss<3> cell_quadrature_;
+    dealii::QGauss<2> face_quadrature_;
+    unsigned int n_q_;
+    dealii::types::global_dof_index n_u_ = 0;
+
+    dealii::AffineConstraints<double> constraints_;        // values at the new time
+    dealii::AffineConstraints<double> update_constraints_; // the same lines, homogeneous
+    dealii::SparsityPattern sparsity_;
+    dealii::SparseMatrix<double> jacobian_;
+    dealii::SparseDirectUMFPACK direct_;
+    bool factorisation_valid_ = false;
+    double factorised_dt_ = 0;
+
+    dealii::Vector<double> solution_, solution_old_, residual_, internal_force_, nodal_forces_;
+    // Σ|local contributions| per dof: the round-off level below which a residual cannot fall.
+    dealii::Vector<double> magnitude_;
+    std::vector<PointHistory> history_;
+
+    double time_ = 0, dt_ = 0;
+    double reference_u_ = 0, reference_p_ = 0; // characteristic residual norms of the run
+    SolverStatistics stats_;
+  };
+} // namespace jointcal

@@ -1,0 +1,12 @@
+add_library(jointcal_forward
+  Parameters.cc
+  ParameterFile.cc
+  BiphasicSolver.cc
+  Constraints.cc
+  verification/ExactSolutions.cc
+  verification/ColumnScenes.cc
+  verification/MandelScene.cc
+  verification/UniformGrowthScene.cc
+  verification/Verification.cc
+)
+jointcal_target(jointcal_forward)

@@ -1,0 +1,60 @@
+#pragma once
+// Growth laws ϑ̇ = k_b + k_m⟨Ξ⟩ (paper eqs. 2–4): a rate made of constants and one stimulus Ξ,
+// a small function of the converged quadrature-point state.
+
+#include "forward/GrowthParameters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace jointcal
+{
+  // The converged state of one quadrature point at the end of a time step.
+  struct GrowthPointState
+  {
+    double pressure;   // p [kPa]
+    double Je_minus_one;     // Je − 1 at the end of the step
+    double Je_old_minus_one; // Je − 1 at the start of the step
+    double dt;         // step length [s]
+  };
+
+  using Stimulus = double (*)(const GrowthPointState &);
+
+  // Ξ = 0: purely biological growth.
+  inline double no_stimulus(const GrowthPointState &) { return 0.0; }
+
+  // Ξ = p: pore pressure (the paper's main model).
+  inline double pore_pressure(const GrowthPointState &s) { return s.pressure; }
+
+  // Ξ = div w: by the local fluid balance ϑ³ J̇e + J div_x w = 0 the seepage divergence equals
+  // −d(ln Je)/dt, the rate of solid compression, a consistent finite-strain quantity.
+  inline double seepage_divergence(const GrowthPointState &s) { return -(std::log1p(s.Je_minus_one) - std::log1p(s.Je_old_minus_one)) / s.dt; }
+
+  class GrowthLaw
+  {
+  public:
+    GrowthLaw(double biological_rate, double mechanical_rate, Stimulus stimulus)
+      : kb_(biological_rate), km_(mechanical_rate), stimulus_(stimulus) {}
+
+    // ϑ̇ [1/s]; only compression (Ξ > 0) adds mechanical growth (Macaulay bracket).
+    double rate(const GrowthPointState &s) const { return kb_ + km_ * std::max(stimulus_(s), 0.0); }
+    double stimulus(const GrowthPointState &s) const { return std::max(stimulus_(s), 0.0); }
+    bool grows() const { return kb_ != 0.0 || km_ != 0.0; }
+
+  private:
+    double kb_, km_;
+    Stimulus stimulus_;
+  };
+
+  inline GrowthLaw make_growth_law(const GrowthParameters &g)
+  {
+    if (g.law == "constant")
+      return {g.biological_rate, 0.0, no_stimulus};
+    if (g.law == "pressure")
+      return {g.biological_rate, g.mechanical_rate, pore_pressure};
+    if (g.law == "seepage divergence")
+      return {g.biological_rate, g.mechanical_rate, seepage_divergence};
+    return {0.0, 0.0, no_stimulus};
+  }
+} // namespace jointcal

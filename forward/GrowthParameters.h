@@ -1,0 +1,22 @@
+#pragma once
+// Growth law ϑ̇ = k_b + k_m⟨Ξ⟩ (paper eqs. 2–4) and the growth-volume convention (MODEL.md).
+
+#include <deal.II/base/parameter_handler.h>
+#include <string>
+
+namespace jointcal
+{
+  struct GrowthParameters
+  {
+    std::string law = "none";       // none | constant | pressure | seepage divergence
+    double biological_rate = 2.0e-5; // k_b [1/s]
+    double mechanical_rate = 1.0e-5; // k_m [1/(kPa·s)] for Ξ = p; [-] for Ξ = div w
+    // true: elastic energy per grown volume (τ = ϑ³τ_E − pJ I, storage weighted by ϑ³);
+    // false: the paper's convention without the ϑ³ weights.
+    bool consistent_volume = true;
+
+    static void declare(dealii::ParameterHandler &prm);
+    void parse(dealii::ParameterHandler &prm);
+    void validate() const;
+  };
+} // namespace jointcal

@@ -1,0 +1,99 @@
+#include "forward/ParameterFile.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace jointcal
+{
+  namespace
+  {
+    // deal.II's parser messages run over several lines; keep the informative part on one.
+    std::string one_line(const std::string &text)
+    {
+      std::string info = text;
+      const auto pos = info.find("Additional information:");
+      if (pos != std::string::npos)
+        info = info.substr(pos + std::string("Additional information:").size());
+      const auto stack = info.find("Stacktrace:");
+      if (stack != std::string::npos)
+        info = info.substr(0, stack);
+      std::string out;
+      bool space = false;
+      for (char c : info)
+        {
+          if (c == '\n' || c == '\t' || c == ' ' || c == '-')
+            {
+              if (c == '-' && !space && !out.empty())
+                out += c;
+              else
+                space = !out.empty();
+              continue;
+            }
+          if (space)
+            out += ' ';
+          space = false;
+          out += c;
+        }
+      return out;
+    }
+
+    void parse_stream(dealii::ParameterHandler &prm, std::istream &in, const std::string &name)
+    {
+      try
+        {
+          prm.parse_input(in, name);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          throw InputError(name + ": " + one_line(e.what()));
+        }
+    }
+  } // namespace
+
+  void parse_parameter_file(dealii::ParameterHandler &prm, const std::string &file)
+  {
+    std::ifstream in(file);
+    if (!in)
+      throw InputError(file + ": cannot open parameter file");
+    parse_stream(prm, in, file);
+  }
+
+  void parse_parameter_text(dealii::ParameterHandler &prm, const std::string &text)
+  {
+    std::istringstream in(text);
+    parse_stream(prm, in, "<embedded parameters>");
+  }
+
+  namespace
+  {
+    [[noreturn]] void reject(const char *name, double value, const std::string &rule)
+    {
+      std::ostringstream s;
+      s << "parameter '" << name << "' = " << value << " " << rule;
+      throw InputError(s.str());
+    }
+  } // namespace
+
+  void require_positive(const char *name, double value)
+  {
+    if (!(value > 0.0) || !std::isfinite(value))
+      reject(name, value, "must be a positive finite number");
+  }
+
+  void require_nonnegative(const char *name, double value)
+  {
+    if (!(value >= 0.0) || !std::isfinite(value))
+      reject(name, value, "must be a non-negative finite number");
+  }
+
+  void require_open_interval(const char *name, double value, double low, double high)
+  {
+    if (!(value > low && value < high))
+      {
+        std::ostringstream rule;
+        rule << "must lie in (" << low << ", " << high << ")";
+        reject(name, value, rule.str());
+      }
+  }
+} // namespace jointcal

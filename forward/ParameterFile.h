@@ -1,0 +1,24 @@
+#pragma once
+// Reading deal.II .prm files with one-line error messages that name the file, line and parameter.
+
+#include <deal.II/base/parameter_handler.h>
+#include <stdexcept>
+#include <string>
+
+namespace jointcal
+{
+  // Bad input reported to the user: one line, naming what is wrong and where.
+  struct InputError : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  // Parses FILE into prm; malformed lines or values become an InputError "FILE:LINE: ...".
+  void parse_parameter_file(dealii::ParameterHandler &prm, const std::string &file);
+  void parse_parameter_text(dealii::ParameterHandler &prm, const std::string &text);
+
+  // Range checks: throw InputError "parameter 'SECTION/NAME' = VALUE must ...".
+  void require_positive(const char *name, double value);
+  void require_nonnegative(const char *name, double value);
+  void require_open_interval(const char *name, double value, double low, double high);
+} // namespace jointcal

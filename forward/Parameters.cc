@@ -1,0 +1,145 @@
+// Declaration, parsing and range checks of the forward-model parameters (units in every name).
+#include "forward/GrowthParameters.h"
+#include "forward/MaterialParameters.h"
+#include "forward/ParameterFile.h"
+#include "forward/SolverParameters.h"
+
+using dealii::ParameterHandler;
+using dealii::Patterns::Bool;
+using dealii::Patterns::Double;
+using dealii::Patterns::Integer;
+using dealii::Patterns::Selection;
+
+namespace jointcal
+{
+  void MaterialParameters::declare(ParameterHandler &prm)
+  {
+    const MaterialParameters d;
+    prm.enter_subsection("Material");
+    prm.declare_entry("shear modulus [kPa]", std::to_string(d.shear_modulus), Double(), "neo-Hookean μ");
+    prm.declare_entry("Lame lambda [kPa]", std::to_string(d.lame_lambda), Double(), "first Lamé parameter λ");
+    prm.declare_entry("initial solid fraction", std::to_string(d.initial_solid_fraction), Double(), "n0S in (0, 1)");
+    prm.declare_entry("initial permeability [um^2]", std::to_string(d.initial_permeability), Double(), "intrinsic K0");
+    prm.declare_entry("fluid viscosity [kPa s]", std::to_string(d.fluid_viscosity), Double(),
+                      "μ_f; water at 25 °C is 8.9e-7 kPa s, the paper's runs used 0.89");
+    prm.declare_entry("permeability exponent", std::to_string(d.permeability_exponent), Double(), "κ");
+    prm.leave_subsection();
+  }
+
+  void MaterialParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Material");
+    shear_modulus = prm.get_double("shear modulus [kPa]");
+    lame_lambda = prm.get_double("Lame lambda [kPa]");
+    initial_solid_fraction = prm.get_double("initial solid fraction");
+    initial_permeability = prm.get_double("initial permeability [um^2]");
+    fluid_viscosity = prm.get_double("fluid viscosity [kPa s]");
+    permeability_exponent = prm.get_double("permeability exponent");
+    prm.leave_subsection();
+    validate();
+  }
+
+  void MaterialParameters::validate() const
+  {
+    require_positive("Material/shear modulus [kPa]", shear_modulus);
+    require_nonnegative("Material/Lame lambda [kPa]", lame_lambda);
+    require_open_interval("Material/initial solid fraction", initial_solid_fraction, 0.0, 1.0);
+    require_positive("Material/initial permeability [um^2]", initial_permeability);
+    require_positive("Material/fluid viscosity [kPa s]", fluid_viscosity);
+    require_nonnegative("Material/permeability exponent", permeability_exponent);
+  }
+
+  void GrowthParameters::declare(ParameterHandler &prm)
+  {
+    const GrowthParameters d;
+    prm.enter_subsection("Growth");
+    prm.declare_entry("law", d.law, Selection("none|constant|pressure|seepage divergence"),
+                      "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
+    prm.declare_entry("biological rate [1/s]", std::to_string(d.biological_rate), Double(), "k_b");
+    prm.declare_entry("mechanical rate [1/(kPa s)]", std::to_string(d.mechanical_rate), Double(),
+                      "k_m (dimensionless for the seepage-divergence stimulus)");
+    prm.declare_entry("volume convention", "consistent", Selection("consistent|paper"),
+                      "consistent: energy per grown volume (ϑ³ weights); paper: without them");
+    prm.leave_subsection();
+  }
+
+  void GrowthParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Growth");
+    law = prm.get("law");
+    biological_rate = prm.get_double("biological rate [1/s]");
+    mechanical_rate = prm.get_double("mechanical rate [1/(kPa s)]");
+    consistent_volume = prm.get("volume convention") == "consistent";
+    prm.leave_subsection();
+    validate();
+  }
+
+  void GrowthParameters::validate() const
+  {
+    require_nonnegative("Growth/biological rate [1/s]", biological_rate);
+    require_nonnegative("Growth/mechanical rate [1/(kPa s)]", mechanical_rate);
+  }
+
+  void SolverParameters::declare(ParameterHandler &prm)
+  {
+    const SolverParameters d;
+    prm.enter_subsection("Time stepping");
+    prm.declare_entry("time step [s]", std::to_string(d.time_step), Double());
+    prm.declare_entry("adaptive", d.adaptive_time_step ? "true" : "false", Bool(),
+                      "grow the step after easy Newton solves (steps are always cut back on failure)");
+    prm.declare_entry("min time step [s]", std::to_string(d.min_time_step), Double());
+    prm.declare_entry("max time step [s]", std::to_string(d.max_time_step), Double());
+    prm.declare_entry("step growth factor", std::to_string(d.step_growth_factor), Double());
+    prm.declare_entry("max cutbacks", std::to_string(d.max_cutbacks), Integer(0, 60));
+    prm.leave_subsection();
+    prm.enter_subsection("Newton");
+    prm.declare_entry("max iterations", std::to_string(d.max_newton_iterations), Integer(1, 1000));
+    prm.declare_entry("residual tolerance", std::to_string(d.residual_tolerance), Double());
+    prm.declare_entry("max line search halvings", std::to_string(d.max_line_search_halvings), Integer(0, 60));
+    prm.declare_entry("reuse factorisation", d.reuse_factorisation ? "true" : "false", Bool(),
+                      "modified Newton: refactorise only when the contraction rate degrades");
+    prm.declare_entry("max contraction", std::to_string(d.max_contraction), Double());
+    prm.leave_subsection();
+    prm.enter_subsection("Discretisation");
+    prm.declare_entry("quadrature order", std::to_string(d.quadrature_order), Integer(2, 10));
+    prm.declare_entry("displacement degree", std::to_string(d.displacement_degree), Integer(2, 4),
+                      "pressure degree is one lower (Taylor–Hood)");
+    prm.leave_subsection();
+  }
+
+  void SolverParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    time_step = prm.get_double("time step [s]");
+    adaptive_time_step = prm.get_bool("adaptive");
+    min_time_step = prm.get_double("min time step [s]");
+    max_time_step = prm.get_double("max time step [s]");
+    step_growth_factor = prm.get_double("step growth factor");
+    max_cutbacks = prm.get_integer("max cutbacks");
+    prm.leave_subsection();
+    prm.enter_subsection("Newton");
+    max_newton_iterations = prm.get_integer("max iterations");
+    residual_tolerance = prm.get_double("residual tolerance");
+    max_line_search_halvings = prm.get_integer("max line search halvings");
+    reuse_factorisation = prm.get_bool("reuse factorisation");
+    max_contraction = prm.get_double("max contraction");
+    prm.leave_subsection();
+    prm.enter_subsection("Discretisation");
+    quadrature_order = prm.get_integer("quadrature order");
+    displacement_degree = prm.get_integer("displacement degree");
+    prm.leave_subsection();
+    validate();
+  }
+
+  void SolverParameters::validate() const
+  {
+    require_positive("Time stepping/time step [s]", time_step);
+    require_positive("Time stepping/min time step [s]", min_time_step);
+    require_positive("Time stepping/max time step [s]", max_time_step);
+    if (!(step_growth_factor >= 1.0))
+      throw InputError("parameter 'Time stepping/step growth factor' = " + std::to_string(step_growth_factor) +
+                       " must be at least 1");
+    require_positive("Newton/residual tolerance", residual_tolerance);
+    require_open_interval("Newton/max contraction", max_contraction, 0.0, 1.0);
+  }
+} // namespace jointcal

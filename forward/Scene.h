@@ -1,0 +1,47 @@
+#pragma once
+// A scene: geometry, supports, drainage, loads, growth window and the times a run must land on.
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/vector.h>
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  // Field components of the u–p system.
+  constexpr unsigned int ux = 0, uy = 1, uz = 2, pressure_component = 3;
+
+  class Scene
+  {
+  public:
+    virtual ~Scene() = default;
+
+    virtual std::string name() const = 0;
+    virtual void make_mesh(dealii::Triangulation<3> &tria) const = 0;
+
+    // Dirichlet conditions at time t: prescribed displacement components and drained (p = 0) faces.
+    virtual void constrain(const dealii::DoFHandler<3> &dof, double t, dealii::AffineConstraints<double> &c) const = 0;
+
+    // Dead traction T* [kPa] on reference boundary face points with outward normal N.
+    virtual bool is_loaded(dealii::types::boundary_id) const { return false; }
+    virtual dealii::Tensor<1, 3> traction(const dealii::Point<3> &, const dealii::Tensor<1, 3> &,
+                                          dealii::types::boundary_id, double) const
+    {
+      return {};
+    }
+
+    // Concentrated forces [nN] on individual dofs (e.g. the resultant on a rigid platen's master dof).
+    virtual void add_nodal_forces(const dealii::DoFHandler<3> &, double, dealii::Vector<double> &) const {}
+
+    virtual double end_time() const = 0;
+    // Times the step sequence must hit exactly (outputs, load kinks); end_time() is always one.
+    virtual std::vector<double> output_times() const { return {end_time()}; }
+    // Whether the step (t_begin, t_end] adds growth (none while loading or unloading).
+    virtual bool growth_active(double, double) const { return true; }
+  };
+} // namespace jointcal

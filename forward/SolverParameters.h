@@ -1,0 +1,37 @@
+#pragma once
+// Time stepping, Newton and linear-solver controls of the biphasic solver.
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace jointcal
+{
+  struct SolverParameters
+  {
+    // Time stepping [s]
+    double time_step = 0.01;
+    bool adaptive_time_step = true;
+    double min_time_step = 1e-8;
+    double max_time_step = 1e30;
+    double step_growth_factor = 1.5;      // after an easy step
+    unsigned int easy_iterations = 4;     // a step converged within this many iterations is easy
+    unsigned int max_cutbacks = 12;       // halvings of one step before giving up
+
+    // Newton
+    unsigned int max_newton_iterations = 25;
+    double residual_tolerance = 1e-10;    // relative to the characteristic residual of the run
+    unsigned int max_line_search_halvings = 12;
+    // Modified Newton: keep the factorised Jacobian across iterations and time steps while
+    // the residual contracts at least by this factor per iteration; refactorise otherwise.
+    bool reuse_factorisation = false;
+    double max_contraction = 0.25;
+
+    bool verbose = false;                 // print every Newton iteration to stderr
+
+    unsigned int quadrature_order = 3;    // Gauss points per direction (the paper's choice)
+    unsigned int displacement_degree = 2; // Q2–Q1 Taylor–Hood
+
+    static void declare(dealii::ParameterHandler &prm);
+    void parse(dealii::ParameterHandler &prm);
+    void validate() const;
+  };
+} // namespace jointcal

@@ -1,0 +1,109 @@
+// The jointcal command line: one executable, one subcommand per task (DESIGN.md).
+#include "forward/ParameterFile.h"
+#include "forward/verification/Verification.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/revision.h>
+
+#include <CLI/CLI.hpp>
+#include <ceres/version.h>
+#include <nlopt.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace
+{
+  using namespace jointcal;
+
+  void print_report(const VerificationReport &r)
+  {
+    std::printf("%s: %s\n", r.scene.c_str(), r.description.c_str());
+    for (const auto &c : r.checks)
+      std::printf("  %-58s %11.3e  (tolerance %8.1e)  %s\n", c.quantity.c_str(), c.error, c.tolerance,
+                  c.passed() ? "ok" : "FAILED");
+    std::printf("  %u dofs, %u steps, %u Newton iterations, %u factorisations, %u cut-backs, %.2f s\n",
+                unsigned(r.dofs), r.statistics.steps, r.statistics.newton_iterations, r.statistics.factorisations,
+                r.statistics.cutbacks, r.seconds);
+  }
+
+  int run_verifications(const std::vector<std::string> &names, const VerificationOptions &options)
+  {
+    bool ok = true;
+    for (const auto &name : names)
+      {
+        const VerificationReport r = verify(name, options);
+        print_report(r);
+        ok = ok && r.passed();
+      }
+    return ok ? 0 : 1;
+  }
+
+  // A subcommand whose capability is not built yet says so and fails, rather than pretending.
+  void not_yet(CLI::App &app, const std::string &name, const std::string &what)
+  {
+    auto *cmd = app.add_subcommand(name, what + " (not available in this version)");
+    cmd->allow_extras();
+    cmd->callback([name]() {
+      std::cerr << "jointcal " << name << ": not available in this version of jointcal\n";
+      std::exit(2);
+    });
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
+  CLI::App app{"jointcal: calibration and inverse analysis for joint-morphogenesis models (units: um, s, kPa)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("jointcal 0.1 (deal.II ") + DEAL_II_PACKAGE_VERSION + ", Ceres " +
+                                       CERES_VERSION_STRING + ", NLopt " + std::to_string(nlopt::version_major()) +
+                                       "." + std::to_string(nlopt::version_minor()) + ")");
+
+  int status = 0;
+  VerificationOptions options;
+
+  auto *demo = app.add_subcommand("demo", "the main job on the embedded defaults: every verification scene "
+                                          "against its exact solution");
+  demo->callback([&]() { status = run_verifications(verification_names(), options); });
+
+  auto *forward = app.add_subcommand("forward", "one forward run");
+  forward->require_subcommand(1);
+  auto *verify_cmd = forward->add_subcommand("verify", "a verification scene against its exact solution");
+  std::string name;
+  verify_cmd->add_option("NAME", name, "terzaghi | mow | mandel | free-growth | confined-growth | all")->required();
+  verify_cmd->add_option("--refine", options.refinement, "mesh refinement factor (elements x N)")->check(CLI::PositiveNumber);
+  verify_cmd->add_option("--dt-factor", options.time_step_factor, "time step x F")->check(CLI::PositiveNumber);
+  verify_cmd->callback([&]() {
+    status = run_verifications(name == "all" ? verification_names() : std::vector<std::string>{name}, options);
+  });
+  not_yet(*forward, "indentation", "axisymmetric indentation stress relaxation");
+  not_yet(*forward, "humerus", "humerus flexion-extension growth cycle");
+
+  not_yet(app, "fit-permeability", "Ceres fit of K0 to indentation relaxation curves");
+  not_yet(app, "fit-growth", "NLopt fit of (k_b, k_m) to epicondyle morphometrics");
+  not_yet(app, "sensitivity", "sensitivity and identifiability analysis");
+  not_yet(app, "morphometrics", "2-D surface map and epicondyle metrics");
+  not_yet(app, "stats", "group statistics of measured morphometrics");
+  not_yet(app, "tradeoff", "speed/accuracy study of a scene");
+
+  try
+    {
+      app.parse(argc, argv);
+    }
+  catch (const CLI::ParseError &e)
+    {
+      return app.exit(e);
+    }
+  catch (const InputError &e)
+    {
+      std::cerr << "jointcal: " << e.what() << '\n';
+      return 2;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "jointcal: " << e.what() << '\n';
+      return 1;
+    }
+  return status;
+}

@@ -1,0 +1,13 @@
+include(GoogleTest)
+add_executable(jointcal_tests
+  test_material.cc
+  test_tangent.cc
+  test_verification.cc
+  test_parameters.cc
+  test_main.cc
+)
+jointcal_target(jointcal_tests)
+target_link_libraries(jointcal_tests jointcal_forward GTest::gtest)
+gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
+
+add_subdirectory(bench)
