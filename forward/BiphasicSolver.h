@@ -74,6 +74,8 @@ namespace jointcal
     // Prepares the step to t_new with length dt (constraints, predictor) without solving it.
     void begin_step(double t_new, double dt);
     dealii::Vector<double> &mutable_solution() { return solution_; }
+    std::vector<PointHistory> &mutable_history() { return history_; }
+    const dealii::AffineConstraints<double> &update_constraints() const { return update_constraints_; }
     void factorise();
     void solve_linear(dealii::Vector<double> &update) const;
     dealii::types::global_dof_index n_displacement_dofs() const { return n_u_; }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace jointcal
@@ -35,6 +36,11 @@ namespace jointcal
           space = false;
           out += c;
         }
+      // "Line <N> of file <F>: what" → "F:N: what"
+      static const std::regex located(R"(^Line <(\d+)> of file <(.*?)>: (.*)$)");
+      std::smatch m;
+      if (std::regex_match(out, m, located))
+        return m[2].str() + ":" + m[1].str() + ": " + m[3].str();
       return out;
     }
 
@@ -46,7 +52,8 @@ namespace jointcal
         }
       catch (const dealii::ExceptionBase &e)
         {
-          throw InputError(name + ": " + one_line(e.what()));
+          const std::string what = one_line(e.what());
+          throw InputError(what.rfind(name + ":", 0) == 0 ? what : name + ": " + what);
         }
     }
   } // namespace

@@ -4,6 +4,9 @@
 #include "forward/ParameterFile.h"
 #include "forward/SolverParameters.h"
 
+#include <iomanip>
+#include <sstream>
+
 using dealii::ParameterHandler;
 using dealii::Patterns::Bool;
 using dealii::Patterns::Double;
@@ -12,17 +15,27 @@ using dealii::Patterns::Selection;
 
 namespace jointcal
 {
+  namespace
+  {
+    std::string number_text(double v)
+    {
+      std::ostringstream s;
+      s << std::setprecision(17) << v;
+      return s.str();
+    }
+  } // namespace
+
   void MaterialParameters::declare(ParameterHandler &prm)
   {
     const MaterialParameters d;
     prm.enter_subsection("Material");
-    prm.declare_entry("shear modulus [kPa]", std::to_string(d.shear_modulus), Double(), "neo-Hookean μ");
-    prm.declare_entry("Lame lambda [kPa]", std::to_string(d.lame_lambda), Double(), "first Lamé parameter λ");
-    prm.declare_entry("initial solid fraction", std::to_string(d.initial_solid_fraction), Double(), "n0S in (0, 1)");
-    prm.declare_entry("initial permeability [um^2]", std::to_string(d.initial_permeability), Double(), "intrinsic K0");
-    prm.declare_entry("fluid viscosity [kPa s]", std::to_string(d.fluid_viscosity), Double(),
+    prm.declare_entry("shear modulus [kPa]", number_text(d.shear_modulus), Double(), "neo-Hookean μ");
+    prm.declare_entry("Lame lambda [kPa]", number_text(d.lame_lambda), Double(), "first Lamé parameter λ");
+    prm.declare_entry("initial solid fraction", number_text(d.initial_solid_fraction), Double(), "n0S in (0, 1)");
+    prm.declare_entry("initial permeability [um^2]", number_text(d.initial_permeability), Double(), "intrinsic K0");
+    prm.declare_entry("fluid viscosity [kPa s]", number_text(d.fluid_viscosity), Double(),
                       "μ_f; water at 25 °C is 8.9e-7 kPa s, the paper's runs used 0.89");
-    prm.declare_entry("permeability exponent", std::to_string(d.permeability_exponent), Double(), "κ");
+    prm.declare_entry("permeability exponent", number_text(d.permeability_exponent), Double(), "κ");
     prm.leave_subsection();
   }
 
@@ -55,8 +68,8 @@ namespace jointcal
     prm.enter_subsection("Growth");
     prm.declare_entry("law", d.law, Selection("none|constant|pressure|seepage divergence"),
                       "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
-    prm.declare_entry("biological rate [1/s]", std::to_string(d.biological_rate), Double(), "k_b");
-    prm.declare_entry("mechanical rate [1/(kPa s)]", std::to_string(d.mechanical_rate), Double(),
+    prm.declare_entry("biological rate [1/s]", number_text(d.biological_rate), Double(), "k_b");
+    prm.declare_entry("mechanical rate [1/(kPa s)]", number_text(d.mechanical_rate), Double(),
                       "k_m (dimensionless for the seepage-divergence stimulus)");
     prm.declare_entry("volume convention", "consistent", Selection("consistent|paper"),
                       "consistent: energy per grown volume (ϑ³ weights); paper: without them");
@@ -84,25 +97,25 @@ namespace jointcal
   {
     const SolverParameters d;
     prm.enter_subsection("Time stepping");
-    prm.declare_entry("time step [s]", std::to_string(d.time_step), Double());
+    prm.declare_entry("time step [s]", number_text(d.time_step), Double());
     prm.declare_entry("adaptive", d.adaptive_time_step ? "true" : "false", Bool(),
                       "grow the step after easy Newton solves (steps are always cut back on failure)");
-    prm.declare_entry("min time step [s]", std::to_string(d.min_time_step), Double());
-    prm.declare_entry("max time step [s]", std::to_string(d.max_time_step), Double());
-    prm.declare_entry("step growth factor", std::to_string(d.step_growth_factor), Double());
-    prm.declare_entry("max cutbacks", std::to_string(d.max_cutbacks), Integer(0, 60));
+    prm.declare_entry("min time step [s]", number_text(d.min_time_step), Double());
+    prm.declare_entry("max time step [s]", number_text(d.max_time_step), Double());
+    prm.declare_entry("step growth factor", number_text(d.step_growth_factor), Double());
+    prm.declare_entry("max cutbacks", number_text(d.max_cutbacks), Integer(0, 60));
     prm.leave_subsection();
     prm.enter_subsection("Newton");
-    prm.declare_entry("max iterations", std::to_string(d.max_newton_iterations), Integer(1, 1000));
-    prm.declare_entry("residual tolerance", std::to_string(d.residual_tolerance), Double());
-    prm.declare_entry("max line search halvings", std::to_string(d.max_line_search_halvings), Integer(0, 60));
+    prm.declare_entry("max iterations", number_text(d.max_newton_iterations), Integer(1, 1000));
+    prm.declare_entry("residual tolerance", number_text(d.residual_tolerance), Double());
+    prm.declare_entry("max line search halvings", number_text(d.max_line_search_halvings), Integer(0, 60));
     prm.declare_entry("reuse factorisation", d.reuse_factorisation ? "true" : "false", Bool(),
                       "modified Newton: refactorise only when the contraction rate degrades");
-    prm.declare_entry("max contraction", std::to_string(d.max_contraction), Double());
+    prm.declare_entry("max contraction", number_text(d.max_contraction), Double());
     prm.leave_subsection();
     prm.enter_subsection("Discretisation");
-    prm.declare_entry("quadrature order", std::to_string(d.quadrature_order), Integer(2, 10));
-    prm.declare_entry("displacement degree", std::to_string(d.displacement_degree), Integer(2, 4),
+    prm.declare_entry("quadrature order", number_text(d.quadrature_order), Integer(2, 10));
+    prm.declare_entry("displacement degree", number_text(d.displacement_degree), Integer(2, 4),
                       "pressure degree is one lower (Taylor–Hood)");
     prm.leave_subsection();
   }
@@ -137,7 +150,7 @@ namespace jointcal
     require_positive("Time stepping/min time step [s]", min_time_step);
     require_positive("Time stepping/max time step [s]", max_time_step);
     if (!(step_growth_factor >= 1.0))
-      throw InputError("parameter 'Time stepping/step growth factor' = " + std::to_string(step_growth_factor) +
+      throw InputError("parameter 'Time stepping/step growth factor' = " + number_text(step_growth_factor) +
                        " must be at least 1");
     require_positive("Newton/residual tolerance", residual_tolerance);
     require_open_interval("Newton/max contraction", max_contraction, 0.0, 1.0);

@@ -22,9 +22,9 @@ namespace
     for (const auto &c : r.checks)
       std::printf("  %-58s %11.3e  (tolerance %8.1e)  %s\n", c.quantity.c_str(), c.error, c.tolerance,
                   c.passed() ? "ok" : "FAILED");
-    std::printf("  %u dofs, %u steps, %u Newton iterations, %u factorisations, %u cut-backs, %.2f s\n",
+    std::printf("  %u dofs, %u steps, %u Newton iterations, %u factorisations, %u cut-backs, %.2f s (assembly %.2f s, factorisation %.2f s, solves %.2f s)\n",
                 unsigned(r.dofs), r.statistics.steps, r.statistics.newton_iterations, r.statistics.factorisations,
-                r.statistics.cutbacks, r.seconds);
+                r.statistics.cutbacks, r.seconds, r.statistics.assembly_seconds, r.statistics.factorisation_seconds, r.statistics.solve_seconds);
   }
 
   int run_verifications(const std::vector<std::string> &names, const VerificationOptions &options)

@@ -1,1 +1,106 @@
+// Constitutive laws and growth laws at single material points.
+#include "forward/BiphasicMaterial.h"
+#include "forward/BiphasicSolver.h"
+#include "forward/GrowthLaw.h"
+#include "forward/verification/UniformGrowthScene.h"
+
 #include <gtest/gtest.h>
+
+using namespace jointcal;
+using dealii::Tensor;
+
+namespace
+{
+  const BiphasicMaterial paper_material{MaterialParameters{}, GrowthParameters{}};
+}
+
+TEST(Material, VolumetricStressVanishesAtTheReferenceAndHasSlopeLambda)
+{
+  EXPECT_EQ(paper_material.volumetric_stress(1.0, 0.0), 0.0);
+  EXPECT_NEAR(paper_material.volumetric_stress_derivative(1.0), 1.0e5, 1e-9);
+  // f(Je) = λ(1 − n0)² [Je/(1 − n0) − Je/(Je − n0)] evaluated directly at Je = 0.9
+  const double n0 = 0.17, Je = 0.9, direct = 1e5 * (1 - n0) * (1 - n0) * (Je / (1 - n0) - Je / (Je - n0));
+  EXPECT_NEAR(paper_material.volumetric_stress(Je, Je - 1.0), direct, 1e-9 * std::abs(direct));
+}
+
+TEST(Material, SmallStrainLimitIsLinearElasticity)
+{
+  Tensor<2, 3> H;
+  H[0][0] = 1e-7;
+  H[0][1] = 2e-7;
+  H[1][0] = -0.5e-7;
+  H[2][2] = -3e-7;
+  const StressState s = paper_material.stress(Kinematics(H, 1.0), 0.0);
+  const Tensor<2, 3> eps = 0.5 * (H + dealii::transpose(H));
+  const Tensor<2, 3> linear = 2 * 2e3 * eps + 1e5 * dealii::trace(eps) * Tensor<2, 3>(dealii::unit_symmetric_tensor<3>());
+  EXPECT_LT((s.tau - linear).norm(), 1e-5 * linear.norm()); // second-order terms ~ strain
+}
+
+TEST(Material, PermeabilityFollowsElasticJacobian)
+{
+  const MaterialParameters m;
+  EXPECT_DOUBLE_EQ(paper_material.permeability(1.0), m.initial_permeability / m.fluid_viscosity);
+  EXPECT_NEAR(paper_material.permeability(0.17 + 0.5 * 0.83), 0.5 * m.hydraulic_permeability(), 1e-15);
+  EXPECT_FALSE(paper_material.admissible(0.17));
+  EXPECT_TRUE(paper_material.admissible(0.1701));
+}
+
+TEST(Material, GrowthWeightDependsOnConvention)
+{
+  GrowthParameters paper;
+  paper.consistent_volume = false;
+  EXPECT_NEAR(paper_material.growth_weight(1.1), 1.331, 1e-12);
+  EXPECT_EQ(BiphasicMaterial(MaterialParameters{}, paper).growth_weight(1.1), 1.0);
+}
+
+TEST(GrowthLaw, OnlyCompressionGrowsTissue)
+{
+  GrowthParameters g;
+  g.law = "pressure";
+  g.biological_rate = 2e-5;
+  g.mechanical_rate = 1e-5;
+  const GrowthLaw law = make_growth_law(g);
+  EXPECT_DOUBLE_EQ(law.rate({10.0, 0, 0, 0.01}), 2e-5 + 1e-4);
+  EXPECT_DOUBLE_EQ(law.rate({-10.0, 0, 0, 0.01}), 2e-5);
+  g.law = "constant";
+  EXPECT_DOUBLE_EQ(make_growth_law(g).rate({10.0, 0, 0, 0.01}), 2e-5);
+  g.law = "none";
+  EXPECT_FALSE(make_growth_law(g).grows());
+}
+
+TEST(GrowthLaw, SeepageDivergenceIsTheRateOfSolidCompression)
+{
+  GrowthParameters g;
+  g.law = "seepage divergence";
+  g.biological_rate = 0;
+  g.mechanical_rate = 2.0;
+  const GrowthLaw law = make_growth_law(g);
+  // Je falls from 1 to 0.99 in 0.1 s: div w = −ln(0.99)/0.1 = 0.1005 1/s.
+  EXPECT_NEAR(law.stimulus({0, -0.01, 0.0, 0.1}), -std::log(0.99) / 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(law.rate({0, 0.01, 0.0, 0.1}), 0.0); // expansion does not grow
+}
+
+TEST(GrowthLaw, ConfinedGrowthPastTheCompactionPointStopsWithAClearMessage)
+{
+  // Confined growth has a solution only while ϑ < n0S^(−1/3) = 1.805; ask for ϑ = 2.
+  GrowthParameters g;
+  g.law = "constant";
+  g.biological_rate = 0.1;
+  const UniformGrowthScene scene(true, 1, 1.0, 10);
+  SolverParameters s;
+  s.adaptive_time_step = false;
+  s.max_cutbacks = 3;
+  BiphasicSolver solver(scene, MaterialParameters{}, g, s);
+  try
+    {
+      solver.run();
+      FAIL() << "growth past the compaction point must not converge";
+    }
+  catch (const SolverFailure &e)
+    {
+      EXPECT_EQ(std::string(e.what()).rfind("Newton failed at t = 9.", 0), 0u) << e.what();
+    }
+  // Every committed state stayed admissible.
+  for (const auto &h : solver.history())
+    EXPECT_GT(h.Je, 0.17);
+}

@@ -1,1 +1,95 @@
+// Bad parameters are rejected with one line naming the parameter, file and line.
+#include "forward/GrowthParameters.h"
+#include "forward/MaterialParameters.h"
+#include "forward/ParameterFile.h"
+#include "forward/SolverParameters.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace jointcal;
+
+namespace
+{
+  std::string error_of(const std::string &text)
+  {
+    dealii::ParameterHandler prm;
+    MaterialParameters::declare(prm);
+    GrowthParameters::declare(prm);
+    SolverParameters::declare(prm);
+    try
+      {
+        parse_parameter_text(prm, text);
+        MaterialParameters m;
+        m.parse(prm);
+        GrowthParameters g;
+        g.parse(prm);
+        SolverParameters s;
+        s.parse(prm);
+      }
+    catch (const InputError &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+} // namespace
+
+TEST(Parameters, DefaultsAreValid) { EXPECT_EQ(error_of(""), ""); }
+
+TEST(Parameters, SolidFractionOutsideUnitInterval)
+{
+  EXPECT_EQ(error_of("subsection Material\n set initial solid fraction = 1.2\nend\n"),
+            "parameter 'Material/initial solid fraction' = 1.2 must lie in (0, 1)");
+  EXPECT_EQ(error_of("subsection Material\n set initial solid fraction = 0\nend\n"),
+            "parameter 'Material/initial solid fraction' = 0 must lie in (0, 1)");
+}
+
+TEST(Parameters, NegativeModulus)
+{
+  EXPECT_EQ(error_of("subsection Material\n set shear modulus [kPa] = -5\nend\n"),
+            "parameter 'Material/shear modulus [kPa]' = -5 must be a positive finite number");
+  EXPECT_EQ(error_of("subsection Material\n set Lame lambda [kPa] = -1e3\nend\n"),
+            "parameter 'Material/Lame lambda [kPa]' = -1000 must be a non-negative finite number");
+}
+
+TEST(Parameters, ZeroTimeStep)
+{
+  EXPECT_EQ(error_of("subsection Time stepping\n set time step [s] = 0\nend\n"),
+            "parameter 'Time stepping/time step [s]' = 0 must be a positive finite number");
+}
+
+TEST(Parameters, NaNPermeabilityIsRejectedWhereItStands)
+{
+  const std::string msg = error_of("subsection Material\n set initial permeability [um^2] = nan\nend\n");
+  EXPECT_EQ(msg.rfind("<embedded parameters>:2: The entry value nan for the entry named initial permeability [um^2]", 0), 0u)
+    << msg;
+  EXPECT_THROW(require_positive("Material/initial permeability [um^2]", std::nan("")), InputError);
+}
+
+TEST(Parameters, MalformedFileNamesFileAndLine)
+{
+  const std::string file = testing::TempDir() + "/bad.prm";
+  std::ofstream(file) << "subsection Material\n  set shear modulus [kPa] = soft\nend\n";
+  dealii::ParameterHandler prm;
+  MaterialParameters::declare(prm);
+  try
+    {
+      parse_parameter_file(prm, file);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(file + ":2: The entry value soft for the entry named shear modulus [kPa]", 0), 0u) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+}
+
+TEST(Parameters, UnknownParameterIsNamed)
+{
+  const std::string msg = error_of("subsection Material\n set youngs modulus = 3\nend\n");
+  EXPECT_NE(msg.find("youngs modulus"), std::string::npos) << msg;
+}

@@ -1,1 +1,42 @@
+// Every verification scene against its exact solution, at the tolerance its discretisation meets.
+#include "forward/verification/Verification.h"
+
 #include <gtest/gtest.h>
+
+using namespace jointcal;
+
+namespace
+{
+  void expect_all_checks_pass(const VerificationReport &r)
+  {
+    for (const auto &c : r.checks)
+      EXPECT_LE(c.error, c.tolerance) << r.scene << ": " << c.quantity;
+    EXPECT_EQ(r.statistics.cutbacks, 0u) << r.scene;
+  }
+} // namespace
+
+TEST(Verification, Terzaghi) { expect_all_checks_pass(verify("terzaghi")); }
+TEST(Verification, RampHoldConfinedCompression) { expect_all_checks_pass(verify("mow")); }
+TEST(Verification, FreeUniformGrowthIsStressFree) { expect_all_checks_pass(verify("free-growth")); }
+TEST(Verification, ConfinedUniformGrowthIsHydrostatic) { expect_all_checks_pass(verify("confined-growth")); }
+
+TEST(Verification, MandelShowsThePressureOvershoot)
+{
+  const VerificationReport r = verify("mandel");
+  expect_all_checks_pass(r);
+  // The exact peak at ν = 0.2 is 1.099 p0 (at c t/a² ≈ 0.05).
+  EXPECT_NEAR(1.0 - r.check("overshoot present: 1 - peak/p0 (must be < 0)").error, 1.099, 0.012);
+}
+
+TEST(Verification, UnknownSceneIsReportedByName)
+{
+  try
+    {
+      verify("cryer");
+      FAIL();
+    }
+  catch (const std::exception &e)
+    {
+      EXPECT_STREQ(e.what(), "unknown verification scene 'cryer' (known: terzaghi, mow, mandel, free-growth, confined-growth)");
+    }
+}

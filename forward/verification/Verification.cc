@@ -150,7 +150,7 @@ namespace jointcal
       for (double v : Tv)
         times.push_back(v * T);
       const MandelScene scene(a, a, 8 * o.refinement, 4 * o.refinement, 2 * a * p0, times.back(), times);
-      BiphasicSolver solver(scene, m, GrowthParameters{}, fixed_steps(0.001 * T * o.time_step_factor));
+      BiphasicSolver solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
       const exact::MandelSolution exact(nu, c, a);
 
       double err = 0, overshoot = 0, overshoot_exact = 0;
@@ -162,7 +162,7 @@ namespace jointcal
         overshoot = std::max(overshoot, pc);
         overshoot_exact = std::max(overshoot_exact, pe);
       });
-      VerificationReport r{"mandel", "Mandel plane strain, nu = 0.2, 8 x 4 elements, dt = 0.001 a^2/c", {}, {}, 0, 0};
+      VerificationReport r{"mandel", "Mandel plane strain, nu = 0.2, 8 x 4 elements, dt = 0.002 a^2/c", {}, {}, 0, 0};
       r.checks.push_back({"centre pressure error / p0", err, 1.5e-2});
       r.checks.push_back({"peak centre pressure / p0 minus exact peak", std::abs(overshoot - overshoot_exact), 1e-2});
       r.checks.push_back({"overshoot present: 1 - peak/p0 (must be < 0)", 1.0 - overshoot, -0.05});
