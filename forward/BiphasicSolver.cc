@@ -241,6 +241,11 @@ namespace jointcal
     internal_force_ -= nodal_forces_;
     for (const auto &line : update_constraints_.get_lines())
       residual_(line.index) = 0;
+    // The size of the terms each residual block sums: a residual is small relative to this.
+    double mu, mp;
+    residual_norms(magnitude_, mu, mp);
+    scale_u_ = std::max(scale_u_, mu);
+    scale_p_ = std::max(scale_p_, mp);
     stats_.assembly_seconds += timer.wall_time();
     return admissible;
   }
@@ -272,17 +277,6 @@ namespace jointcal
     rp = std::sqrt(rp);
   }
 
-  void BiphasicSolver::residual_scales(double &su, double &sp) const
-  {
-    // The characteristic residual of the run, but never below the level at which the
-    // tolerance would ask for less than round-off of the summed contributions.
-    constexpr double roundoff = 1e-13;
-    double mu, mp;
-    residual_norms(magnitude_, mu, mp);
-    su = std::max(reference_u_, roundoff / prm_.residual_tolerance * mu);
-    sp = std::max(reference_p_, roundoff / prm_.residual_tolerance * mp);
-  }
-
   void BiphasicSolver::begin_step(const double t_new, const double dt)
   {
     dt_ = dt;
@@ -298,25 +292,33 @@ namespace jointcal
   bool BiphasicSolver::newton(unsigned int &iterations)
   {
     const bool reuse = prm_.reuse_factorisation;
-    bool jacobian_here = !(reuse && factorisation_valid_ && factorised_dt_ == dt_);
+    const bool stale_ok = reuse && factorisation_valid_ && factorised_dt_ == dt_;
+    bool jacobian_here = !stale_ok;
     iterations = 0;
     if (!assemble(solution_, jacobian_here))
       return false;
 
     double ru, rp;
     residual_norms(residual_, ru, rp);
-    reference_u_ = std::max(reference_u_, ru);
-    reference_p_ = std::max(reference_p_, rp);
-    // Residual norms in units of their scales: converged when both are below the tolerance.
-    double su, sp;
-    const auto merit = [&](double a, double b) { return (su > 0 ? a / su : a) + (sp > 0 ? b / sp : b); };
-    const auto converged = [&](double a, double b) {
-      return a <= prm_.residual_tolerance * su && b <= prm_.residual_tolerance * sp;
+    scale_u_ = std::max(scale_u_, ru);
+    scale_p_ = std::max(scale_p_, rp);
+    const double tol = prm_.residual_tolerance;
+    // Converged when each block is below the tolerance relative to the largest residual or
+    // term size of that block seen in the run.
+    const auto converged = [&](double a, double b) { return a <= tol * scale_u_ && b <= tol * scale_p_; };
+    // Contraction: the worst ratio new/old over the blocks that are not converged yet.
+    const auto contraction = [&](double a, double b) {
+      double c = 0;
+      if (ru > tol * scale_u_)
+        c = std::max(c, a / ru);
+      if (rp > tol * scale_p_)
+        c = std::max(c, b / rp);
+      return c;
     };
+
     Vector<double> update(dof_.n_dofs()), trial(dof_.n_dofs()), current_residual(dof_.n_dofs());
     for (;; ++iterations)
       {
-        residual_scales(su, sp);
         if (converged(ru, rp))
           return true;
         if (iterations == prm_.max_newton_iterations)
@@ -337,28 +339,25 @@ namespace jointcal
         update *= -1.0;
         solve_linear(update);
 
-        // Backtracking: stay on the admissible side of the compaction point and reduce the residual.
-        const double m0 = merit(ru, rp);
+        // Backtracking keeps every quadrature point on the admissible side of the compaction
+        // point. A stale factorisation whose step does not contract is replaced at once.
         double alpha = 1.0, ru_t = 0, rp_t = 0;
         bool accepted = false;
-        for (unsigned int halvings = 0; halvings <= prm_.max_line_search_halvings; ++halvings)
+        for (unsigned int halvings = 0; halvings <= prm_.max_line_search_halvings;)
           {
             trial = solution_;
             trial.add(alpha, update);
-            const bool assemble_matrix = !reuse && halvings == 0;
+            const bool assemble_matrix = !reuse && alpha == 1.0;
             if (assemble(trial, assemble_matrix))
               {
                 residual_norms(residual_, ru_t, rp_t);
-                const double m = merit(ru_t, rp_t);
-                if (m < m0 || converged(ru_t, rp_t))
+                if (fresh || contraction(ru_t, rp_t) < 1.0 || converged(ru_t, rp_t))
                   {
-                    accepted = true;
+                    accepted = std::isfinite(ru_t) && std::isfinite(rp_t);
                     jacobian_here = assemble_matrix;
                     break;
                   }
-              }
-            if (!fresh) // a stale factorisation gave a poor direction: refactorise here, retry
-              {
+                // stale factors, no contraction: refactorise at the current point, new direction
                 residual_ = current_residual;
                 jacobian_here = false;
                 refresh();
@@ -368,26 +367,29 @@ namespace jointcal
                 alpha = 1.0;
                 continue;
               }
+            if (prm_.verbose)
+              std::fprintf(stderr, "      step %.3g crosses the compaction point: halved\n", alpha);
             alpha *= 0.5;
+            ++halvings;
             ++stats_.line_search_halvings;
           }
         if (!accepted)
           {
             if (prm_.verbose)
-              std::fprintf(stderr, "    t = %.6g s  it %u  line search failed (|R_u| = %.3e, |R_p| = %.3e)\n", time_ + dt_,
-                           iterations + 1, ru, rp);
+              std::fprintf(stderr, "    t = %.6g s  it %u  no admissible step (|R_u| = %.3e, |R_p| = %.3e)\n",
+                           time_ + dt_, iterations + 1, ru, rp);
             return false;
           }
 
-        const double contraction = merit(ru_t, rp_t) / m0;
+        const double rate = contraction(ru_t, rp_t);
         if (prm_.verbose)
           std::fprintf(stderr, "    t = %.6g s  it %u  |R_u| = %.3e  |R_p| = %.3e  step %.3g  contraction %.3g%s\n",
-                       time_ + dt_, iterations + 1, ru_t, rp_t, alpha, contraction, fresh ? "  (new factorisation)" : "");
+                       time_ + dt_, iterations + 1, ru_t, rp_t, alpha, rate, fresh ? "  (new factorisation)" : "");
         solution_ = trial;
         ru = ru_t;
         rp = rp_t;
         ++stats_.newton_iterations;
-        if (reuse && contraction > prm_.max_contraction)
+        if (reuse && rate > prm_.max_contraction)
           factorisation_valid_ = false;
       }
   }

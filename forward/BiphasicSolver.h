@@ -84,7 +84,6 @@ namespace jointcal
     bool newton(unsigned int &iterations);
     void commit_step(bool grow);
     void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;
-    void residual_scales(double &su, double &sp) const;
 
     const Scene &scene_;
     BiphasicMaterial material_;
@@ -113,7 +112,7 @@ namespace jointcal
     std::vector<PointHistory> history_;
 
     double time_ = 0, dt_ = 0;
-    double reference_u_ = 0, reference_p_ = 0; // characteristic residual norms of the run
+    double scale_u_ = 0, scale_p_ = 0; // largest residual or term size of each block in the run
     SolverStatistics stats_;
   };
 } // namespace jointcal

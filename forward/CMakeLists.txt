@@ -3,6 +3,7 @@ add_library(jointcal_forward
   ParameterFile.cc
   BiphasicSolver.cc
   Constraints.cc
+  geometry/IdealisedHumerusMesh.cc
   verification/ExactSolutions.cc
   verification/ColumnScenes.cc
   verification/MandelScene.cc
