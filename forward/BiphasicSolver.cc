@@ -253,7 +253,7 @@ namespace jointcal
   void BiphasicSolver::factorise()
   {
     Timer timer;
-    direct_.initialize(jacobian_);
+    direct_.factorise(jacobian_);
     factorisation_valid_ = true;
     factorised_dt_ = dt_;
     ++stats_.factorisations;

@@ -9,12 +9,12 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
 #include "forward/BiphasicMaterial.h"
+#include "forward/DirectSolver.h"
 #include "forward/GrowthLaw.h"
 #include "forward/PointHistory.h"
 #include "forward/Scene.h"
@@ -102,7 +102,7 @@ namespace jointcal
     dealii::AffineConstraints<double> update_constraints_; // the same lines, homogeneous
     dealii::SparsityPattern sparsity_;
     dealii::SparseMatrix<double> jacobian_;
-    dealii::SparseDirectUMFPACK direct_;
+    DirectSolver direct_;
     bool factorisation_valid_ = false;
     double factorised_dt_ = 0;
 

@@ -2,6 +2,7 @@ add_library(jointcal_forward
   Parameters.cc
   ParameterFile.cc
   BiphasicSolver.cc
+  DirectSolver.cc
   Constraints.cc
   geometry/IdealisedHumerusMesh.cc
   verification/ExactSolutions.cc
@@ -11,3 +12,5 @@ add_library(jointcal_forward
   verification/Verification.cc
 )
 jointcal_target(jointcal_forward)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+target_link_libraries(jointcal_forward ${UMFPACK_LIBRARY})

@@ -1,0 +1,98 @@
+#include "forward/DirectSolver.h"
+
+#include <suitesparse/umfpack.h>
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace jointcal
+{
+  namespace
+  {
+    void check(int status, const char *what)
+    {
+      if (status != UMFPACK_OK)
+        throw std::runtime_error(std::string("UMFPACK ") + what + " failed with status " + std::to_string(status) +
+                                 (status == UMFPACK_WARNING_singular_matrix ? " (singular matrix: a support or drainage condition is missing)" : ""));
+    }
+  } // namespace
+
+  DirectSolver::DirectSolver() : control_(UMFPACK_CONTROL)
+  {
+    umfpack_dl_defaults(control_.data());
+    control_[UMFPACK_IRSTEP] = 0;
+  }
+
+  DirectSolver::~DirectSolver()
+  {
+    release_numeric();
+    if (symbolic_)
+      umfpack_dl_free_symbolic(&symbolic_);
+  }
+
+  void DirectSolver::release_numeric()
+  {
+    if (numeric_)
+      umfpack_dl_free_numeric(&numeric_);
+    numeric_ = nullptr;
+  }
+
+  void DirectSolver::analyse(const dealii::SparseMatrix<double> &A)
+  {
+    const std::size_t n = A.m();
+    starts_.assign(n + 1, 0);
+    columns_.clear();
+    position_.clear();
+    for (std::size_t row = 0; row < n; ++row)
+      {
+        std::vector<std::pair<std::int64_t, std::size_t>> entries; // (column, deal.II entry index)
+        std::size_t k = position_.size();
+        for (auto it = A.begin(row); it != A.end(row); ++it, ++k)
+          entries.emplace_back(it->column(), k);
+        std::sort(entries.begin(), entries.end());
+        position_.resize(k);
+        for (const auto &[column, index] : entries)
+          {
+            position_[index] = columns_.size();
+            columns_.push_back(column);
+          }
+        starts_[row + 1] = columns_.size();
+      }
+    // The analysis reads the values too (its choice of strategy looks at the diagonal).
+    values_.assign(columns_.size(), 0.0);
+    std::size_t k = 0;
+    for (auto it = A.begin(); it != A.end(); ++it, ++k)
+      values_[position_[k]] = it->value();
+    std::vector<double> info(UMFPACK_INFO);
+    check(umfpack_dl_symbolic(n, n, starts_.data(), columns_.data(), values_.data(), &symbolic_, control_.data(),
+                              info.data()),
+          "symbolic analysis");
+  }
+
+  void DirectSolver::factorise(const dealii::SparseMatrix<double> &A)
+  {
+    if (!symbolic_)
+      analyse(A);
+    std::size_t k = 0;
+    for (auto it = A.begin(); it != A.end(); ++it, ++k)
+      values_[position_[k]] = it->value();
+    release_numeric();
+    std::vector<double> info(UMFPACK_INFO);
+    check(umfpack_dl_numeric(starts_.data(), columns_.data(), values_.data(), symbolic_, &numeric_, control_.data(),
+                             info.data()),
+          "numeric factorisation");
+  }
+
+  void DirectSolver::solve(dealii::Vector<double> &b) const
+  {
+    x_.resize(b.size());
+    std::vector<double> info(UMFPACK_INFO);
+    // The stored arrays are Aᵀ in compressed columns, so A x = b is UMFPACK's transposed system.
+    check(umfpack_dl_solve(UMFPACK_At, starts_.data(), columns_.data(), values_.data(), x_.data(), b.begin(),
+                           numeric_, control_.data(), info.data()),
+          "solve");
+    std::copy(x_.begin(), x_.end(), b.begin());
+  }
+} // namespace jointcal
