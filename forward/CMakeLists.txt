@@ -4,6 +4,8 @@ add_library(jointcal_forward
   BiphasicSolver.cc
   DirectSolver.cc
   Constraints.cc
+  output/FieldOutput.cc
+  output/ResultFile.cc
   geometry/IdealisedHumerusMesh.cc
   verification/ExactSolutions.cc
   verification/ColumnScenes.cc

@@ -74,6 +74,8 @@ int main(int argc, char **argv)
   verify_cmd->add_option("NAME", name, "terzaghi | mow | mandel | free-growth | confined-growth | all")->required();
   verify_cmd->add_option("--refine", options.refinement, "mesh refinement factor (elements x N)")->check(CLI::PositiveNumber);
   verify_cmd->add_option("--dt-factor", options.time_step_factor, "time step x F")->check(CLI::PositiveNumber);
+  verify_cmd->add_option("--output", options.output_directory,
+                         "directory for NAME.h5 (every output time) and NAME-NNNN.vtu (ParaView)")->check(CLI::ExistingDirectory);
   verify_cmd->callback([&]() {
     status = run_verifications(name == "all" ? verification_names() : std::vector<std::string>{name}, options);
   });

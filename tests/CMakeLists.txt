@@ -11,3 +11,4 @@ target_link_libraries(jointcal_tests jointcal_forward GTest::gtest)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
 
 add_subdirectory(bench)
+target_compile_definitions(jointcal_tests PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

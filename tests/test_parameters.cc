@@ -93,3 +93,18 @@ TEST(Parameters, UnknownParameterIsNamed)
   const std::string msg = error_of("subsection Material\n set youngs modulus = 3\nend\n");
   EXPECT_NE(msg.find("youngs modulus"), std::string::npos) << msg;
 }
+
+TEST(Parameters, ShippedPaperConfigurationParses)
+{
+  dealii::ParameterHandler prm;
+  MaterialParameters::declare(prm);
+  GrowthParameters::declare(prm);
+  SolverParameters::declare(prm);
+  parse_parameter_file(prm, JOINTCAL_SOURCE_DIR "/configs/paper.prm");
+  MaterialParameters m;
+  m.parse(prm);
+  GrowthParameters g;
+  g.parse(prm);
+  EXPECT_NEAR(m.poisson_ratio(), 0.490196, 1e-6);
+  EXPECT_EQ(g.law, "pressure");
+}

@@ -1,7 +1,11 @@
 // Every verification scene against its exact solution, at the tolerance its discretisation meets.
 #include "forward/verification/Verification.h"
 
+#include <deal.II/base/hdf5.h>
+
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 using namespace jointcal;
 
@@ -39,4 +43,18 @@ TEST(Verification, UnknownSceneIsReportedByName)
     {
       EXPECT_STREQ(e.what(), "unknown verification scene 'cryer' (known: terzaghi, mow, mandel, free-growth, confined-growth)");
     }
+}
+
+TEST(Verification, ResultFileHoldsEveryOutputTime)
+{
+  VerificationOptions o;
+  o.output_directory = testing::TempDir();
+  verify("free-growth", o);
+  dealii::HDF5::File file(o.output_directory + "/free-growth.h5", dealii::HDF5::File::FileAccessMode::open);
+  // 10 growth steps after the set-up step, then 8 relaxation steps: 19 output times.
+  const auto last = file.open_group("steps").open_group("000018");
+  EXPECT_DOUBLE_EQ(last.get_attribute<double>("time_s"), 19.0);
+  for (const double theta : last.open_dataset("growth_stretch").read<std::vector<double>>())
+    EXPECT_NEAR(theta, 1.1, 1e-14);
+  EXPECT_EQ(std::ifstream(o.output_directory + "/free-growth-0018.vtu").good(), true);
 }

@@ -1,6 +1,8 @@
 #include "forward/verification/Verification.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/FieldOutput.h"
+#include "forward/output/ResultFile.h"
 #include "forward/verification/ColumnScenes.h"
 #include "forward/verification/ExactSolutions.h"
 #include "forward/verification/MandelScene.h"
@@ -15,6 +17,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <map>
+#include <memory>
 
 namespace jointcal
 {
@@ -35,6 +39,32 @@ namespace jointcal
 
   namespace
   {
+    // Writes each output time of a verification run (HDF5 and VTU) when an output directory is set.
+    class Recorder
+    {
+    public:
+      Recorder(const VerificationOptions &o, const std::string &name, const std::string &description)
+      {
+        if (o.output_directory.empty())
+          return;
+        prefix_ = o.output_directory + "/" + name;
+        file_ = std::make_unique<ResultFile>(prefix_ + ".h5", name, description);
+      }
+      void operator()(const BiphasicSolver &s, const std::map<std::string, double> &scalars = {})
+      {
+        if (!file_)
+          return;
+        char index[16];
+        std::snprintf(index, sizeof(index), "-%04u.vtu", file_->steps_written());
+        write_vtu(s, prefix_ + index);
+        file_->append(s, scalars);
+      }
+
+    private:
+      std::string prefix_;
+      std::unique_ptr<ResultFile> file_;
+    };
+
     // ‖p_h − p‖_L2 and ‖p‖-normalising volume over the whole domain.
     double pressure_l2_error(const BiphasicSolver &s, const std::function<double(const Point<3> &)> &exact,
                              double &volume)
@@ -100,6 +130,7 @@ namespace jointcal
 
       double p_err = 0, s_err = 0;
       const double s_inf = sigma0 * L / m.aggregate_modulus();
+      Recorder record(o, "terzaghi", "Terzaghi consolidation");
       Timer timer;
       solver.run([&](const BiphasicSolver &s) {
         const double t = s.time();
@@ -107,7 +138,9 @@ namespace jointcal
         const double e = pressure_l2_error(s, [&](const Point<3> &x) { return exact::terzaghi_pressure(x[2], t, sigma0, L, c); }, volume);
         p_err = std::max(p_err, e / (sigma0 * std::sqrt(volume)));
         const double w = L / scene.n, settlement = field_at(s, Point<3>(0.5 * w, 0.5 * w, 0.0), uz);
-        s_err = std::max(s_err, std::abs(settlement - exact::terzaghi_settlement(t, sigma0, L, c, m.aggregate_modulus())) / s_inf);
+        const double exact_settlement = exact::terzaghi_settlement(t, sigma0, L, c, m.aggregate_modulus());
+        s_err = std::max(s_err, std::abs(settlement - exact_settlement) / s_inf);
+        record(s, {{"settlement_um", settlement}, {"exact_settlement_um", exact_settlement}});
       });
       VerificationReport r{"terzaghi", "Terzaghi consolidation, 8 Q2-Q1 elements, dt = 0.002 L^2/c, c t/L^2 = 0.05, 0.2, 0.5", {}, {}, 0, 0};
       r.checks.push_back({"pressure L2 error / (sigma0 sqrt(V))", p_err, 5e-3});
@@ -126,12 +159,14 @@ namespace jointcal
 
       const double peak = std::abs(exact::ramp_hold_stress(t0, V0, t0, h, m.aggregate_modulus(), m.hydraulic_permeability()));
       double err = 0;
+      Recorder record(o, "mow", "confined ramp-hold stress relaxation");
       Timer timer;
       solver.run([&](const BiphasicSolver &s) {
         const double w = h / scene.n;
         const double sigma = -s.reaction(ConfinedColumn::loaded_face, uz) / (w * w);
         const double ref = exact::ramp_hold_stress(s.time(), V0, t0, h, m.aggregate_modulus(), m.hydraulic_permeability());
         err = std::max(err, std::abs(sigma - ref) / peak);
+        record(s, {{"platen_stress_kPa", sigma}, {"exact_platen_stress_kPa", ref}});
       });
       VerificationReport r{"mow", "confined ramp-hold relaxation, 8 elements, dt = 0.002 h^2/c, t0 = 0.5 h^2/c", {}, {}, 0, 0};
       r.checks.push_back({"stress error / peak stress", err, 1e-2});
@@ -154,6 +189,7 @@ namespace jointcal
       const exact::MandelSolution exact(nu, c, a);
 
       double err = 0, overshoot = 0, overshoot_exact = 0;
+      Recorder record(o, "mandel", "Mandel's problem");
       Timer timer;
       solver.run([&](const BiphasicSolver &s) {
         const double pc = field_at(s, Point<3>(0, 0.5 * scene.thickness(), 0.5 * a), pressure_component) / p0;
@@ -161,6 +197,7 @@ namespace jointcal
         err = std::max(err, std::abs(pc - pe));
         overshoot = std::max(overshoot, pc);
         overshoot_exact = std::max(overshoot_exact, pe);
+        record(s, {{"centre_pressure_over_p0", pc}, {"exact_centre_pressure_over_p0", pe}});
       });
       VerificationReport r{"mandel", "Mandel plane strain, nu = 0.2, 8 x 4 elements, dt = 0.002 a^2/c", {}, {}, 0, 0};
       r.checks.push_back({"centre pressure error / p0", err, 1.5e-2});
@@ -207,8 +244,9 @@ namespace jointcal
       const unsigned int steps = 10;
       const UniformGrowthScene scene(false, 2 * o.refinement, 1.0, steps);
       BiphasicSolver solver(scene, m, constant_growth(0.01, true), fixed_steps(1.0));
+      Recorder record(o, "free-growth", "free uniform growth");
       Timer timer;
-      solver.run();
+      solver.run([&](const BiphasicSolver &s) { record(s); });
       const double theta = 1.0 + steps * 0.01;
       double f_err = 0, stress = 0, j_err = 0, theta_err = 0, p_max = 0;
       for_each_point(solver, [&](const Kinematics &k, double p, const PointHistory &h) {
@@ -241,7 +279,9 @@ namespace jointcal
         {
           const UniformGrowthScene scene(true, 2 * o.refinement, 1.0, steps);
           BiphasicSolver solver(scene, m, constant_growth(0.01, consistent), fixed_steps(1.0));
-          solver.run();
+          const std::string convention = consistent ? "consistent" : "paper";
+          Recorder record(o, "confined-growth-" + convention, "confined uniform growth, " + convention + " convention");
+          solver.run([&](const BiphasicSolver &s) { record(s); });
           const double sigma = consistent ? theta * theta * theta * sigma_paper : sigma_paper;
           double s_err = 0, p_max = 0, f_err = 0;
           for_each_point(solver, [&](const Kinematics &k, double p, const PointHistory &) {
@@ -252,7 +292,7 @@ namespace jointcal
           });
           // The consistent reaction on the top face (area 1 µm²) carries the same stress.
           const double reaction = solver.reaction(5, uz);
-          const std::string tag = consistent ? " (consistent)" : " (paper)";
+          const std::string tag = " (" + convention + ")";
           r.checks.push_back({"max |sigma - sigma_exact| / |sigma_exact|" + tag, s_err, 1e-9});
           r.checks.push_back({"|top reaction - sigma_exact A| / |sigma_exact A|" + tag, std::abs(reaction - sigma) / std::abs(sigma), 1e-9});
           r.checks.push_back({"max |p| / |sigma_exact|" + tag, p_max, 1e-9});

@@ -33,6 +33,7 @@ namespace jointcal
   {
     unsigned int refinement = 1;   // elements along each refined direction × this factor
     double time_step_factor = 1.0; // time step × this factor
+    std::string output_directory;  // if set: NAME.h5 (every output time) and NAME-NNNN.vtu there
   };
 
   std::vector<std::string> verification_names();

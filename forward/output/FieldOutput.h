@@ -1,0 +1,13 @@
+#pragma once
+// ParaView output of a converged state: displacement and pore pressure at the nodes; growth stretch
+// ϑ, elastic Jacobian Je, stimulus integral ∫⟨Ξ⟩dt and seepage velocity w = −k ∇ₓp as cell averages
+// of their quadrature-point values.
+
+#include "forward/BiphasicSolver.h"
+
+#include <string>
+
+namespace jointcal
+{
+  void write_vtu(const BiphasicSolver &solver, const std::string &filename);
+} // namespace jointcal

@@ -1,0 +1,26 @@
+#pragma once
+// The HDF5 result file of a forward run: the inputs, then one group per output time written as
+// soon as that time is reached (the file is closed after each, so an interrupted run keeps every
+// finished output). Layout: /inputs (attributes), /steps/NNNNNN with attribute time_s and datasets
+// solution (dofs: u then p), and per quadrature point growth_stretch, elastic_jacobian,
+// pressure_kPa, stimulus_integral; scene scalars as attributes.
+
+#include "forward/BiphasicSolver.h"
+
+#include <map>
+#include <string>
+
+namespace jointcal
+{
+  class ResultFile
+  {
+  public:
+    ResultFile(const std::string &filename, const std::string &scene, const std::string &description);
+    void append(const BiphasicSolver &solver, const std::map<std::string, double> &scalars = {});
+    unsigned int steps_written() const { return count_; }
+
+  private:
+    std::string filename_;
+    unsigned int count_ = 0;
+  };
+} // namespace jointcal
