@@ -1,0 +1,43 @@
+// Benchmark (not a test): observed convergence orders of the Terzaghi and ramp-hold verification
+// scenes under mesh refinement (at a small time step) and time-step refinement (on a fine mesh).
+// Expected (MODEL.md): Q1 pressure O(h²) in L², backward Euler O(Δt).
+#include "forward/verification/Verification.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace jointcal;
+
+namespace
+{
+  void study(const char *scene, const char *quantity, const char *label, bool in_space)
+  {
+    const unsigned int levels[] = {1, 2, 4};
+    const double factors[] = {4, 2, 1};
+    double previous = 0;
+    for (unsigned int i = 0; i < 3; ++i)
+      {
+        VerificationOptions o;
+        o.refinement = in_space ? levels[i] : 4;
+        o.time_step_factor = in_space ? 0.125 : factors[i];
+        const VerificationReport r = verify(scene, o);
+        const double e = r.check(quantity).error;
+        std::printf("| %s | %s | %u | %.4g | %.3e | %s |\n", scene, label, 8 * o.refinement, o.time_step_factor, e,
+                    i == 0 ? "" : std::to_string(std::log2(previous / e)).substr(0, 4).c_str());
+        std::fflush(stdout);
+        previous = e;
+      }
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
+  std::printf("| scene | refined | elements | dt factor | error | observed order |\n|---|---|---|---|---|---|\n");
+  study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "mesh", true);
+  study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "time step", false);
+  study("mow", "stress error / peak stress", "mesh", true);
+  study("mow", "stress error / peak stress", "time step", false);
+}
