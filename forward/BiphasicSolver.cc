@@ -260,12 +260,12 @@ namespace jointcal
     stats_.factorisation_seconds += timer.wall_time();
   }
 
-  void BiphasicSolver::solve_linear(Vector<double> &update) const
+  void BiphasicSolver::solve_linear(Vector<double> &update)
   {
     Timer timer;
     direct_.solve(update);
     update_constraints_.distribute(update);
-    const_cast<SolverStatistics &>(stats_).solve_seconds += timer.wall_time();
+    stats_.solve_seconds += timer.wall_time();
   }
 
   void BiphasicSolver::residual_norms(const Vector<double> &r, double &ru, double &rp) const
@@ -292,8 +292,7 @@ namespace jointcal
   bool BiphasicSolver::newton(unsigned int &iterations)
   {
     const bool reuse = prm_.reuse_factorisation;
-    const bool stale_ok = reuse && factorisation_valid_ && factorised_dt_ == dt_;
-    bool jacobian_here = !stale_ok;
+    bool jacobian_here = !factorisation_reusable();
     iterations = 0;
     if (!assemble(solution_, jacobian_here))
       return false;
@@ -332,7 +331,7 @@ namespace jointcal
           jacobian_here = false;
           fresh = true;
         };
-        if (!reuse || !factorisation_valid_ || factorised_dt_ != dt_)
+        if (!factorisation_reusable())
           refresh();
         current_residual = residual_;
         update = residual_;

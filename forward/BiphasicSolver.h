@@ -77,11 +77,16 @@ namespace jointcal
     std::vector<PointHistory> &mutable_history() { return history_; }
     const dealii::AffineConstraints<double> &update_constraints() const { return update_constraints_; }
     void factorise();
-    void solve_linear(dealii::Vector<double> &update) const;
+    void solve_linear(dealii::Vector<double> &update);
     dealii::types::global_dof_index n_displacement_dofs() const { return n_u_; }
 
   private:
     bool newton(unsigned int &iterations);
+    // Modified Newton may keep the factors: they exist and were made with this step length.
+    bool factorisation_reusable() const
+    {
+      return prm_.reuse_factorisation && factorisation_valid_ && factorised_dt_ == dt_;
+    }
     void commit_step(bool grow);
     void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;
 
@@ -107,7 +112,7 @@ namespace jointcal
     double factorised_dt_ = 0;
 
     dealii::Vector<double> solution_, solution_old_, residual_, internal_force_, nodal_forces_;
-    // Σ|local contributions| per dof: the round-off level below which a residual cannot fall.
+    // Σ|local contributions| per dof: the size of the terms a residual entry sums (its scale).
     dealii::Vector<double> magnitude_;
     std::vector<PointHistory> history_;
 
