@@ -12,6 +12,7 @@ add_library(jointcal_forward
   verification/MandelScene.cc
   verification/UniformGrowthScene.cc
   verification/Verification.cc
+  indentation/SphericalIndentation.cc
 )
 jointcal_target(jointcal_forward)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)

@@ -1,4 +1,14 @@
+add_library(jointcal_inverse
+  FitStatistics.cc
+  indentation/IndentationCurve.cc
+  indentation/IndentationCsv.cc
+  indentation/PermeabilityFit.cc
+  indentation/SyntheticCurve.cc
+)
+jointcal_target(jointcal_inverse)
+target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json)
+
 add_executable(jointcal main.cc)
 set_target_properties(jointcal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 jointcal_target(jointcal)
-target_link_libraries(jointcal jointcal_forward Ceres::ceres NLopt::nlopt_cxx CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(jointcal jointcal_inverse NLopt::nlopt_cxx CLI11::CLI11)

@@ -4,10 +4,14 @@ add_executable(jointcal_tests
   test_tangent.cc
   test_verification.cc
   test_parameters.cc
+  test_newton.cc
+  test_indentation_csv.cc
+  test_spherical_indentation.cc
+  test_permeability_fit.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)
-target_link_libraries(jointcal_tests jointcal_forward GTest::gtest)
+target_link_libraries(jointcal_tests jointcal_inverse GTest::gtest)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
 
 add_subdirectory(bench)

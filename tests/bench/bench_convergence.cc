@@ -1,12 +1,14 @@
 // Benchmark (not a test): observed convergence orders of the Terzaghi and ramp-hold verification
 // scenes under mesh refinement (at a small time step) and time-step refinement (on a fine mesh).
 // Expected (MODEL.md): Q1 pressure O(h²) in L², backward Euler O(Δt).
+// Usage: jointcal_bench_convergence [terzaghi|mow]   (default: both)
 #include "forward/verification/Verification.h"
 
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 using namespace jointcal;
 
@@ -35,9 +37,16 @@ namespace
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
+  const std::string only = argc > 1 ? argv[1] : "";
   std::printf("| scene | refined | elements | dt factor | error | observed order |\n|---|---|---|---|---|---|\n");
-  study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "mesh", true);
-  study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "time step", false);
-  study("mow", "stress error / peak stress", "mesh", true);
-  study("mow", "stress error / peak stress", "time step", false);
+  if (only.empty() || only == "terzaghi")
+    {
+      study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "mesh", true);
+      study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "time step", false);
+    }
+  if (only.empty() || only == "mow")
+    {
+      study("mow", "stress error / peak stress", "mesh", true);
+      study("mow", "stress error / peak stress", "time step", false);
+    }
 }

@@ -1,0 +1,457 @@
+#include "inverse/indentation/PermeabilityFit.h"
+
+#include "forward/ParameterFile.h"
+#include "forward/indentation/SphericalIndentation.h"
+#include "inverse/indentation/ClosedFormResidual.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+
+namespace jointcal
+{
+  namespace
+  {
+    const char *const parameter_names[3] = {"K0", "mu", "lambda"};
+    const char *const parameter_units[3] = {"um^2", "kPa", "kPa"};
+    constexpr double water_viscosity = 8.9e-7; // [kPa·s] at 25 °C
+    const double ln10 = std::log(10.0);
+
+    // Measured relaxation over the hold: 1 − (mean of its last tenth) / (mean around the peak).
+    double hold_relaxation(const IndentationCurve &c)
+    {
+      const std::size_t n = c.time_s.size(), tail = std::max<std::size_t>(3, c.hold_samples() / 10);
+      const std::size_t from = c.peak >= 2 ? c.peak - 2 : 0, to = std::min(n, c.peak + 3);
+      const double peak = std::accumulate(c.force_nN.begin() + from, c.force_nN.begin() + to, 0.0) / (to - from);
+      const double end = std::accumulate(c.force_nN.end() - tail, c.force_nN.end(), 0.0) / tail;
+      return 1 - end / peak;
+    }
+
+    // The least-squares problem: one residual block per fitted sample, so that a robust loss acts
+    // on each residual.
+    struct FitProblem
+    {
+      double theta[3];               // log10 K0, μ, λ
+      std::vector<double> scales;    // per-curve peak factors
+      std::vector<double *> free;    // the blocks that vary, in reporting order
+      std::vector<std::string> free_names;
+      ceres::Problem problem;
+      UnitInterval rule;
+
+      FitProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
+                 const PermeabilityFitOptions &o)
+        : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
+        , scales(curves.size(), 1.0), rule(o.quadrature_points)
+      {
+        for (std::size_t c = 0; c < curves.size(); ++c)
+          for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
+            {
+              auto *cost = new ceres::AutoDiffCostFunction<ClosedFormResidual, 1, 1, 1, 1, 1>(
+                new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule));
+              ceres::LossFunction *loss = nullptr;
+              if (o.loss == "huber")
+                loss = new ceres::HuberLoss(o.loss_scale);
+              else if (o.loss == "cauchy")
+                loss = new ceres::CauchyLoss(o.loss_scale);
+              problem.AddResidualBlock(cost, loss, &theta[0], &theta[1], &theta[2], &scales[c]);
+            }
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            problem.SetParameterLowerBound(&theta[k], 0, o.log10_bounds[k][0]);
+            problem.SetParameterUpperBound(&theta[k], 0, o.log10_bounds[k][1]);
+            if (std::find(o.free.begin(), o.free.end(), parameter_names[k]) == o.free.end())
+              problem.SetParameterBlockConstant(&theta[k]);
+            else
+              {
+                free.push_back(&theta[k]);
+                free_names.push_back(std::string("log10_") + parameter_names[k]);
+              }
+          }
+        for (std::size_t c = 0; c < curves.size(); ++c)
+          if (o.absolute_force)
+            problem.SetParameterBlockConstant(&scales[c]);
+          else
+            {
+              problem.SetParameterLowerBound(&scales[c], 0, 0.5);
+              problem.SetParameterUpperBound(&scales[c], 0, 2.0);
+              free.push_back(&scales[c]);
+              free_names.push_back("peak_factor[" + curves[c].name + "]");
+            }
+      }
+
+      ceres::Solver::Summary solve(const PermeabilityFitOptions &o, ceres::IterationCallback *callback = nullptr)
+      {
+        ceres::Solver::Options options;
+        options.linear_solver_type = ceres::DENSE_QR;
+        options.max_num_iterations = int(o.max_iterations);
+        options.function_tolerance = 1e-12;
+        options.gradient_tolerance = 1e-14;
+        options.parameter_tolerance = 1e-10;
+        options.num_threads = 2;
+        options.logging_type = ceres::SILENT;
+        if (callback)
+          {
+            options.callbacks.push_back(callback);
+            options.update_state_every_iteration = true;
+          }
+        ceres::Solver::Summary summary;
+        if (problem.NumParameterBlocks() > 0 && !free.empty())
+          ceres::Solve(options, &problem, &summary);
+        return summary;
+      }
+
+      // The residual sum of squares with log10 K0 held at a value and the other free blocks refitted
+      // from the given start (for the start scan and the profile).
+      double rss_at_log10_K0(double value, const double start[3], const std::vector<double> &start_scales,
+                             const PermeabilityFitOptions &o)
+      {
+        std::copy(start, start + 3, theta);
+        theta[0] = value;
+        scales = start_scales;
+        const bool was_free = !problem.IsParameterBlockConstant(&theta[0]);
+        problem.SetParameterBlockConstant(&theta[0]);
+        std::vector<double *> others;
+        for (double *b : free)
+          if (b != &theta[0])
+            others.push_back(b);
+        std::swap(free, others);
+        solve(o);
+        Eigen::VectorXd r;
+        evaluate(r, nullptr);
+        std::swap(free, others);
+        if (was_free)
+          problem.SetParameterBlockVariable(&theta[0]);
+        return r.squaredNorm();
+      }
+
+      // Residuals (without the robust loss) and their Jacobian with respect to the free blocks.
+      void evaluate(Eigen::VectorXd &r, Eigen::MatrixXd *J)
+      {
+        ceres::Problem::EvaluateOptions e;
+        e.apply_loss_function = false;
+        e.parameter_blocks = free;
+        std::vector<double> residuals;
+        ceres::CRSMatrix crs;
+        problem.Evaluate(e, nullptr, &residuals, nullptr, J ? &crs : nullptr);
+        r = Eigen::Map<Eigen::VectorXd>(residuals.data(), Eigen::Index(residuals.size()));
+        if (J)
+          {
+            *J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+            for (int row = 0; row < crs.num_rows; ++row)
+              for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k)
+                (*J)(row, crs.cols[k]) = crs.values[k];
+          }
+      }
+    };
+
+    class Progress : public ceres::IterationCallback
+    {
+    public:
+      Progress(const FitProblem &p, bool print, std::vector<IterationRecord> &log) : p_(p), print_(print), log_(log) {}
+      ceres::CallbackReturnType operator()(const ceres::IterationSummary &s) override
+      {
+        log_.push_back({unsigned(s.iteration), s.cost, s.cumulative_time_in_seconds, {p_.theta[0], p_.theta[1], p_.theta[2]}});
+        if (print_)
+          std::fprintf(stderr, "  iteration %2d: objective %.6e, log10 K0 = %.4f, log10 mu = %.4f, log10 lambda = %.4f\n",
+                       s.iteration, 2 * s.cost, p_.theta[0], p_.theta[1], p_.theta[2]);
+        return ceres::SOLVER_CONTINUE;
+      }
+
+    private:
+      const FitProblem &p_;
+      bool print_;
+      std::vector<IterationRecord> &log_;
+    };
+
+    std::string pieces_text(const std::vector<std::pair<double, double>> &pieces)
+    {
+      if (pieces.size() < 2)
+        return "";
+      std::string text = " in " + std::to_string(pieces.size()) + " pieces:";
+      char piece[64];
+      for (const auto &[a, b] : pieces)
+        {
+          std::snprintf(piece, sizeof piece, " [%.2f, %.2f]", a, b);
+          text += piece;
+        }
+      return text;
+    }
+
+    // Delta-method interval of a derived quantity f with gradient g (in the free log10 parameters).
+    ParameterEstimate derived(const std::string &name, const std::string &unit, double value, const Eigen::VectorXd &g,
+                              const FitStatistics &s, bool log_scale)
+    {
+      ParameterEstimate e{name, unit, value, value, value, true, false, "covariance (delta method)"};
+      for (Eigen::Index k = s.rank; k < s.directions.cols(); ++k)
+        if (std::abs(g.dot(s.directions.col(k))) > 1e-6 * std::max(1.0, g.norm()))
+          e.determined = false;
+      if (!e.determined)
+        {
+          e.interval = "not determined";
+          e.lower = -INFINITY, e.upper = INFINITY;
+          return e;
+        }
+      const double h = s.t_quantile * std::sqrt(std::max(0.0, g.dot(s.covariance * g)));
+      e.lower = log_scale ? value * std::pow(10.0, -h) : value - h;
+      e.upper = log_scale ? value * std::pow(10.0, h) : value + h;
+      return e;
+    }
+  } // namespace
+
+  void PermeabilityFitOptions::validate() const
+  {
+    if (model != "closed-form" && model != "fe")
+      throw InputError("option --model: unknown model '" + model + "' (known: closed-form, fe)");
+    if (model == "fe")
+      throw InputError("option --model: the axisymmetric finite-element model 'fe' is not available in this version");
+    if (free.empty())
+      throw InputError("option --free: no parameter to fit (choose from K0, mu, lambda)");
+    for (const auto &f : free)
+      if (f != "K0" && f != "mu" && f != "lambda")
+        throw InputError("option --free: unknown parameter '" + f + "' (known: K0, mu, lambda)");
+    if (loss != "none" && loss != "huber" && loss != "cauchy")
+      throw InputError("option --loss: unknown loss '" + loss + "' (known: none, huber, cauchy)");
+    require_positive("option --loss-scale", loss_scale);
+    for (unsigned int k = 0; k < 3; ++k)
+      if (!(log10_bounds[k][0] < log10_bounds[k][1]))
+        throw InputError(std::string("bounds of log10 ") + parameter_names[k] + ": lower must be below upper");
+    if (profile_points == 1 || profile_points == 2)
+      throw InputError("option --profile-points: 0 (no profile) or at least 3");
+  }
+
+  PermeabilityFitResult fit_permeability(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
+                                         const PermeabilityFitOptions &o)
+  {
+    o.validate();
+    start.validate();
+    if (curves.empty())
+      throw InputError("fit-permeability: no curves to fit");
+    for (unsigned int k = 0; k < 3; ++k)
+      {
+        const double v = std::log10(k == 0 ? start.initial_permeability : k == 1 ? start.shear_modulus : start.lame_lambda);
+        if (v < o.log10_bounds[k][0] || v > o.log10_bounds[k][1])
+          throw InputError(std::string("start value of ") + parameter_names[k] + " lies outside its bounds");
+      }
+    const auto clock = std::chrono::steady_clock::now();
+    PermeabilityFitResult result;
+    FitProblem p(curves, start, o);
+
+    // Start from the best point of a coarse scan over log10 K0: the objective is not convex in it.
+    const bool K0_free = std::find(o.free.begin(), o.free.end(), "K0") != o.free.end();
+    if (K0_free && o.scan_points > 1)
+      {
+        const double initial[3] = {p.theta[0], p.theta[1], p.theta[2]};
+        const std::vector<double> initial_scales = p.scales;
+        double best = INFINITY, best_value = initial[0];
+        for (unsigned int i = 0; i < o.scan_points; ++i)
+          {
+            const double v = o.log10_bounds[0][0] + (o.log10_bounds[0][1] - o.log10_bounds[0][0]) * i / (o.scan_points - 1);
+            const double rss = p.rss_at_log10_K0(v, initial, initial_scales, o);
+            if (rss < best)
+              best = rss, best_value = v;
+          }
+        std::copy(initial, initial + 3, p.theta);
+        p.theta[0] = best_value;
+        p.scales = initial_scales;
+        if (o.progress)
+          std::fprintf(stderr, "  start scan over log10 K0 in [%g, %g]: best %.2f\n", o.log10_bounds[0][0],
+                       o.log10_bounds[0][1], best_value);
+      }
+
+    Progress progress(p, o.progress, result.iterations);
+    const ceres::Solver::Summary summary = p.solve(o, &progress);
+    result.termination = summary.message;
+    result.converged = summary.termination_type == ceres::CONVERGENCE;
+    result.evaluations = unsigned(summary.num_residual_evaluations);
+
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    p.evaluate(r, &J);
+    Eigen::VectorXd estimate(Eigen::Index(p.free.size()));
+    for (std::size_t k = 0; k < p.free.size(); ++k)
+      estimate(Eigen::Index(k)) = *p.free[k];
+    const FitStatistics &s = result.statistics = fit_statistics(J, r, estimate, p.free_names);
+    result.rms_residual = std::sqrt(s.rss / s.observations);
+    for (unsigned int k = 0; k < s.rank; ++k)
+      result.determined.push_back(s.combination(k));
+    for (Eigen::Index k = s.rank; k < estimate.size(); ++k)
+      result.undetermined.push_back(s.combination(unsigned(k)));
+
+    // The fitted material.
+    MaterialParameters &m = result.material = start;
+    m.initial_permeability = std::pow(10.0, p.theta[0]);
+    m.shear_modulus = std::pow(10.0, p.theta[1]);
+    m.lame_lambda = std::pow(10.0, p.theta[2]);
+
+    // Profile of the objective over log10 K0 across its bounds (the other free blocks refitted at each
+    // point). The 95 % confidence set is where it stays below RSS_min + s² χ²₁(0.95); its ends are
+    // located by bisection between grid points. The set may have several pieces: a normalised curve
+    // cannot tell a tissue that stays undrained from one that drains early in the ramp.
+    double profile_low = p.theta[0], profile_high = p.theta[0];
+    bool open_low = false, open_high = false;
+    std::vector<std::pair<double, double>> pieces;
+    if (K0_free && o.profile_points > 0)
+      {
+        const double best[3] = {p.theta[0], p.theta[1], p.theta[2]};
+        const std::vector<double> best_scales = p.scales;
+        const double lo = o.log10_bounds[0][0], hi = o.log10_bounds[0][1];
+        auto rss = [&](double v) { return p.rss_at_log10_K0(v, best, best_scales, o); };
+        for (unsigned int i = 0; i < o.profile_points; ++i)
+          {
+            const double v = lo + (hi - lo) * i / (o.profile_points - 1);
+            result.profile_log10_K0.push_back(v);
+            result.profile_rss.push_back(rss(v));
+          }
+        const auto &x = result.profile_log10_K0, &y = result.profile_rss;
+        const double t = result.profile_threshold = std::min(s.rss, *std::min_element(y.begin(), y.end())) +
+                                                    s.residual_variance * chi_squared_95(1);
+        auto crossing = [&](double inside, double outside) {
+          for (unsigned int i = 0; i < 30 && std::abs(outside - inside) > 1e-4; ++i)
+            {
+              const double mid = 0.5 * (inside + outside);
+              (rss(mid) > t ? outside : inside) = mid;
+            }
+          return 0.5 * (inside + outside);
+        };
+        for (std::size_t i = 0; i < x.size(); ++i)
+          if (y[i] <= t && (i == 0 || y[i - 1] > t))
+            {
+              std::size_t j = i;
+              while (j + 1 < x.size() && y[j + 1] <= t)
+                ++j;
+              pieces.emplace_back(i == 0 ? x[0] : crossing(x[i], x[i - 1]), j + 1 == x.size() ? x.back() : crossing(x[j], x[j + 1]));
+            }
+        // The optimum belongs to the set even if it falls between grid points.
+        if (pieces.empty())
+          pieces.emplace_back(best[0], best[0]);
+        profile_low = std::min(pieces.front().first, best[0]);
+        profile_high = std::max(pieces.back().second, best[0]);
+        open_low = profile_low <= lo, open_high = profile_high >= hi;
+        std::copy(best, best + 3, p.theta);
+        p.scales = best_scales;
+      }
+    result.profile_set = pieces;
+
+    // Estimates of the free parameters.
+    for (unsigned int k = 0, column = 0; k < 3; ++k)
+      {
+        if (std::find(o.free.begin(), o.free.end(), parameter_names[k]) == o.free.end())
+          continue;
+        const double v = p.theta[k], h = s.half_width(column);
+        ParameterEstimate e{parameter_names[k], parameter_units[k], std::pow(10.0, v), std::pow(10.0, v - h),
+                            std::pow(10.0, v + h), s.determined[column], false, "covariance"};
+        e.at_bound = std::abs(v - o.log10_bounds[k][0]) < 1e-6 || std::abs(v - o.log10_bounds[k][1]) < 1e-6;
+        if (!e.determined)
+          e.interval = "not determined", e.lower = 0, e.upper = INFINITY;
+        if (k == 0 && e.determined && !result.profile_rss.empty())
+          {
+            // The linearised interval is honest only for a well-determined, interior, near-quadratic optimum.
+            const double width_ratio = (profile_high - profile_low) / (2 * h);
+            if (e.at_bound || open_low || open_high || pieces.size() > 1 || width_ratio < 0.5 || width_ratio > 2.0 ||
+                !std::isfinite(h))
+              {
+                e.interval = std::string("profile") + (open_low ? ", reaches the lower bound" : "") +
+                             (open_high ? ", reaches the upper bound" : "") + (pieces.size() > 1 ? ", not connected" : "");
+                e.lower = std::pow(10.0, profile_low);
+                e.upper = std::pow(10.0, profile_high);
+              }
+          }
+        result.estimates.push_back(e);
+        ++column;
+      }
+
+    // Derived quantities, with gradients in the free log10 parameters.
+    auto gradient = [&](const double dK0, const double dmu, const double dlambda) {
+      Eigen::VectorXd g = Eigen::VectorXd::Zero(estimate.size());
+      const double d[3] = {dK0, dmu, dlambda};
+      for (unsigned int k = 0, column = 0; k < 3; ++k)
+        if (std::find(o.free.begin(), o.free.end(), parameter_names[k]) != o.free.end())
+          g(column++) = d[k];
+      return g;
+    };
+    const double mu = m.shear_modulus, lambda = m.lame_lambda, H = lambda + 2 * mu;
+    {
+      ParameterEstimate k = result.estimates.front().name == "K0" ? result.estimates.front()
+                                                                  : derived("K0", "um^2", m.initial_permeability, gradient(1, 0, 0), s, true);
+      k.name = "k = K0/mu_f", k.unit = "um^4/(nN s)";
+      k.value /= m.fluid_viscosity, k.lower /= m.fluid_viscosity, k.upper /= m.fluid_viscosity;
+      result.estimates.push_back(k);
+    }
+    const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
+    result.estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
+    result.estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
+                                       gradient(1, 2 * mu / H, lambda / H), s, true));
+
+    // Fitted curves, measured relaxation and the sensitivity to log10 K0.
+    std::size_t row = 0;
+    for (std::size_t c = 0; c < curves.size(); ++c)
+      {
+        const IndentationCurve &curve = curves[c];
+        CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve)};
+        for (std::size_t i = curve.contact; i < curve.time_s.size(); ++i, ++row)
+          {
+            const double data = curve.force_nN[i] / curve.peak_force_nN;
+            f.time_s.push_back(curve.time_s[i]);
+            f.data.push_back(data);
+            f.model.push_back(data + r(Eigen::Index(row)));
+            if (K0_free)
+              result.max_sensitivity = std::max(result.max_sensitivity, std::abs(J(Eigen::Index(row), 0)));
+          }
+        result.curves.push_back(f);
+      }
+
+    // What the user must know.
+    if (!result.converged)
+      result.warnings.push_back("the optimizer did not converge: " + summary.message);
+    if (s.rank < estimate.size())
+      {
+        std::string w = "rank-deficient fit: the curves determine " + std::to_string(s.rank) + " of " +
+                        std::to_string(estimate.size()) + " free parameters; undetermined direction:";
+        for (const auto &u : result.undetermined)
+          w += " [" + u + "]";
+        if (!o.absolute_force)
+          w += "; peak-normalised curves determine only nu and D = (lambda + 2 mu) K0/mu_f, fit absolute forces "
+               "(--absolute) to determine mu";
+        result.warnings.push_back(w);
+      }
+    if (K0_free && !result.estimates.empty())
+      {
+        const ParameterEstimate &k = result.estimates.front();
+        const double decades = std::log10(k.upper / k.lower);
+        if (k.interval != "covariance" || decades > 1.0)
+          {
+            double relaxation = 0;
+            for (const auto &f : result.curves)
+              relaxation = std::max(relaxation, f.hold_relaxation);
+            char w[512];
+            std::snprintf(w, sizeof w,
+                          "K0 is weakly identified by these curves: the 95 %% confidence set of log10 K0 spans [%.2f, %.2f]%s%s "
+                          "(%.1f decades)%s; the measured hold relaxes by %.2g %% of the peak and the model curve moves by "
+                          "at most %.2g %% of the peak per decade of K0, against a residual SD of %.2g %%",
+                          std::log10(k.lower), std::log10(k.upper), open_low ? ", reaching the lower bound" : "",
+                          open_high ? ", reaching the upper bound" : "", decades, pieces_text(pieces).c_str(), 100 * relaxation,
+                          100 * result.max_sensitivity, 100 * std::sqrt(s.residual_variance));
+            result.warnings.push_back(w);
+          }
+        if (k.at_bound)
+          result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
+      }
+    const double ratio = m.fluid_viscosity / water_viscosity;
+    if (ratio > 10 || ratio < 0.1)
+      {
+        char w[384];
+        std::snprintf(w, sizeof w,
+                      "assumed fluid viscosity mu_f = %.3g kPa s is %.2g x water's at 25 C (8.9e-7 kPa s): the data "
+                      "determine only k = K0/mu_f, and K0 is reported for that mu_f",
+                      m.fluid_viscosity, ratio);
+        result.warnings.push_back(w);
+      }
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+    return result;
+  }
+} // namespace jointcal

@@ -1,0 +1,77 @@
+#pragma once
+// The Ceres fit of the permeability K0 (and on request μ, λ) to indentation force-relaxation
+// curves, with its uncertainty: covariance intervals, the profile of the objective over log10 K0,
+// rank deficiency and the combinations the data determine.
+
+#include "forward/MaterialParameters.h"
+#include "inverse/FitStatistics.h"
+#include "inverse/indentation/IndentationCurve.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jointcal
+{
+  struct PermeabilityFitOptions
+  {
+    std::string model = "closed-form";       // closed-form (fe: the axisymmetric FE model)
+    std::vector<std::string> free = {"K0"};  // any of K0, mu, lambda
+    bool absolute_force = false;             // default: peak-normalised curves
+    std::string loss = "none";               // none | huber | cauchy
+    double loss_scale = 0.01;                // [fraction of the peak force]
+    double log10_bounds[3][2] = {{-8, 2}, {-1, 7}, {-1, 8}}; // log10 K0 [µm²], μ [kPa], λ [kPa]
+    unsigned int max_iterations = 100;
+    unsigned int scan_points = 21;           // start: best of a scan of log10 K0 over its bounds (0: none)
+    unsigned int profile_points = 101;       // over the bounds of log10 K0 (0: none)
+    unsigned int quadrature_points = 24;     // of the closed-form ramp integral
+    bool progress = false;                   // one line per iteration on stderr
+    void validate() const;                   // throws InputError naming the option
+  };
+
+  struct ParameterEstimate
+  {
+    std::string name, unit;
+    double value = 0, lower = 0, upper = 0;  // 95 % interval
+    bool determined = true, at_bound = false;
+    std::string interval;                    // "covariance", "profile", or "not determined"
+  };
+
+  struct CurveFit
+  {
+    std::string name;
+    std::vector<double> time_s, data, model; // fitted samples, in units of the measured peak force
+    double peak_factor = 1;                  // the fitted s (peak-normalised fits)
+    double hold_relaxation = 0;              // measured: 1 − (mean of the last tenth of the hold)/peak
+  };
+
+  struct IterationRecord
+  {
+    unsigned int iteration;
+    double cost, seconds;
+    std::vector<double> log10_parameters;    // K0, μ, λ
+  };
+
+  struct PermeabilityFitResult
+  {
+    MaterialParameters material;             // the fitted values
+    std::vector<ParameterEstimate> estimates; // free parameters, then k = K0/μ_f, ν and D
+    FitStatistics statistics;                // of the free log10 parameters and the peak factors
+    std::vector<std::string> determined, undetermined; // combinations of log10 parameters
+    std::vector<CurveFit> curves;
+    std::vector<double> profile_log10_K0, profile_rss;
+    double profile_threshold = 0;            // RSS_min + s² χ²₁(0.95)
+    std::vector<std::pair<double, double>> profile_set; // the 95 % confidence set of log10 K0, in pieces
+    double rms_residual = 0;                 // [fraction of the peak force]
+    double max_sensitivity = 0;              // max |∂r/∂log10 K0| [fraction of the peak per decade]
+    std::vector<std::string> warnings;
+    std::vector<IterationRecord> iterations;
+    std::string termination;
+    bool converged = false;
+    unsigned int evaluations = 0;
+    double seconds = 0;
+  };
+
+  PermeabilityFitResult fit_permeability(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
+                                         const PermeabilityFitOptions &options);
+} // namespace jointcal

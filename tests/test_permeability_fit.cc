@@ -1,0 +1,126 @@
+// The Ceres permeability fit with the closed-form model on curves made at known parameters:
+// recovery inside the interval, honest coverage of the interval over noise draws, the weak
+// identification of K0 at the paper's parameters, and the rank deficiency of peak-normalised curves.
+#include "forward/indentation/SphericalIndentation.h"
+#include "inverse/indentation/PermeabilityFit.h"
+#include "inverse/indentation/SyntheticCurve.h"
+
+#include <gtest/gtest.h>
+
+using namespace jointcal;
+
+namespace
+{
+  MaterialParameters gel() // soft, compressible (ν = 0.25): a²/D ≈ 370 s, strong relaxation
+  {
+    MaterialParameters m;
+    m.shear_modulus = 100;
+    m.lame_lambda = 100;
+    m.initial_permeability = 1e-3;
+    return m;
+  }
+
+  IndentationCurve closed_form_curve(const MaterialParameters &m, unsigned int seed, double noise = 0.002)
+  {
+    Sampling s;
+    s.rate_hz = 2;
+    s.noise = noise;
+    s.seed = seed;
+    const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 25.0};
+    const UnitInterval rule(24);
+    IndentationCurve c = synthetic_curve("c" + std::to_string(seed), s, 25.0, [&](double t) {
+      return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
+    });
+    find_ramp_and_hold(c, {}, 10);
+    return c;
+  }
+
+  MaterialParameters start_from(MaterialParameters m, double K0)
+  {
+    m.initial_permeability = K0;
+    return m;
+  }
+
+  const ParameterEstimate &estimate(const PermeabilityFitResult &r, const std::string &name)
+  {
+    for (const auto &e : r.estimates)
+      if (e.name == name)
+        return e;
+    throw std::runtime_error("no estimate " + name);
+  }
+} // namespace
+
+TEST(PermeabilityFit, RecoversK0OfAGelInsideItsInterval)
+{
+  const PermeabilityFitResult r = fit_permeability({closed_form_curve(gel(), 7)}, start_from(gel(), 1e-2), {});
+  const ParameterEstimate &k = estimate(r, "K0");
+  EXPECT_TRUE(r.converged) << r.termination;
+  EXPECT_EQ(k.interval, "covariance");
+  EXPECT_LT(k.lower, 1e-3);
+  EXPECT_GT(k.upper, 1e-3);
+  EXPECT_LT(std::log10(k.upper / k.lower), 0.1); // a tight interval: the gel's hold relaxes strongly
+  EXPECT_NEAR(r.rms_residual, 0.002, 0.0003);    // the noise level
+  EXPECT_GT(r.curves[0].hold_relaxation, 0.1);
+  EXPECT_NEAR(estimate(r, "k = K0/mu_f").value, k.value / 0.89, 1e-15);
+}
+
+TEST(PermeabilityFit, IntervalCoverageIsHonest)
+{
+  PermeabilityFitOptions o; // started at the truth: the coverage of the interval, not the search, is tested
+  o.scan_points = 0;
+  o.profile_points = 0;
+  unsigned int inside = 0;
+  const unsigned int draws = 200;
+  for (unsigned int seed = 1; seed <= draws; ++seed)
+    {
+      const auto r = fit_permeability({closed_form_curve(gel(), 1000 + seed)}, gel(), o);
+      const ParameterEstimate &k = estimate(r, "K0");
+      inside += k.lower <= 1e-3 && 1e-3 <= k.upper;
+    }
+  // Binomial(200, 0.95): 90–99 % holds with probability > 0.999.
+  EXPECT_GE(inside, 180u);
+  EXPECT_LE(inside, 198u);
+}
+
+TEST(PermeabilityFit, SaysHowWeaklyThePaperParametersIdentifyK0)
+{
+  const MaterialParameters paper;
+  const PermeabilityFitResult r = fit_permeability({closed_form_curve(paper, 3)}, start_from(paper, 3e-3), {});
+  EXPECT_LT(r.curves[0].hold_relaxation, 0.002); // MODEL.md: under 0.1 % (plus noise)
+  const ParameterEstimate &k = estimate(r, "K0");
+  EXPECT_NE(k.interval, "covariance");
+  EXPECT_GT(std::log10(k.upper / k.lower), 3.0);
+  // The truth lies in the confidence set (which here has two pieces: an undrained and a drained branch).
+  bool truth_inside = false;
+  for (const auto &[a, b] : r.profile_set)
+    truth_inside = truth_inside || (a <= -3.0 && -3.0 <= b);
+  EXPECT_TRUE(truth_inside);
+  bool warned = false;
+  for (const auto &w : r.warnings)
+    warned = warned || w.rfind("K0 is weakly identified", 0) == 0;
+  EXPECT_TRUE(warned);
+}
+
+TEST(PermeabilityFit, PeakNormalisedCurvesDetermineOnlyNuAndD)
+{
+  PermeabilityFitOptions o;
+  o.free = {"K0", "mu", "lambda"};
+  o.profile_points = 0;
+  MaterialParameters start = gel();
+  start.shear_modulus = 150;
+  const auto r = fit_permeability({closed_form_curve(gel(), 11)}, start, o);
+  EXPECT_EQ(r.statistics.rank, 3u); // 3 log10 parameters + 1 peak factor, one direction lost
+  ASSERT_EQ(r.undetermined.size(), 1u);
+  EXPECT_FALSE(estimate(r, "mu").determined);
+  EXPECT_TRUE(estimate(r, "nu").determined);
+  EXPECT_NEAR(estimate(r, "nu").value, 0.25, 0.01);
+  EXPECT_NEAR(std::log10(estimate(r, "D = (lambda + 2 mu) K0/mu_f").value / gel().consolidation_coefficient()), 0.0, 0.02);
+
+  // Absolute forces determine μ as well.
+  o.absolute_force = true;
+  const auto a = fit_permeability({closed_form_curve(gel(), 11)}, start, o);
+  EXPECT_EQ(a.statistics.rank, 3u);
+  EXPECT_TRUE(a.undetermined.empty());
+  EXPECT_NEAR(estimate(a, "mu").value / 100.0, 1.0, 0.01);
+  EXPECT_NEAR(estimate(a, "K0").value / 1e-3, 1.0, 0.05);
+}

@@ -1,0 +1,52 @@
+// The closed-form ramp-hold indentation force: its quadrature, and its drained, undrained and
+// step-loading limits (MODEL.md scene 2).
+#include "forward/indentation/SphericalIndentation.h"
+
+#include <gtest/gtest.h>
+
+using namespace jointcal;
+
+namespace
+{
+  const RampHoldHistory paper_ramp{0.0, 0.1, 5.0, 25.0}; // 100 nm/s to 5 µm, R = 25 µm
+  const double mu = 2.0e3, nu = 0.25;
+
+  double hertz(double h, double R, double modulus_factor) // (16/3) μ √R h^{3/2} × factor
+  {
+    return 16.0 / 3.0 * mu * std::sqrt(R) * std::pow(h, 1.5) * modulus_factor;
+  }
+} // namespace
+
+TEST(SphericalIndentation, QuadratureIsConverged)
+{
+  const UnitInterval coarse(24), fine(400);
+  for (const double t : {1.0, 25.0, 49.9, 50.0, 50.1, 60.0, 230.0})
+    {
+      const double a = spherical_ramp_hold_force(t, paper_ramp, mu, nu, 0.3, coarse);
+      const double b = spherical_ramp_hold_force(t, paper_ramp, mu, nu, 0.3, fine);
+      EXPECT_NEAR(a / b, 1.0, 1e-8) << "t = " << t;
+    }
+}
+
+TEST(SphericalIndentation, DrainedAndUndrainedLimitsAreHertz)
+{
+  const UnitInterval rule(24);
+  const double r_inf = 1.0 / (2.0 * (1.0 - nu));
+  // Instant drainage: the drained Hertz force at every depth; no drainage: the undrained one.
+  EXPECT_NEAR(spherical_ramp_hold_force(50.0, paper_ramp, mu, nu, 1e9, rule) / hertz(5.0, 25.0, r_inf), 1.0, 1e-4);
+  EXPECT_NEAR(spherical_ramp_hold_force(30.0, paper_ramp, mu, nu, 1e9, rule) / hertz(3.0, 25.0, r_inf), 1.0, 1e-4);
+  EXPECT_NEAR(spherical_ramp_hold_force(50.0, paper_ramp, mu, nu, 1e-12, rule) / hertz(5.0, 25.0, 1.0), 1.0, 1e-6);
+}
+
+TEST(SphericalIndentation, FastRampIsTheStepResponse)
+{
+  // A ramp of 1e-3 s against a²/D = 125 s: the hold follows the step response to within the ramp's share.
+  const RampHoldHistory step{0.0, 5.0e3, 5.0, 25.0};
+  const UnitInterval rule(24);
+  const double D = 1.0, a2 = 125.0, r_inf = 1.0 / (2.0 * (1.0 - nu));
+  for (const double t : {1.0, 10.0, 100.0, 500.0})
+    {
+      const double exact = hertz(5.0, 25.0, r_inf + (1 - r_inf) * poroelastic_relaxation(D * t / a2));
+      EXPECT_NEAR(spherical_ramp_hold_force(t, step, mu, nu, D, rule) / exact, 1.0, 2e-4) << "t = " << t;
+    }
+}
