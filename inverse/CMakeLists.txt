@@ -4,9 +4,14 @@ add_library(jointcal_inverse
   indentation/IndentationCsv.cc
   indentation/PermeabilityFit.cc
   indentation/SyntheticCurve.cc
+  indentation/PermeabilityFitOutput.cc
+  indentation/FitPermeabilityCommand.cc
+  indentation/ForwardIndentationCommand.cc
+  IndentationDemo.cc
 )
 jointcal_target(jointcal_inverse)
-target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(jointcal_inverse PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(jointcal main.cc)
 set_target_properties(jointcal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,9 @@
 // The jointcal command line: one executable, one subcommand per task (DESIGN.md).
 #include "forward/ParameterFile.h"
 #include "forward/verification/Verification.h"
+#include "inverse/IndentationDemo.h"
+#include "inverse/indentation/FitPermeabilityCommand.h"
+#include "inverse/indentation/ForwardIndentationCommand.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/revision.h>
@@ -9,6 +12,7 @@
 #include <ceres/version.h>
 #include <nlopt.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -64,8 +68,14 @@ int main(int argc, char **argv)
   VerificationOptions options;
 
   auto *demo = app.add_subcommand("demo", "the main job on the embedded defaults: every verification scene "
-                                          "against its exact solution");
-  demo->callback([&]() { status = run_verifications(verification_names(), options); });
+                                          "against its exact solution, then an indentation curve fitted by Ceres");
+  std::string demo_directory = "jointcal-demo";
+  demo->add_option("--output", demo_directory, "directory of the demo's files (default jointcal-demo)");
+  demo->callback([&]() {
+    status = run_verifications(verification_names(), options);
+    status = std::max(status, run_indentation_demo(demo_directory));
+    std::printf("\ndemo files (result, summary, figure) in %s/\n", demo_directory.c_str());
+  });
 
   auto *forward = app.add_subcommand("forward", "one forward run");
   forward->require_subcommand(1);
@@ -79,10 +89,10 @@ int main(int argc, char **argv)
   verify_cmd->callback([&]() {
     status = run_verifications(name == "all" ? verification_names() : std::vector<std::string>{name}, options);
   });
-  not_yet(*forward, "indentation", "axisymmetric indentation stress relaxation");
+  add_forward_indentation_command(*forward, status);
   not_yet(*forward, "humerus", "humerus flexion-extension growth cycle");
 
-  not_yet(app, "fit-permeability", "Ceres fit of K0 to indentation relaxation curves");
+  add_fit_permeability_command(app, status);
   not_yet(app, "fit-growth", "NLopt fit of (k_b, k_m) to epicondyle morphometrics");
   not_yet(app, "sensitivity", "sensitivity and identifiability analysis");
   not_yet(app, "morphometrics", "2-D surface map and epicondyle metrics");

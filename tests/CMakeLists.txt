@@ -16,3 +16,7 @@ gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
 
 add_subdirectory(bench)
 target_compile_definitions(jointcal_tests PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Command-line end-to-end runs.
+add_test(NAME cli.fit_permeability
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_permeability.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR})

@@ -98,6 +98,9 @@ namespace jointcal
       throw InputError(at(c, c.peak) + "the ramp's depth does not increase with time");
     c.contact_time_s = std::min(st / m - sd / m / c.ramp_rate_um_per_s, c.time_s[c.contact]);
     c.peak_time_s = c.contact_time_s + c.peak_depth_um / c.ramp_rate_um_per_s;
+    // The peak sample: the one nearest the end of the idealised ramp.
+    while (c.peak + 2 < n && std::abs(c.time_s[c.peak + 1] - c.peak_time_s) < std::abs(c.time_s[c.peak] - c.peak_time_s))
+      ++c.peak;
     c.peak_force_nN = c.force_nN[c.peak];
     if (!(c.peak_force_nN > 0))
       throw InputError(at(c, c.peak) + "the force at the end of the ramp is not positive");

@@ -383,9 +383,20 @@ namespace jointcal
       result.estimates.push_back(k);
     }
     const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
-    result.estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
-    result.estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
-                                       gradient(1, 2 * mu / H, lambda / H), s, true));
+    if (o.free != std::vector<std::string>{"K0"})
+      result.estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
+    if (o.free == std::vector<std::string>{"K0"})
+      {
+        // D ∝ K0 when μ and λ are fixed: D has K0's interval, however that was found.
+        ParameterEstimate d = result.estimates.front();
+        const double f = m.consolidation_coefficient() / m.initial_permeability;
+        d.name = "D = (lambda + 2 mu) K0/mu_f", d.unit = "um^2/s";
+        d.value *= f, d.lower *= f, d.upper *= f;
+        result.estimates.push_back(d);
+      }
+    else
+      result.estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
+                                         gradient(1, 2 * mu / H, lambda / H), s, true));
 
     // Fitted curves, measured relaxation and the sensitivity to log10 K0.
     std::size_t row = 0;

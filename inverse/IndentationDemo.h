@@ -1,0 +1,10 @@
+#pragma once
+// The indentation part of `jointcal demo`: a gel-like curve from the closed-form model with
+// instrument noise, fitted back by Ceres, with its report, result file, summary and figure.
+
+#include <string>
+
+namespace jointcal
+{
+  int run_indentation_demo(const std::string &directory);
+} // namespace jointcal

@@ -1,0 +1,127 @@
+#include "inverse/indentation/FitPermeabilityCommand.h"
+
+#include "forward/GrowthParameters.h"
+#include "forward/ParameterFile.h"
+#include "forward/SolverParameters.h"
+#include "inverse/indentation/IndentationCsv.h"
+#include "inverse/indentation/PermeabilityFitOutput.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace jointcal
+{
+  namespace
+  {
+    std::vector<std::string> split_list(const std::string &list)
+    {
+      std::vector<std::string> items;
+      std::stringstream ss(list);
+      for (std::string item; std::getline(ss, item, ',');)
+        if (!item.empty())
+          items.push_back(item);
+      return items;
+    }
+
+    MaterialParameters material_from(const std::string &config, std::string &text)
+    {
+      MaterialParameters m;
+      if (config.empty())
+        return m;
+      dealii::ParameterHandler prm;
+      MaterialParameters::declare(prm);
+      GrowthParameters::declare(prm);
+      SolverParameters::declare(prm);
+      parse_parameter_file(prm, config);
+      m.parse(prm);
+      std::ifstream in(config);
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      return m;
+    }
+
+  } // namespace
+
+  int run_fit_permeability(const FitPermeabilitySettings &s, const std::string &command_line)
+  {
+    std::vector<IndentationCurve> curves;
+    CurveMetadata defaults;
+    defaults.indenter_radius_um = s.radius;
+    defaults.sample_thickness_um = s.thickness;
+    for (const auto &f : s.files)
+      {
+        auto c = read_indentation_csv(f, defaults);
+        curves.insert(curves.end(), c.begin(), c.end());
+      }
+    if (!s.metadata.empty())
+      read_curve_metadata(s.metadata, curves);
+    for (auto &c : curves)
+      find_ramp_and_hold(c, s.corrections, s.min_hold);
+
+    FitInputs inputs{s.files, "", command_line};
+    const MaterialParameters start = material_from(s.config, inputs.configuration);
+    PermeabilityFitOptions o = s.options;
+    o.free = split_list(s.free);
+    o.progress = !s.quiet;
+    if (!s.quiet)
+      std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), o.model.c_str());
+    const PermeabilityFitResult r = fit_permeability(curves, start, o);
+    print_permeability_fit(r, o, stdout);
+
+    std::vector<std::string> outputs = {s.output};
+    write_permeability_fit_result(s.output, inputs, o, r);
+    if (!s.figure.empty())
+      {
+        const std::string script = std::string(JOINTCAL_SOURCE_DIR) + "/reports/permeability_fit.py";
+        const std::string cmd = "/usr/bin/python3 '" + script + "' '" + s.output + "' '" + s.figure + "'";
+        if (std::system(cmd.c_str()) == 0)
+          outputs.push_back(s.figure);
+        else
+          std::fprintf(stderr, "warning: the figure was not drawn (%s failed; it needs python3-matplotlib and "
+                               "python3-h5py)\n", cmd.c_str());
+      }
+    if (!s.summary.empty())
+      write_permeability_fit_summary(s.summary, r, outputs);
+    std::printf("wrote %s", s.output.c_str());
+    for (std::size_t i = 1; i < outputs.size(); ++i)
+      std::printf(", %s", outputs[i].c_str());
+    std::printf("%s%s\n", s.summary.empty() ? "" : ", ", s.summary.c_str());
+    return r.converged ? 0 : 1;
+  }
+
+  void add_fit_permeability_command(CLI::App &app, int &status)
+  {
+    auto s = std::make_shared<FitPermeabilitySettings>();
+    auto *cmd = app.add_subcommand("fit-permeability", "Ceres fit of the permeability K0 (and on request mu, lambda) "
+                                                       "to indentation force-relaxation curves");
+    cmd->add_option("CURVES", s->files, "CSV files (time_s, depth_um, force_uN[, curve]; data/README.md), fitted jointly")
+      ->required()->check(CLI::ExistingFile);
+    cmd->add_option("--config", s->config, "parameter file (.prm): start values and the fluid viscosity")->check(CLI::ExistingFile);
+    cmd->add_option("--model", s->options.model, "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
+    cmd->add_option("--free", s->free, "parameters to fit, comma-separated: K0, mu, lambda (default K0)");
+    cmd->add_flag("--absolute", s->options.absolute_force, "fit absolute forces instead of peak-normalised curves");
+    cmd->add_option("--loss", s->options.loss, "none | huber | cauchy (robust loss)");
+    cmd->add_option("--loss-scale", s->options.loss_scale, "robust-loss scale [fraction of the peak force]");
+    cmd->add_option("--metadata", s->metadata, "JSON sidecar with per-curve radius, thickness, contact point, baseline")
+      ->check(CLI::ExistingFile);
+    cmd->add_option("--radius", s->radius, "indenter radius [um] (default 25)")->check(CLI::PositiveNumber);
+    cmd->add_option("--thickness", s->thickness, "sample thickness [um] (default: not stated, half-space)");
+    cmd->add_flag("--baseline-offset", s->corrections.baseline_offset, "subtract the mean force before contact");
+    cmd->add_flag("--contact-point", s->corrections.contact_point, "move depth 0 to where the force starts to rise");
+    cmd->add_option("--min-hold", s->min_hold, "fewest hold samples a curve must have (default 10)");
+    cmd->add_option("--profile-points", s->options.profile_points, "points of the profile over log10 K0 (0: none)");
+    cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
+    cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_option("--figure", s->figure, "figure of the fit and the profile (PNG; empty: none)");
+    cmd->add_flag("--quiet", s->quiet, "no per-iteration progress");
+    cmd->callback([s, &status, &app]() {
+      std::string line = "jointcal fit-permeability";
+      for (const auto &f : s->files)
+        line += " " + f;
+      status = run_fit_permeability(*s, line);
+      (void)app;
+    });
+  }
+} // namespace jointcal

@@ -1,0 +1,29 @@
+#pragma once
+// `jointcal fit-permeability CURVES.csv…`: read, fit, report, write the result, summary and figure.
+
+#include "inverse/indentation/IndentationCurve.h"
+#include "inverse/indentation/PermeabilityFit.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct FitPermeabilitySettings
+  {
+    std::vector<std::string> files;
+    std::string metadata, config, output = "permeability-fit.h5", summary, figure = "permeability-fit.png";
+    std::string free = "K0";
+    double radius = 25, thickness = 0;
+    std::size_t min_hold = 10;
+    CurveCorrections corrections;
+    PermeabilityFitOptions options;
+    bool quiet = false;
+  };
+
+  // Exit status 0 on a converged fit.
+  int run_fit_permeability(const FitPermeabilitySettings &s, const std::string &command_line);
+  void add_fit_permeability_command(CLI::App &app, int &status);
+} // namespace jointcal

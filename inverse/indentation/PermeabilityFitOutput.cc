@@ -1,0 +1,176 @@
+#include "inverse/indentation/PermeabilityFitOutput.h"
+
+#include "forward/ParameterFile.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+namespace jointcal
+{
+  std::string file_hash(const std::string &file)
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::istreambuf_iterator<char> c(in), end; c != end; ++c)
+      h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    return text;
+  }
+
+  void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out)
+  {
+    std::fprintf(out, "permeability fit (%s model, %s force, %zu curve%s, %u samples): %s after %zu iterations, %.2f s\n",
+                 o.model.c_str(), o.absolute_force ? "absolute" : "peak-normalised", r.curves.size(),
+                 r.curves.size() == 1 ? "" : "s", r.statistics.observations, r.converged ? "converged" : "NOT converged",
+                 r.iterations.empty() ? 0 : r.iterations.size() - 1, r.seconds);
+    for (const auto &e : r.estimates)
+      if (e.determined)
+        std::fprintf(out, "  %-28s = %-11.4g %-12s 95 %% interval [%.4g, %.4g] (%s)%s\n", e.name.c_str(), e.value,
+                     e.unit.c_str(), e.lower, e.upper, e.interval.c_str(), e.at_bound ? " AT BOUND" : "");
+      else
+        std::fprintf(out, "  %-28s = %-11.4g %-12s not determined by these data\n", e.name.c_str(), e.value, e.unit.c_str());
+    std::fprintf(out, "  assumed fluid viscosity mu_f = %.4g kPa s\n", r.material.fluid_viscosity);
+    std::fprintf(out, "  RMS residual %.3g %% of the peak force; residual SD %.3g %%\n", 100 * r.rms_residual,
+                 100 * std::sqrt(r.statistics.residual_variance));
+    for (const auto &c : r.curves)
+      std::fprintf(out, "  curve %s: measured hold relaxation %.3g %% of the peak, fitted peak factor %.4f\n",
+                   c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor);
+    const FitStatistics &s = r.statistics;
+    if (s.names.size() > 1)
+      {
+        std::fprintf(out, "  correlation of the free parameters:\n");
+        for (std::size_t i = 0; i < s.names.size(); ++i)
+          {
+            std::fprintf(out, "    %-22s", s.names[i].c_str());
+            for (std::size_t j = 0; j < s.names.size(); ++j)
+              std::fprintf(out, " %6.3f", s.correlation(Eigen::Index(i), Eigen::Index(j)));
+            std::fprintf(out, "\n");
+          }
+        std::fprintf(out, "  determined combinations (strongest first):\n");
+        for (std::size_t k = 0; k < r.determined.size(); ++k)
+          std::fprintf(out, "    %s  (singular value %.3g)\n", r.determined[k].c_str(), s.singular_values(Eigen::Index(k)));
+      }
+    for (const auto &w : r.warnings)
+      std::fprintf(out, "warning: %s\n", w.c_str());
+  }
+
+  void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
+                                     const PermeabilityFitResult &r)
+  {
+    using namespace dealii;
+    HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+    auto in = h5.create_group("inputs");
+    in.set_attribute("command_line", inputs.command_line);
+    in.set_attribute("configuration", inputs.configuration.empty() ? std::string("(embedded defaults)") : inputs.configuration);
+    in.set_attribute("model", o.model);
+    in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
+    in.set_attribute("loss", o.loss);
+    in.set_attribute("units", std::string("um, s, kPa, nN; curves in units of the measured peak force"));
+    for (std::size_t i = 0; i < inputs.files.size(); ++i)
+      {
+        auto f = in.create_group("file" + std::to_string(i));
+        f.set_attribute("path", inputs.files[i]);
+        f.set_attribute("fnv1a64", file_hash(inputs.files[i]));
+      }
+
+    auto it = h5.create_group("iterations");
+    std::vector<double> cost, seconds, K0, mu, lambda;
+    for (const auto &i : r.iterations)
+      {
+        cost.push_back(2 * i.cost), seconds.push_back(i.seconds);
+        K0.push_back(i.log10_parameters[0]), mu.push_back(i.log10_parameters[1]), lambda.push_back(i.log10_parameters[2]);
+      }
+    it.write_dataset("objective", cost);
+    it.write_dataset("seconds", seconds);
+    it.write_dataset("log10_K0_um2", K0);
+    it.write_dataset("log10_mu_kPa", mu);
+    it.write_dataset("log10_lambda_kPa", lambda);
+
+    auto est = h5.create_group("estimates");
+    est.set_attribute("converged", r.converged ? 1u : 0u);
+    est.set_attribute("termination", r.termination);
+    est.set_attribute("rms_residual", r.rms_residual);
+    est.set_attribute("residual_variance", r.statistics.residual_variance);
+    est.set_attribute("rank", r.statistics.rank);
+    est.set_attribute("fluid_viscosity_kPa_s", r.material.fluid_viscosity);
+    for (const auto &e : r.estimates)
+      {
+        std::string key = e.name; // '/' would nest HDF5 groups
+        std::replace(key.begin(), key.end(), '/', '|');
+        auto g = est.create_group(key);
+        g.set_attribute("unit", e.unit);
+        g.set_attribute("value", e.value);
+        g.set_attribute("lower95", e.lower);
+        g.set_attribute("upper95", e.upper);
+        g.set_attribute("interval", e.interval);
+        g.set_attribute("determined", e.determined ? 1u : 0u);
+      }
+    const auto &s = r.statistics;
+    if (!s.names.empty())
+      {
+        std::vector<double> cov(s.covariance.data(), s.covariance.data() + s.covariance.size());
+        est.write_dataset("covariance_log10", cov);
+        est.write_dataset("estimate_log10", std::vector<double>(s.estimate.data(), s.estimate.data() + s.estimate.size()));
+        std::string names;
+        for (const auto &n : s.names)
+          names += (names.empty() ? "" : ",") + n;
+        est.set_attribute("parameters", names);
+      }
+    std::string warnings;
+    for (const auto &w : r.warnings)
+      warnings += w + "\n";
+    est.set_attribute("warnings", warnings);
+
+    auto curves = h5.create_group("curves");
+    for (std::size_t c = 0; c < r.curves.size(); ++c)
+      {
+        auto g = curves.create_group(std::to_string(c));
+        g.set_attribute("name", r.curves[c].name);
+        g.set_attribute("hold_relaxation", r.curves[c].hold_relaxation);
+        g.write_dataset("time_s", r.curves[c].time_s);
+        g.write_dataset("data", r.curves[c].data);
+        g.write_dataset("model", r.curves[c].model);
+      }
+    if (!r.profile_rss.empty())
+      {
+        auto p = h5.create_group("profile");
+        p.write_dataset("log10_K0_um2", r.profile_log10_K0);
+        p.write_dataset("rss", r.profile_rss);
+        p.set_attribute("threshold", r.profile_threshold);
+        std::vector<double> pieces;
+        for (const auto &[a, b] : r.profile_set)
+          pieces.push_back(a), pieces.push_back(b);
+        p.write_dataset("confidence_set", pieces);
+      }
+  }
+
+  void write_permeability_fit_summary(const std::string &file, const PermeabilityFitResult &r,
+                                      const std::vector<std::string> &outputs)
+  {
+    nlohmann::json j;
+    j["command"] = "fit-permeability";
+    j["status"] = r.converged ? "converged" : "not converged";
+    j["objective"] = r.statistics.rss;
+    j["rms_residual_fraction_of_peak"] = r.rms_residual;
+    j["fluid_viscosity_kPa_s"] = r.material.fluid_viscosity;
+    for (const auto &e : r.estimates)
+      {
+        auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        j["estimates"][e.name] = {{"value", e.value}, {"unit", e.unit}, {"lower95", finite(e.lower)},
+                                  {"upper95", finite(e.upper)}, {"interval", e.interval}, {"determined", e.determined}};
+      }
+    j["warnings"] = r.warnings;
+    j["outputs"] = outputs;
+    std::ofstream out(file);
+    if (!out)
+      throw InputError(file + ": cannot write the summary");
+    out << j.dump(2) << '\n';
+  }
+} // namespace jointcal

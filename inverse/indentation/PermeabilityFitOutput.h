@@ -1,0 +1,27 @@
+#pragma once
+// What a permeability fit leaves behind: the printed report, the HDF5 result (inputs, iterations,
+// estimates, curves, profile) and the JSON summary (DESIGN.md).
+
+#include "inverse/indentation/PermeabilityFit.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct FitInputs
+  {
+    std::vector<std::string> files;  // data files, with their FNV-1a 64-bit hashes
+    std::string configuration;       // the parameter-file text used (empty: embedded defaults)
+    std::string command_line;
+  };
+
+  std::string file_hash(const std::string &file); // FNV-1a 64-bit, hex
+
+  void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out);
+  void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
+                                     const PermeabilityFitResult &r);
+  void write_permeability_fit_summary(const std::string &file, const PermeabilityFitResult &r,
+                                      const std::vector<std::string> &outputs);
+} // namespace jointcal
