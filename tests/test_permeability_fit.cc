@@ -124,3 +124,34 @@ TEST(PermeabilityFit, PeakNormalisedCurvesDetermineOnlyNuAndD)
   EXPECT_NEAR(estimate(a, "mu").value / 100.0, 1.0, 0.01);
   EXPECT_NEAR(estimate(a, "K0").value / 1e-3, 1.0, 0.05);
 }
+
+TEST(PermeabilityFit, FitsSeveralCurvesJointly)
+{
+  // Two indentations of the same gel: one K0, one peak factor per curve.
+  IndentationCurve shallow = closed_form_curve(gel(), 21), deep = closed_form_curve(gel(), 22);
+  PermeabilityFitOptions o;
+  o.profile_points = 0;
+  const auto r = fit_permeability({shallow, deep}, start_from(gel(), 1e-2), o);
+  ASSERT_EQ(r.curves.size(), 2u);
+  EXPECT_EQ(r.statistics.names.size(), 3u); // log10 K0 and two peak factors
+  const ParameterEstimate &k = estimate(r, "K0");
+  EXPECT_LT(k.lower, 1e-3);
+  EXPECT_GT(k.upper, 1e-3);
+}
+
+TEST(PermeabilityFit, RobustLossResistsOutliers)
+{
+  // Every 25th sample of the hold is off by 5 % of the peak (a spike train).
+  IndentationCurve c = closed_form_curve(gel(), 31);
+  for (std::size_t i = c.peak + 1; i < c.time_s.size(); i += 25)
+    c.force_nN[i] -= 0.05 * c.peak_force_nN;
+  PermeabilityFitOptions o; // started at the truth: the loss, not the search, is tested
+  o.scan_points = 0;
+  o.profile_points = 0;
+  const double plain = std::log10(estimate(fit_permeability({c}, gel(), o), "K0").value / 1e-3);
+  o.loss = "huber";
+  o.loss_scale = 0.004; // two noise SDs
+  const double robust = std::log10(estimate(fit_permeability({c}, gel(), o), "K0").value / 1e-3);
+  EXPECT_LT(std::abs(robust), 0.5 * std::abs(plain));
+  EXPECT_LT(std::abs(robust), 0.01);
+}
