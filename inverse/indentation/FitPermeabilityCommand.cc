@@ -46,6 +46,11 @@ namespace jointcal
 
   int run_fit_permeability(const FitPermeabilitySettings &s, const std::string &command_line)
   {
+    PermeabilityFitOptions o = s.options;
+    o.free = split_list(s.free);
+    o.progress = !s.quiet;
+    o.validate();
+
     std::vector<IndentationCurve> curves;
     CurveMetadata defaults;
     defaults.indenter_radius_um = s.radius;
@@ -62,9 +67,6 @@ namespace jointcal
 
     FitInputs inputs{s.files, "", command_line};
     const MaterialParameters start = material_from(s.config, inputs.configuration);
-    PermeabilityFitOptions o = s.options;
-    o.free = split_list(s.free);
-    o.progress = !s.quiet;
     if (!s.quiet)
       std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), o.model.c_str());
     const PermeabilityFitResult r = fit_permeability(curves, start, o);
