@@ -1,5 +1,7 @@
 #include "forward/BiphasicSolver.h"
 
+#include "forward/Geometry.h"
+
 #include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -17,13 +19,14 @@ namespace jointcal
 {
   using namespace dealii;
 
-  BiphasicSolver::BiphasicSolver(const Scene &scene, const MaterialParameters &material,
+  template <int dim>
+  BiphasicSolver<dim>::BiphasicSolver(const Scene<dim> &scene, const MaterialParameters &material,
                                  const GrowthParameters &growth, const SolverParameters &solver)
     : scene_(scene)
     , material_(material, growth)
     , growth_(make_growth_law(growth))
     , prm_(solver)
-    , fe_(FE_Q<3>(solver.displacement_degree), 3, FE_Q<3>(solver.displacement_degree - 1), 1)
+    , fe_(FE_Q<dim>(solver.displacement_degree), dim, FE_Q<dim>(solver.displacement_degree - 1), 1)
     , cell_quadrature_(solver.quadrature_order)
     , face_quadrature_(solver.quadrature_order)
     , n_q_(cell_quadrature_.size())
@@ -34,8 +37,10 @@ namespace jointcal
     scene_.make_mesh(tria_);
     dof_.reinit(tria_);
     dof_.distribute_dofs(fe_);
-    DoFRenumbering::component_wise(dof_, std::vector<unsigned int>{0, 0, 0, 1});
-    n_u_ = DoFTools::count_dofs_per_fe_block(dof_, std::vector<unsigned int>{0, 0, 0, 1})[0];
+    std::vector<unsigned int> blocks(dim + 1, 0);
+    blocks[dim] = 1;
+    DoFRenumbering::component_wise(dof_, blocks);
+    n_u_ = DoFTools::count_dofs_per_fe_block(dof_, blocks)[0];
 
     // The constraint lines are fixed for the whole run; only their values change with time.
     scene_.constrain(dof_, 0.0, constraints_);
@@ -56,22 +61,26 @@ namespace jointcal
 
   namespace
   {
+    template <int dim>
     struct ScratchData
     {
-      FEValues<3> fe_values;
-      FEFaceValues<3> face_values;
-      std::vector<Tensor<2, 3>> grad_u;
+      FEValues<dim> fe_values;
+      FEFaceValues<dim> face_values;
+      std::vector<Tensor<2, dim>> grad_u;
+      std::vector<Tensor<1, dim>> u;    // displacement (the axisymmetric hoop stretch needs u_r)
       std::vector<double> p;
-      std::vector<Tensor<1, 3>> grad_p;
-      std::vector<Tensor<1, 3>> grad_x; // spatial shape-function gradients ∇ₓN_i
+      std::vector<Tensor<1, dim>> grad_p;
+      std::vector<Tensor<1, 3>> grad_x; // spatial shape-function gradients ∇ₓN_i, in 3-D
+      std::vector<double> hoop;         // hoop part of the spatial gradient of N_i e_a (axisymmetric)
       std::vector<double> value;        // N_i
       std::vector<unsigned int> component;
 
-      ScratchData(const FiniteElement<3> &fe, const Quadrature<3> &qc, const Quadrature<2> &qf)
-        : fe_values(fe, qc, update_values | update_gradients | update_JxW_values)
+      ScratchData(const FiniteElement<dim> &fe, const Quadrature<dim> &qc, const Quadrature<dim - 1> &qf)
+        : fe_values(fe, qc, update_values | update_gradients | update_JxW_values | update_quadrature_points)
         , face_values(fe, qf, update_values | update_quadrature_points | update_normal_vectors | update_JxW_values)
-        , grad_u(qc.size()), p(qc.size()), grad_p(qc.size())
-        , grad_x(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell()), component(fe.n_dofs_per_cell())
+        , grad_u(qc.size()), u(qc.size()), p(qc.size()), grad_p(qc.size())
+        , grad_x(fe.n_dofs_per_cell()), hoop(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell())
+        , component(fe.n_dofs_per_cell())
       {
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           component[i] = fe.system_to_component_index(i).first;
@@ -90,11 +99,18 @@ namespace jointcal
     };
   } // namespace
 
-  bool BiphasicSolver::assemble(const Vector<double> &state, const bool with_jacobian)
+  // Residual and tangent in spatial form. With G_i the spatial gradient of the test function N_i e_a
+  // (G_i = e_a ⊗ ∇ₓN_i, plus h_i e_θ ⊗ e_θ for the radial component of an axisymmetric scene):
+  //   R_u,i = τ : G_i,
+  //   K_ij  = c tr G_i tr G_j − σ_iso G_i : G_jᵀ + g_ϑ μ G_i : (G_j b_e),
+  // with c = g_ϑ f'(Je) Je − pJ (the linearisation of τ = g_ϑ μ b_e + σ_iso I).
+  template <int dim>
+  bool BiphasicSolver<dim>::assemble(const Vector<double> &state, const bool with_jacobian)
   {
+    using G = Geometry<dim>;
     Timer timer;
     const FEValuesExtractors::Vector u(0);
-    const FEValuesExtractors::Scalar pe(pressure_component);
+    const FEValuesExtractors::Scalar pe(dim);
     const double dt = dt_, t = time_ + dt_;
     const unsigned int n = fe_.n_dofs_per_cell();
     bool admissible = true;
@@ -105,13 +121,15 @@ namespace jointcal
     internal_force_ = 0;
     magnitude_ = 0;
 
-    auto worker = [&](const typename DoFHandler<3>::active_cell_iterator &cell, ScratchData &s, CopyData &c) {
+    auto worker = [&](const typename DoFHandler<dim>::active_cell_iterator &cell, ScratchData<dim> &s, CopyData &c) {
       c.matrix = 0;
       c.rhs = 0;
       c.admissible = true;
       cell->get_dof_indices(c.dofs);
       s.fe_values.reinit(cell);
       s.fe_values[u].get_function_gradients(state, s.grad_u);
+      if (G::axisymmetric)
+        s.fe_values[u].get_function_values(state, s.u);
       s.fe_values[pe].get_function_values(state, s.p);
       s.fe_values[pe].get_function_gradients(state, s.grad_p);
       const auto &comp = s.component;
@@ -119,7 +137,8 @@ namespace jointcal
       for (unsigned int q = 0; q < n_q_; ++q)
         {
           const PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
-          const Kinematics kin(s.grad_u[q], h.theta);
+          const Point<dim> &X = s.fe_values.quadrature_point(q);
+          const Kinematics kin(G::displacement_gradient(s.grad_u[q], s.u[q], X), h.theta);
           const double theta = h.theta, J = kin.J, Je = kin.Je;
           if (!material_.admissible(Je))
             {
@@ -130,20 +149,21 @@ namespace jointcal
           const StressState st = material_.stress(kin, s.p[q]);
           const double g = material_.growth_weight(theta);
           const double k = material_.permeability(Je), dk = material_.permeability_derivative(Je);
-          const Tensor<1, 3> grad_x_p = FinvT * s.grad_p[q];
+          const Tensor<1, 3> grad_x_p = FinvT * G::embed(s.grad_p[q]);
           const Tensor<1, 3> flux = dt * J * k * grad_x_p; // −Δt J w
-          const double JxW = s.fe_values.JxW(q);
+          const double JxW = s.fe_values.JxW(q) * G::measure(X);
 
           for (unsigned int i = 0; i < n; ++i)
             {
-              s.grad_x[i] = FinvT * s.fe_values.shape_grad(i, q);
+              s.grad_x[i] = FinvT * G::embed(s.fe_values.shape_grad(i, q));
               s.value[i] = s.fe_values.shape_value(i, q);
+              s.hoop[i] = comp[i] < dim ? G::hoop(comp[i], s.value[i], s.u[q], X) : 0.0;
             }
 
           // Residual: momentum (eq. 5) and Δt × mass balance (eq. 6, storage weighted by g_ϑ).
           for (unsigned int i = 0; i < n; ++i)
-            if (comp[i] < 3)
-              c.rhs(i) += (st.tau * s.grad_x[i])[comp[i]] * JxW;
+            if (comp[i] < dim)
+              c.rhs(i) += ((st.tau * s.grad_x[i])[comp[i]] + st.tau[2][2] * s.hoop[i]) * JxW;
             else
               c.rhs(i) += (s.value[i] * g * (kin.Je_minus_one - h.Je_old_minus_one) + s.grad_x[i] * flux) * JxW;
 
@@ -152,39 +172,43 @@ namespace jointcal
 
           const double dkJ = dt * J * (k + dk * Je); // Δt d(Jk)/d(tr l)
           const double kJ = dt * J * k;
+          const double be_hoop = st.shear_weight * st.be[2][2] - st.isotropic;
           for (unsigned int i = 0; i < n; ++i)
             {
               const Tensor<1, 3> &gi = s.grad_x[i];
-              if (comp[i] < 3)
+              const double hi = s.hoop[i];
+              if (comp[i] < dim)
                 {
                   const unsigned int a = comp[i];
+                  const double tr_i = gi[a] + hi;
                   const Tensor<1, 3> bgi = st.shear_weight * (st.be * gi);
                   for (unsigned int j = 0; j <= i; ++j)
-                    if (comp[j] < 3)
+                    if (comp[j] < dim)
                       {
                         const Tensor<1, 3> &lj = s.grad_x[j];
                         const unsigned int b = comp[j];
-                        // g_ϑμ δ_ab ∇N_i·b_e·∇N_j + c (∇N_i)_a (∇N_j)_b − σ_iso (∇N_j)_a (∇N_i)_b
-                        double v = st.volumetric * gi[a] * lj[b] - st.isotropic * lj[a] * gi[b];
+                        double v = st.volumetric * tr_i * (lj[b] + s.hoop[j]) - st.isotropic * lj[a] * gi[b] +
+                                   be_hoop * hi * s.hoop[j];
                         if (a == b)
                           v += bgi * lj;
                         c.matrix(i, j) += v * JxW;
                       }
-                    else // ∂R_u/∂p = −J (∇ₓN_i)_a N_j
-                      c.matrix(i, j) -= J * gi[a] * s.value[j] * JxW;
+                    else // ∂R_u/∂p = −J tr G_i N_j
+                      c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
                   for (unsigned int j = i + 1; j < n; ++j)
-                    if (comp[j] == pressure_component)
-                      c.matrix(i, j) -= J * gi[a] * s.value[j] * JxW;
+                    if (comp[j] == dim)
+                      c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
                 }
               else
                 for (unsigned int j = 0; j < n; ++j)
                   {
                     const Tensor<1, 3> &lj = s.grad_x[j];
-                    if (comp[j] < 3)
+                    if (comp[j] < dim)
                       {
                         const unsigned int b = comp[j];
-                        // storage g_ϑ Je tr(l) and the Darcy term's dependence on F
-                        const double v = s.value[i] * g * Je * lj[b] + dkJ * lj[b] * (gi * grad_x_p) -
+                        const double tr_j = lj[b] + s.hoop[j];
+                        // storage g_ϑ Je tr G_j and the Darcy term's dependence on F
+                        const double v = s.value[i] * g * Je * tr_j + dkJ * tr_j * (gi * grad_x_p) -
                                          kJ * (gi[b] * (lj * grad_x_p) + (lj * gi) * grad_x_p[b]);
                         c.matrix(i, j) += v * JxW;
                       }
@@ -197,9 +221,9 @@ namespace jointcal
       // The symmetric displacement block was filled below the diagonal only.
       if (with_jacobian)
         for (unsigned int i = 0; i < n; ++i)
-          if (comp[i] < 3)
+          if (comp[i] < dim)
             for (unsigned int j = i + 1; j < n; ++j)
-              if (comp[j] < 3)
+              if (comp[j] < dim)
                 c.matrix(i, j) = c.matrix(j, i);
 
       // Dead traction on loaded faces.
@@ -210,11 +234,12 @@ namespace jointcal
             s.face_values.reinit(cell, f);
             for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
               {
-                const Tensor<1, 3> T =
-                  scene_.traction(s.face_values.quadrature_point(q), s.face_values.normal_vector(q), id, t);
+                const Point<dim> &X = s.face_values.quadrature_point(q);
+                const Tensor<1, dim> T = scene_.traction(X, s.face_values.normal_vector(q), id, t);
+                const double dA = s.face_values.JxW(q) * G::measure(X);
                 for (unsigned int i = 0; i < n; ++i)
-                  if (comp[i] < 3)
-                    c.rhs(i) -= s.face_values.shape_value(i, q) * T[comp[i]] * s.face_values.JxW(q);
+                  if (comp[i] < dim)
+                    c.rhs(i) -= s.face_values.shape_value(i, q) * T[comp[i]] * dA;
               }
           }
     };
@@ -234,7 +259,7 @@ namespace jointcal
     };
 
     WorkStream::run(dof_.begin_active(), dof_.end(), worker, copier,
-                    ScratchData(fe_, cell_quadrature_, face_quadrature_), CopyData(n));
+                    ScratchData<dim>(fe_, cell_quadrature_, face_quadrature_), CopyData(n));
 
     // Concentrated forces act on unconstrained dofs only.
     residual_ -= nodal_forces_;
@@ -250,7 +275,8 @@ namespace jointcal
     return admissible;
   }
 
-  void BiphasicSolver::factorise()
+  template <int dim>
+  void BiphasicSolver<dim>::factorise()
   {
     Timer timer;
     direct_.factorise(jacobian_);
@@ -260,7 +286,8 @@ namespace jointcal
     stats_.factorisation_seconds += timer.wall_time();
   }
 
-  void BiphasicSolver::solve_linear(Vector<double> &update)
+  template <int dim>
+  void BiphasicSolver<dim>::solve_linear(Vector<double> &update)
   {
     Timer timer;
     direct_.solve(update);
@@ -268,7 +295,8 @@ namespace jointcal
     stats_.solve_seconds += timer.wall_time();
   }
 
-  void BiphasicSolver::residual_norms(const Vector<double> &r, double &ru, double &rp) const
+  template <int dim>
+  void BiphasicSolver<dim>::residual_norms(const Vector<double> &r, double &ru, double &rp) const
   {
     ru = rp = 0;
     for (types::global_dof_index i = 0; i < r.size(); ++i)
@@ -277,7 +305,8 @@ namespace jointcal
     rp = std::sqrt(rp);
   }
 
-  void BiphasicSolver::begin_step(const double t_new, const double dt)
+  template <int dim>
+  void BiphasicSolver<dim>::begin_step(const double t_new, const double dt)
   {
     dt_ = dt;
     solution_old_ = solution_;
@@ -289,7 +318,8 @@ namespace jointcal
     scene_.add_nodal_forces(dof_, t_new, nodal_forces_);
   }
 
-  bool BiphasicSolver::newton(unsigned int &iterations)
+  template <int dim>
+  bool BiphasicSolver<dim>::newton(unsigned int &iterations)
   {
     const bool reuse = prm_.reuse_factorisation;
     bool jacobian_here = !factorisation_reusable();
@@ -393,22 +423,26 @@ namespace jointcal
       }
   }
 
-  void BiphasicSolver::commit_step(const bool grow)
+  template <int dim>
+  void BiphasicSolver<dim>::commit_step(const bool grow)
   {
-    FEValues<3> fe_values(fe_, cell_quadrature_, update_values | update_gradients);
+    FEValues<dim> fe_values(fe_, cell_quadrature_, update_values | update_gradients | update_quadrature_points);
     const FEValuesExtractors::Vector u(0);
-    const FEValuesExtractors::Scalar pe(pressure_component);
-    std::vector<Tensor<2, 3>> grad_u(n_q_);
+    const FEValuesExtractors::Scalar pe(dim);
+    std::vector<Tensor<2, dim>> grad_u(n_q_);
+    std::vector<Tensor<1, dim>> u_values(n_q_);
     std::vector<double> p(n_q_);
     for (const auto &cell : dof_.active_cell_iterators())
       {
         fe_values.reinit(cell);
         fe_values[u].get_function_gradients(solution_, grad_u);
+        fe_values[u].get_function_values(solution_, u_values);
         fe_values[pe].get_function_values(solution_, p);
         for (unsigned int q = 0; q < n_q_; ++q)
           {
             PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
-            const Kinematics kin(grad_u[q], h.theta);
+            const Kinematics kin(Geometry<dim>::displacement_gradient(grad_u[q], u_values[q], fe_values.quadrature_point(q)),
+                                 h.theta);
             if (grow)
               {
                 const GrowthPointState state{p[q], kin.Je_minus_one, h.Je_old_minus_one, dt_};
@@ -422,7 +456,8 @@ namespace jointcal
       }
   }
 
-  void BiphasicSolver::run(const std::function<void(const BiphasicSolver &)> &at_output)
+  template <int dim>
+  void BiphasicSolver<dim>::run(const std::function<void(const BiphasicSolver<dim> &)> &at_output)
   {
     std::vector<double> outputs = scene_.output_times();
     outputs.push_back(scene_.end_time());
@@ -477,7 +512,8 @@ namespace jointcal
       }
   }
 
-  double BiphasicSolver::reaction(const types::boundary_id boundary, const unsigned int component) const
+  template <int dim>
+  double BiphasicSolver<dim>::reaction(const types::boundary_id boundary, const unsigned int component) const
   {
     ComponentMask mask(fe_.n_components(), false);
     mask.set(component, true);
@@ -487,4 +523,7 @@ namespace jointcal
       sum += internal_force_(i);
     return sum;
   }
+
+  template class BiphasicSolver<2>;
+  template class BiphasicSolver<3>;
 } // namespace jointcal

@@ -2,6 +2,7 @@
 // Monolithic u–p solver of the finite-strain biphasic tissue with volumetric growth:
 // Q2–Q1 Taylor–Hood, backward Euler, Newton with a compaction-point line search,
 // adaptive time steps with cut-back, UMFPACK with optional reuse of the factorisation.
+// dim = 3: Cartesian; dim = 2: axisymmetric r–z with the hoop terms (forward/Geometry.h).
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
@@ -40,10 +41,11 @@ namespace jointcal
     double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
   };
 
+  template <int dim>
   class BiphasicSolver
   {
   public:
-    BiphasicSolver(const Scene &scene, const MaterialParameters &material, const GrowthParameters &growth,
+    BiphasicSolver(const Scene<dim> &scene, const MaterialParameters &material, const GrowthParameters &growth,
                    const SolverParameters &solver);
 
     // Runs the scene to its end time; at_output is called after each requested output time.
@@ -51,18 +53,18 @@ namespace jointcal
 
     // --- state ---
     double time() const { return time_; }
-    const dealii::DoFHandler<3> &dof_handler() const { return dof_; }
+    const dealii::DoFHandler<dim> &dof_handler() const { return dof_; }
     const dealii::Vector<double> &solution() const { return solution_; }
-    const dealii::FESystem<3> &fe() const { return fe_; }
-    const dealii::Quadrature<3> &quadrature() const { return cell_quadrature_; }
+    const dealii::FESystem<dim> &fe() const { return fe_; }
+    const dealii::Quadrature<dim> &quadrature() const { return cell_quadrature_; }
     const BiphasicMaterial &material() const { return material_; }
     const std::vector<PointHistory> &history() const { return history_; }
     const PointHistory &history(unsigned int cell, unsigned int q) const { return history_[cell * n_q_ + q]; }
     const SolverStatistics &statistics() const { return stats_; }
-    const dealii::Triangulation<3> &triangulation() const { return tria_; }
+    const dealii::Triangulation<dim> &triangulation() const { return tria_; }
 
     // Consistent reaction [nN]: the internal-force residual summed over the dofs of one
-    // displacement component on one boundary part.
+    // displacement component on one boundary part (axisymmetric: the whole ring's force).
     double reaction(dealii::types::boundary_id boundary, unsigned int component) const;
 
     // --- pieces exposed for tests and benchmarks ---
@@ -90,16 +92,16 @@ namespace jointcal
     void commit_step(bool grow);
     void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;
 
-    const Scene &scene_;
+    const Scene<dim> &scene_;
     BiphasicMaterial material_;
     GrowthLaw growth_;
     SolverParameters prm_;
 
-    dealii::Triangulation<3> tria_;
-    dealii::FESystem<3> fe_;
-    dealii::DoFHandler<3> dof_;
-    dealii::QGauss<3> cell_quadrature_;
-    dealii::QGauss<2> face_quadrature_;
+    dealii::Triangulation<dim> tria_;
+    dealii::FESystem<dim> fe_;
+    dealii::DoFHandler<dim> dof_;
+    dealii::QGauss<dim> cell_quadrature_;
+    dealii::QGauss<dim - 1> face_quadrature_;
     unsigned int n_q_;
     dealii::types::global_dof_index n_u_ = 0;
 

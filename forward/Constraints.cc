@@ -12,21 +12,24 @@ namespace jointcal
 {
   using namespace dealii;
 
-  void constrain_component(const DoFHandler<3> &dof, const types::boundary_id boundary, const unsigned int component,
+  template <int dim>
+  void constrain_component(const DoFHandler<dim> &dof, const types::boundary_id boundary, const unsigned int component,
                            const double value, AffineConstraints<double> &c)
   {
     const unsigned int n = dof.get_fe().n_components();
     ComponentMask mask(n, false);
     mask.set(component, true);
-    VectorTools::interpolate_boundary_values(dof, boundary, Functions::ConstantFunction<3>(value, n), c, mask);
+    VectorTools::interpolate_boundary_values(dof, boundary, Functions::ConstantFunction<dim>(value, n), c, mask);
   }
 
-  void drain(const DoFHandler<3> &dof, const types::boundary_id boundary, AffineConstraints<double> &c)
+  template <int dim>
+  void drain(const DoFHandler<dim> &dof, const types::boundary_id boundary, AffineConstraints<double> &c)
   {
-    constrain_component(dof, boundary, pressure_component, 0.0, c);
+    constrain_component(dof, boundary, dof.get_fe().n_components() - 1, 0.0, c);
   }
 
-  types::global_dof_index vertex_dof(const DoFHandler<3> &dof, const Point<3> &near, const unsigned int component)
+  template <int dim>
+  types::global_dof_index vertex_dof(const DoFHandler<dim> &dof, const Point<dim> &near, const unsigned int component)
   {
     double best = std::numeric_limits<double>::max();
     types::global_dof_index found = numbers::invalid_dof_index;
@@ -42,4 +45,12 @@ namespace jointcal
         }
     return found;
   }
+#define JOINTCAL_INSTANTIATE(dim)                                                                               \
+  template void constrain_component(const DoFHandler<dim> &, types::boundary_id, unsigned int, double,             \
+                                    AffineConstraints<double> &);                                                  \
+  template void drain(const DoFHandler<dim> &, types::boundary_id, AffineConstraints<double> &);                   \
+  template types::global_dof_index vertex_dof(const DoFHandler<dim> &, const Point<dim> &, unsigned int);
+  JOINTCAL_INSTANTIATE(2)
+  JOINTCAL_INSTANTIATE(3)
+#undef JOINTCAL_INSTANTIATE
 } // namespace jointcal

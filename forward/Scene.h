@@ -1,5 +1,6 @@
 #pragma once
 // A scene: geometry, supports, drainage, loads, growth window and the times a run must land on.
+// dim = 3: Cartesian; dim = 2: axisymmetric in (r, z) (forward/Geometry.h).
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -13,30 +14,35 @@
 
 namespace jointcal
 {
-  // Field components of the u–p system.
+  // Field components of the u–p system: 3-D (x, y, z, p) and axisymmetric (r, z, p).
   constexpr unsigned int ux = 0, uy = 1, uz = 2, pressure_component = 3;
+  namespace axisymmetric
+  {
+    constexpr unsigned int ur = 0, uz = 1, pressure = 2;
+  }
 
+  template <int dim>
   class Scene
   {
   public:
     virtual ~Scene() = default;
 
     virtual std::string name() const = 0;
-    virtual void make_mesh(dealii::Triangulation<3> &tria) const = 0;
+    virtual void make_mesh(dealii::Triangulation<dim> &tria) const = 0;
 
     // Dirichlet conditions at time t: prescribed displacement components and drained (p = 0) faces.
-    virtual void constrain(const dealii::DoFHandler<3> &dof, double t, dealii::AffineConstraints<double> &c) const = 0;
+    virtual void constrain(const dealii::DoFHandler<dim> &dof, double t, dealii::AffineConstraints<double> &c) const = 0;
 
     // Dead traction T* [kPa] on reference boundary face points with outward normal N.
     virtual bool is_loaded(dealii::types::boundary_id) const { return false; }
-    virtual dealii::Tensor<1, 3> traction(const dealii::Point<3> &, const dealii::Tensor<1, 3> &,
-                                          dealii::types::boundary_id, double) const
+    virtual dealii::Tensor<1, dim> traction(const dealii::Point<dim> &, const dealii::Tensor<1, dim> &,
+                                            dealii::types::boundary_id, double) const
     {
       return {};
     }
 
     // Concentrated forces [nN] on individual dofs (e.g. the resultant on a rigid platen's master dof).
-    virtual void add_nodal_forces(const dealii::DoFHandler<3> &, double, dealii::Vector<double> &) const {}
+    virtual void add_nodal_forces(const dealii::DoFHandler<dim> &, double, dealii::Vector<double> &) const {}
 
     virtual double end_time() const = 0;
     // Times the step sequence must hit exactly (outputs, load kinks); end_time() is always one.

@@ -90,7 +90,7 @@ TEST(GrowthLaw, ConfinedGrowthPastTheCompactionPointStopsWithAClearMessage)
   SolverParameters s;
   s.adaptive_time_step = false;
   s.max_cutbacks = 3;
-  BiphasicSolver solver(scene, MaterialParameters{}, g, s);
+  BiphasicSolver<3> solver(scene, MaterialParameters{}, g, s);
   try
     {
       solver.run();

@@ -26,7 +26,7 @@ namespace
     s.time_step = 0.01 * T;
     s.adaptive_time_step = false;
     s.reuse_factorisation = reuse;
-    BiphasicSolver solver(scene, m, GrowthParameters{}, s);
+    BiphasicSolver<3> solver(scene, m, GrowthParameters{}, s);
     solver.run();
     return {solver.solution(), solver.statistics()};
   }

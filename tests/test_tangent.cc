@@ -15,7 +15,7 @@ using namespace dealii;
 namespace
 {
   // A 2×2×2 cube, fixed at z = 0, drained on top, with a traction on x = 1.
-  class TangentScene : public Scene
+  class TangentScene : public Scene<3>
   {
   public:
     std::string name() const override { return "tangent"; }
@@ -42,7 +42,7 @@ namespace
     m.permeability_exponent = permeability_exponent;
     GrowthParameters g;
     g.consistent_volume = consistent;
-    BiphasicSolver solver(scene, m, g, SolverParameters{});
+    BiphasicSolver<3> solver(scene, m, g, SolverParameters{});
     solver.begin_step(0.5, 0.1);
 
     std::mt19937 rng(42);

@@ -9,5 +9,6 @@
 
 namespace jointcal
 {
-  void write_vtu(const BiphasicSolver &solver, const std::string &filename);
+  template <int dim>
+  void write_vtu(const BiphasicSolver<dim> &solver, const std::string &filename);
 } // namespace jointcal

@@ -20,7 +20,8 @@ namespace jointcal
     file.create_group("steps");
   }
 
-  void ResultFile::append(const BiphasicSolver &solver, const std::map<std::string, double> &scalars)
+  template <int dim>
+  void ResultFile::append(const BiphasicSolver<dim> &solver, const std::map<std::string, double> &scalars)
   {
     HDF5::File file(filename_, HDF5::File::FileAccessMode::open);
     char name[16];
@@ -46,4 +47,7 @@ namespace jointcal
     step.write_dataset("stimulus_integral", stimulus);
     ++count_;
   }
+
+  template void ResultFile::append(const BiphasicSolver<2> &, const std::map<std::string, double> &);
+  template void ResultFile::append(const BiphasicSolver<3> &, const std::map<std::string, double> &);
 } // namespace jointcal

@@ -16,7 +16,8 @@ namespace jointcal
   {
   public:
     ResultFile(const std::string &filename, const std::string &scene, const std::string &description);
-    void append(const BiphasicSolver &solver, const std::map<std::string, double> &scalars = {});
+    template <int dim>
+    void append(const BiphasicSolver<dim> &solver, const std::map<std::string, double> &scalars = {});
     unsigned int steps_written() const { return count_; }
 
   private:

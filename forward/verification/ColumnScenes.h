@@ -7,7 +7,7 @@
 
 namespace jointcal
 {
-  class ConfinedColumn : public Scene
+  class ConfinedColumn : public Scene<3>
   {
   public:
     static constexpr dealii::types::boundary_id loaded_face = 4, fixed_face = 5;

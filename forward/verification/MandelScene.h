@@ -7,7 +7,7 @@
 
 namespace jointcal
 {
-  class MandelScene : public Scene
+  class MandelScene : public Scene<3>
   {
   public:
     MandelScene(double half_width, double half_height, unsigned int nx, unsigned int nz, double force_per_length,

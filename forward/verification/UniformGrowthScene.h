@@ -9,7 +9,7 @@
 
 namespace jointcal
 {
-  class UniformGrowthScene : public Scene
+  class UniformGrowthScene : public Scene<3>
   {
   public:
     UniformGrowthScene(bool confined, unsigned int elements, double dt, unsigned int growth_steps)

@@ -50,7 +50,7 @@ namespace jointcal
         prefix_ = o.output_directory + "/" + name;
         file_ = std::make_unique<ResultFile>(prefix_ + ".h5", name, description);
       }
-      void operator()(const BiphasicSolver &s, const std::map<std::string, double> &scalars = {})
+      void operator()(const BiphasicSolver<3> &s, const std::map<std::string, double> &scalars = {})
       {
         if (!file_)
           return;
@@ -66,7 +66,7 @@ namespace jointcal
     };
 
     // ‖p_h − p‖_L2 and ‖p‖-normalising volume over the whole domain.
-    double pressure_l2_error(const BiphasicSolver &s, const std::function<double(const Point<3> &)> &exact,
+    double pressure_l2_error(const BiphasicSolver<3> &s, const std::function<double(const Point<3> &)> &exact,
                              double &volume)
     {
       const QGauss<3> quad(s.fe().degree + 2);
@@ -89,7 +89,7 @@ namespace jointcal
       return std::sqrt(err);
     }
 
-    double field_at(const BiphasicSolver &s, const Point<3> &x, unsigned int component)
+    double field_at(const BiphasicSolver<3> &s, const Point<3> &x, unsigned int component)
     {
       Vector<double> v(4);
       VectorTools::point_value(s.dof_handler(), s.solution(), x, v);
@@ -108,7 +108,7 @@ namespace jointcal
       return p;
     }
 
-    VerificationReport finish(VerificationReport r, const BiphasicSolver &s, const Timer &timer)
+    VerificationReport finish(VerificationReport r, const BiphasicSolver<3> &s, const Timer &timer)
     {
       r.statistics = s.statistics();
       r.seconds = timer.wall_time();
@@ -126,13 +126,13 @@ namespace jointcal
       for (double v : Tv)
         times.push_back(v * T);
       const TerzaghiScene scene(L, 8 * o.refinement, sigma0, times.back(), times);
-      BiphasicSolver solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
+      BiphasicSolver<3> solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
 
       double p_err = 0, s_err = 0;
       const double s_inf = sigma0 * L / m.aggregate_modulus();
       Recorder record(o, "terzaghi", "Terzaghi consolidation");
       Timer timer;
-      solver.run([&](const BiphasicSolver &s) {
+      solver.run([&](const BiphasicSolver<3> &s) {
         const double t = s.time();
         double volume;
         const double e = pressure_l2_error(s, [&](const Point<3> &x) { return exact::terzaghi_pressure(x[2], t, sigma0, L, c); }, volume);
@@ -155,13 +155,13 @@ namespace jointcal
       const double h = 100, c = m.consolidation_coefficient(), T = h * h / c, t0 = 0.5 * T, V0 = 1e-6 * h / t0;
       const std::vector<double> times = {0.25 * t0, 0.5 * t0, t0, 1.25 * t0, 2 * t0, 3 * t0};
       const RampHoldScene scene(h, 8 * o.refinement, V0, t0, times.back(), times);
-      BiphasicSolver solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
+      BiphasicSolver<3> solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
 
       const double peak = std::abs(exact::ramp_hold_stress(t0, V0, t0, h, m.aggregate_modulus(), m.hydraulic_permeability()));
       double err = 0;
       Recorder record(o, "mow", "confined ramp-hold stress relaxation");
       Timer timer;
-      solver.run([&](const BiphasicSolver &s) {
+      solver.run([&](const BiphasicSolver<3> &s) {
         const double w = h / scene.n;
         const double sigma = -s.reaction(ConfinedColumn::loaded_face, uz) / (w * w);
         const double ref = exact::ramp_hold_stress(s.time(), V0, t0, h, m.aggregate_modulus(), m.hydraulic_permeability());
@@ -185,13 +185,13 @@ namespace jointcal
       for (double v : Tv)
         times.push_back(v * T);
       const MandelScene scene(a, a, 8 * o.refinement, 4 * o.refinement, 2 * a * p0, times.back(), times);
-      BiphasicSolver solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
+      BiphasicSolver<3> solver(scene, m, GrowthParameters{}, fixed_steps(0.002 * T * o.time_step_factor));
       const exact::MandelSolution exact(nu, c, a);
 
       double err = 0, overshoot = 0, overshoot_exact = 0;
       Recorder record(o, "mandel", "Mandel's problem");
       Timer timer;
-      solver.run([&](const BiphasicSolver &s) {
+      solver.run([&](const BiphasicSolver<3> &s) {
         const double pc = field_at(s, Point<3>(0, 0.5 * scene.thickness(), 0.5 * a), pressure_component) / p0;
         const double pe = exact.normalised_pressure(0, s.time());
         err = std::max(err, std::abs(pc - pe));
@@ -207,7 +207,7 @@ namespace jointcal
     }
 
     // Loop over quadrature points of the converged state: F, p and ϑ.
-    void for_each_point(const BiphasicSolver &s,
+    void for_each_point(const BiphasicSolver<3> &s,
                         const std::function<void(const Kinematics &, double, const PointHistory &)> &f)
     {
       FEValues<3> fv(s.fe(), s.quadrature(), update_values | update_gradients);
@@ -243,10 +243,10 @@ namespace jointcal
       const MaterialParameters m = paper_material();
       const unsigned int steps = 10;
       const UniformGrowthScene scene(false, 2 * o.refinement, 1.0, steps);
-      BiphasicSolver solver(scene, m, constant_growth(0.01, true), fixed_steps(1.0));
+      BiphasicSolver<3> solver(scene, m, constant_growth(0.01, true), fixed_steps(1.0));
       Recorder record(o, "free-growth", "free uniform growth");
       Timer timer;
-      solver.run([&](const BiphasicSolver &s) { record(s); });
+      solver.run([&](const BiphasicSolver<3> &s) { record(s); });
       const double theta = 1.0 + steps * 0.01;
       double f_err = 0, stress = 0, j_err = 0, theta_err = 0, p_max = 0;
       for_each_point(solver, [&](const Kinematics &k, double p, const PointHistory &h) {
@@ -278,10 +278,10 @@ namespace jointcal
       for (const bool consistent : {true, false})
         {
           const UniformGrowthScene scene(true, 2 * o.refinement, 1.0, steps);
-          BiphasicSolver solver(scene, m, constant_growth(0.01, consistent), fixed_steps(1.0));
+          BiphasicSolver<3> solver(scene, m, constant_growth(0.01, consistent), fixed_steps(1.0));
           const std::string convention = consistent ? "consistent" : "paper";
           Recorder record(o, "confined-growth-" + convention, "confined uniform growth, " + convention + " convention");
-          solver.run([&](const BiphasicSolver &s) { record(s); });
+          solver.run([&](const BiphasicSolver<3> &s) { record(s); });
           const double sigma = consistent ? theta * theta * theta * sigma_paper : sigma_paper;
           double s_err = 0, p_max = 0, f_err = 0;
           for_each_point(solver, [&](const Kinematics &k, double p, const PointHistory &) {

@@ -21,7 +21,7 @@ namespace
 {
   // The idealised humerus under one sweeping contact patch (radius side of MODEL.md scene 1):
   // bottom fixed and undrained, shaft and head drained; Δt = 0.01 s, 100 loading steps + 1 unloading.
-  class CycleScene : public Scene
+  class CycleScene : public Scene<3>
   {
   public:
     explicit CycleScene(double end) : end_(end) {}
@@ -72,7 +72,7 @@ namespace
     s.reuse_factorisation = reuse;
     s.verbose = std::getenv("JOINTCAL_VERBOSE") != nullptr;
     Timer timer;
-    BiphasicSolver solver(scene, MaterialParameters{}, g, s);
+    BiphasicSolver<3> solver(scene, MaterialParameters{}, g, s);
     solver.run();
     return {solver.statistics(), timer.wall_time(), solver.solution(), solver.dof_handler().n_dofs()};
   }
