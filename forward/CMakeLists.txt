@@ -11,6 +11,7 @@ add_library(jointcal_forward
   verification/ColumnScenes.cc
   verification/MandelScene.cc
   verification/UniformGrowthScene.cc
+  verification/UnconfinedCompressionScene.cc
   verification/Verification.cc
   indentation/SphericalIndentation.cc
 )

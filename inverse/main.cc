@@ -81,7 +81,7 @@ int main(int argc, char **argv)
   forward->require_subcommand(1);
   auto *verify_cmd = forward->add_subcommand("verify", "a verification scene against its exact solution");
   std::string name;
-  verify_cmd->add_option("NAME", name, "terzaghi | mow | mandel | free-growth | confined-growth | all")->required();
+  verify_cmd->add_option("NAME", name, "terzaghi | mow | mandel | free-growth | confined-growth | unconfined | all")->required();
   verify_cmd->add_option("--refine", options.refinement, "mesh refinement factor (elements x N)")->check(CLI::PositiveNumber);
   verify_cmd->add_option("--dt-factor", options.time_step_factor, "time step x F")->check(CLI::PositiveNumber);
   verify_cmd->add_option("--output", options.output_directory,

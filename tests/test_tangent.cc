@@ -1,5 +1,6 @@
 // The hand-derived Jacobian against central finite differences of the residual, at a state with
-// finite strain, pore pressure, pressure gradients and growth (ϑ ≠ 1), for both volume conventions.
+// finite strain, pore pressure, pressure gradients and growth (ϑ ≠ 1), for both volume conventions,
+// in 3-D and in the axisymmetric (r, z) formulation with its hoop terms.
 #include "forward/BiphasicSolver.h"
 #include "forward/Constraints.h"
 
@@ -14,35 +15,40 @@ using namespace dealii;
 
 namespace
 {
-  // A 2×2×2 cube, fixed at z = 0, drained on top, with a traction on x = 1.
-  class TangentScene : public Scene<3>
+  // A unit cube (square in r–z) of 2 elements per side, fixed at z = 0, drained on top, with a
+  // traction on x = 1 (r = 1); axisymmetric: u_r = 0 on the axis.
+  template <int dim>
+  class TangentScene : public Scene<dim>
   {
   public:
     std::string name() const override { return "tangent"; }
-    void make_mesh(Triangulation<3> &tria) const override { GridGenerator::subdivided_hyper_cube(tria, 2, 0.0, 1.0, true); }
-    void constrain(const DoFHandler<3> &dof, double, AffineConstraints<double> &c) const override
+    void make_mesh(Triangulation<dim> &tria) const override { GridGenerator::subdivided_hyper_cube(tria, 2, 0.0, 1.0, true); }
+    void constrain(const DoFHandler<dim> &dof, double, AffineConstraints<double> &c) const override
     {
-      for (unsigned int d = 0; d < 3; ++d)
-        constrain_component(dof, 4, d, 0.0, c);
-      drain(dof, 5, c);
+      for (unsigned int d = 0; d < dim; ++d)
+        constrain_component(dof, 2 * (dim - 1), d, 0.0, c);
+      drain(dof, 2 * (dim - 1) + 1, c);
+      if (dim == 2)
+        constrain_component(dof, 0, axisymmetric::ur, 0.0, c);
     }
     bool is_loaded(types::boundary_id b) const override { return b == 1; }
-    Tensor<1, 3> traction(const Point<3> &, const Tensor<1, 3> &N, types::boundary_id, double) const override
+    Tensor<1, dim> traction(const Point<dim> &, const Tensor<1, dim> &N, types::boundary_id, double) const override
     {
       return -50.0 * N;
     }
     double end_time() const override { return 1.0; }
   };
 
+  template <int dim>
   double max_relative_tangent_error(bool consistent, double permeability_exponent)
   {
-    const TangentScene scene;
+    const TangentScene<dim> scene;
     MaterialParameters m;
     m.lame_lambda = 5e3; // keep the strains below finite and the state admissible
     m.permeability_exponent = permeability_exponent;
     GrowthParameters g;
     g.consistent_volume = consistent;
-    BiphasicSolver<3> solver(scene, m, g, SolverParameters{});
+    BiphasicSolver<dim> solver(scene, m, g, SolverParameters{});
     solver.begin_step(0.5, 0.1);
 
     std::mt19937 rng(42);
@@ -85,15 +91,21 @@ namespace
 TEST(Tangent, MatchesFiniteDifferencesConsistentConvention)
 {
   // Central differences with step 1e-6 are accurate to about 1e-8 relative here.
-  EXPECT_LT(max_relative_tangent_error(true, 1.0), 1e-6);
+  EXPECT_LT(max_relative_tangent_error<3>(true, 1.0), 1e-6);
 }
 
 TEST(Tangent, MatchesFiniteDifferencesPaperConvention)
 {
-  EXPECT_LT(max_relative_tangent_error(false, 1.0), 1e-6);
+  EXPECT_LT(max_relative_tangent_error<3>(false, 1.0), 1e-6);
 }
 
 TEST(Tangent, MatchesFiniteDifferencesNonlinearPermeability)
 {
-  EXPECT_LT(max_relative_tangent_error(true, 2.5), 1e-6);
+  EXPECT_LT(max_relative_tangent_error<3>(true, 2.5), 1e-6);
+}
+
+TEST(Tangent, AxisymmetricMatchesFiniteDifferences)
+{
+  EXPECT_LT(max_relative_tangent_error<2>(true, 2.5), 1e-6);
+  EXPECT_LT(max_relative_tangent_error<2>(false, 1.0), 1e-6);
 }

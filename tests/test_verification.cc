@@ -24,6 +24,8 @@ TEST(Verification, RampHoldConfinedCompression) { expect_all_checks_pass(verify(
 TEST(Verification, FreeUniformGrowthIsStressFree) { expect_all_checks_pass(verify("free-growth")); }
 TEST(Verification, ConfinedUniformGrowthIsHydrostatic) { expect_all_checks_pass(verify("confined-growth")); }
 
+TEST(Verification, AxisymmetricUnconfinedCompression) { expect_all_checks_pass(verify("unconfined")); }
+
 TEST(Verification, MandelShowsThePressureOvershoot)
 {
   const VerificationReport r = verify("mandel");
@@ -41,7 +43,7 @@ TEST(Verification, UnknownSceneIsReportedByName)
     }
   catch (const std::exception &e)
     {
-      EXPECT_STREQ(e.what(), "unknown verification scene 'cryer' (known: terzaghi, mow, mandel, free-growth, confined-growth)");
+      EXPECT_STREQ(e.what(), "unknown verification scene 'cryer' (known: terzaghi, mow, mandel, free-growth, confined-growth, unconfined)");
     }
 }
 

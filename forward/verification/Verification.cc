@@ -7,6 +7,7 @@
 #include "forward/verification/ExactSolutions.h"
 #include "forward/verification/MandelScene.h"
 #include "forward/verification/UniformGrowthScene.h"
+#include "forward/verification/UnconfinedCompressionScene.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
@@ -50,7 +51,8 @@ namespace jointcal
         prefix_ = o.output_directory + "/" + name;
         file_ = std::make_unique<ResultFile>(prefix_ + ".h5", name, description);
       }
-      void operator()(const BiphasicSolver<3> &s, const std::map<std::string, double> &scalars = {})
+      template <int dim>
+      void operator()(const BiphasicSolver<dim> &s, const std::map<std::string, double> &scalars = {})
       {
         if (!file_)
           return;
@@ -108,7 +110,8 @@ namespace jointcal
       return p;
     }
 
-    VerificationReport finish(VerificationReport r, const BiphasicSolver<3> &s, const Timer &timer)
+    template <int dim>
+    VerificationReport finish(VerificationReport r, const BiphasicSolver<dim> &s, const Timer &timer)
     {
       r.statistics = s.statistics();
       r.seconds = timer.wall_time();
@@ -304,13 +307,61 @@ namespace jointcal
       return r;
     }
 
+    // Unconfined compression (axisymmetric, ν = 0.2, a = 100 µm, h = 50 µm, strain 1e-6): the
+    // undrained force 3μ ε π a² (sealed rim), the drained force E ε π a² at c t/a² = 10, and the
+    // ratio W(0+)/W(∞) = 3/(2(1 + ν)) at the end of a ramp of 1e-4 a²/c (drained rim).
+    VerificationReport unconfined(const VerificationOptions &o)
+    {
+      MaterialParameters m = paper_material();
+      const double nu = 0.2;
+      m.lame_lambda = 2 * m.shear_modulus * nu / (1 - 2 * nu);
+      const double a = 100, h = 50, strain = 1e-6, c = m.consolidation_coefficient(), T = a * a / c;
+      const double E = m.shear_modulus * (3 * m.lame_lambda + 2 * m.shear_modulus) / (m.lame_lambda + m.shear_modulus);
+      const double area = M_PI * a * a, ramp = 1e-4 * T;
+      const unsigned int nr = 16 * o.refinement, nz = 2 * o.refinement;
+      auto force = [](const BiphasicSolver<2> &s) {
+        return -s.reaction(UnconfinedCompressionScene::top, axisymmetric::uz);
+      };
+      SolverParameters steps = fixed_steps(ramp * o.time_step_factor);
+      steps.adaptive_time_step = true; // from the ramp's time scale to the drained state
+
+      Timer timer;
+      const UnconfinedCompressionScene sealed(a, h, nr, nz, strain, ramp, 2 * ramp, {}, true);
+      BiphasicSolver<2> undrained(sealed, m, GrowthParameters{}, steps);
+      undrained.run();
+      const double W_undrained = force(undrained);
+
+      const UnconfinedCompressionScene open(a, h, nr, nz, strain, ramp, 10 * T, {0.01 * T, 0.1 * T, T, 5 * T}, false);
+      BiphasicSolver<2> solver(open, m, GrowthParameters{}, steps);
+      double W0 = 0, W = 0, previous = INFINITY, rise = 0;
+      Recorder record(o, "unconfined", "unconfined compression (axisymmetric)");
+      solver.run([&](const BiphasicSolver<2> &s) {
+        W = force(s);
+        if (std::abs(s.time() - ramp) < 1e-9 * T)
+          W0 = W;
+        rise = std::max(rise, (W - previous) / (E * strain * area));
+        previous = W;
+        record(s, {{"platen_force_nN", W}});
+      });
+      VerificationReport r{"unconfined",
+                           "unconfined compression (axisymmetric), nu = 0.2, 16 x 2 elements, ramp 1e-4 a^2/c", {}, {}, 0, 0};
+      r.checks.push_back({"sealed: |W / (3 mu eps pi a^2) - 1|", std::abs(W_undrained / (3 * m.shear_modulus * strain * area) - 1), 1e-5});
+      r.checks.push_back({"drained: |W(10 a^2/c) / (E eps pi a^2) - 1|", std::abs(W / (E * strain * area) - 1), 1e-5});
+      r.checks.push_back({"|W(0+)/W(inf) - 3/(2(1 + nu))| / (3/(2(1 + nu)) - 1)",
+                          std::abs(W0 / W - 1.5 / (1 + nu)) / (1.5 / (1 + nu) - 1), 5e-2});
+      r.checks.push_back({"relaxation is monotone: largest rise / drained force", rise, 1e-9});
+      return finish(r, solver, timer);
+    }
+
+
     struct Entry
     {
       const char *name;
       VerificationReport (*run)(const VerificationOptions &);
     };
     const Entry entries[] = {{"terzaghi", terzaghi}, {"mow", ramp_hold}, {"mandel", mandel},
-                             {"free-growth", free_growth}, {"confined-growth", confined_growth}};
+                             {"free-growth", free_growth}, {"confined-growth", confined_growth},
+                             {"unconfined", unconfined}};
   } // namespace
 
   std::vector<std::string> verification_names()
