@@ -74,13 +74,15 @@ namespace jointcal
       std::vector<double> hoop;         // hoop part of the spatial gradient of N_i e_a (axisymmetric)
       std::vector<double> value;        // N_i
       std::vector<unsigned int> component;
+      std::vector<Tensor<1, dim>> face_u, face_u_old; // on a face with a surface response
+      std::vector<double> face_p;
 
       ScratchData(const FiniteElement<dim> &fe, const Quadrature<dim> &qc, const Quadrature<dim - 1> &qf)
         : fe_values(fe, qc, update_values | update_gradients | update_JxW_values | update_quadrature_points)
         , face_values(fe, qf, update_values | update_quadrature_points | update_normal_vectors | update_JxW_values)
         , grad_u(qc.size()), u(qc.size()), p(qc.size()), grad_p(qc.size())
         , grad_x(fe.n_dofs_per_cell()), hoop(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell())
-        , component(fe.n_dofs_per_cell())
+        , component(fe.n_dofs_per_cell()), face_u(qf.size()), face_u_old(qf.size()), face_p(qf.size())
       {
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           component[i] = fe.system_to_component_index(i).first;
@@ -95,6 +97,7 @@ namespace jointcal
       Vector<double> rhs;
       std::vector<types::global_dof_index> dofs;
       bool admissible = true;
+      double surface_force[3] = {0, 0, 0};
       explicit CopyData(unsigned int n) : matrix(n, n), rhs(n), dofs(n) {}
     };
   } // namespace
@@ -125,6 +128,7 @@ namespace jointcal
       c.matrix = 0;
       c.rhs = 0;
       c.admissible = true;
+      std::fill(std::begin(c.surface_force), std::end(c.surface_force), 0.0);
       cell->get_dof_indices(c.dofs);
       s.fe_values.reinit(cell);
       s.fe_values[u].get_function_gradients(state, s.grad_u);
@@ -226,29 +230,76 @@ namespace jointcal
               if (comp[j] < dim)
                 c.matrix(i, j) = c.matrix(j, i);
 
-      // Dead traction on loaded faces.
       for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && scene_.is_loaded(cell->face(f)->boundary_id()))
-          {
-            const auto id = cell->face(f)->boundary_id();
-            s.face_values.reinit(cell, f);
-            for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
-              {
-                const Point<dim> &X = s.face_values.quadrature_point(q);
-                const Tensor<1, dim> T = scene_.traction(X, s.face_values.normal_vector(q), id, t);
-                const double dA = s.face_values.JxW(q) * G::measure(X);
-                for (unsigned int i = 0; i < n; ++i)
-                  if (comp[i] < dim)
-                    c.rhs(i) -= s.face_values.shape_value(i, q) * T[comp[i]] * dA;
-              }
-          }
+        {
+          if (!cell->face(f)->at_boundary())
+            continue;
+          const auto id = cell->face(f)->boundary_id();
+          // Dead traction on loaded faces.
+          if (scene_.is_loaded(id))
+            {
+              s.face_values.reinit(cell, f);
+              for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
+                {
+                  const Point<dim> &X = s.face_values.quadrature_point(q);
+                  const Tensor<1, dim> T = scene_.traction(X, s.face_values.normal_vector(q), id, t);
+                  const double dA = s.face_values.JxW(q) * G::measure(X);
+                  for (unsigned int i = 0; i < n; ++i)
+                    if (comp[i] < dim)
+                      c.rhs(i) -= s.face_values.shape_value(i, q) * T[comp[i]] * dA;
+                }
+            }
+          // Deformation-dependent surface response: R_u,i −= ∫ N_i t(x) dA, K_ij −= ∫ N_i ∂t/∂x N_j dA;
+          // where drained, an outflow Δt ∫ N_i β p dA with β = 1e4 k0/h (nearly p = 0). Whether a point
+          // drains is decided once per step, from the last converged shape under the new load, so that
+          // Newton does not cycle between sealing and draining the points at the edge of a contact.
+          if (scene_.has_surface_response(id))
+            {
+              s.face_values.reinit(cell, f);
+              s.face_values[u].get_function_values(state, s.face_u);
+              s.face_values[u].get_function_values(solution_old_, s.face_u_old);
+              s.face_values[pe].get_function_values(state, s.face_p);
+              const double h = cell->face(f)->diameter();
+              const double beta = 1e4 * material_.parameters().hydraulic_permeability() / h;
+              for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
+                {
+                  const Point<dim> &X = s.face_values.quadrature_point(q);
+                  const SurfaceResponse<dim> r = scene_.surface_response(X, X + s.face_u[q], h, t);
+                  const bool drained = scene_.surface_response(X, X + s.face_u_old[q], h, t).drained;
+                  const double dA = s.face_values.JxW(q) * G::measure(X);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    c.surface_force[d] += r.traction[d] * dA;
+                  for (unsigned int i = 0; i < n; ++i)
+                    {
+                      const double Ni = s.face_values.shape_value(i, q);
+                      if (comp[i] < dim)
+                        c.rhs(i) -= Ni * r.traction[comp[i]] * dA;
+                      else if (drained)
+                        c.rhs(i) += dt * beta * s.face_p[q] * Ni * dA;
+                      if (!with_jacobian)
+                        continue;
+                      for (unsigned int j = 0; j < n; ++j)
+                        {
+                          const double Nj = s.face_values.shape_value(j, q);
+                          if (comp[i] < dim && comp[j] < dim)
+                            c.matrix(i, j) -= Ni * r.dtraction_dx[comp[i]][comp[j]] * Nj * dA;
+                          else if (comp[i] == dim && comp[j] == dim && drained)
+                            c.matrix(i, j) += dt * beta * Ni * Nj * dA;
+                        }
+                    }
+                }
+            }
+        }
     };
 
+    surface_force_ = 0;
     auto copier = [&](const CopyData &c) {
       if (!c.admissible)
         admissible = false;
       if (!admissible)
         return;
+      for (unsigned int d = 0; d < dim; ++d)
+        surface_force_[d] += c.surface_force[d];
       if (with_jacobian)
         update_constraints_.distribute_local_to_global(c.matrix, c.rhs, c.dofs, jacobian_, residual_);
       else
@@ -372,6 +423,7 @@ namespace jointcal
         // point. A stale factorisation whose step does not contract is replaced at once.
         double alpha = 1.0, ru_t = 0, rp_t = 0;
         bool accepted = false;
+        unsigned int residual_halvings = 0;
         for (unsigned int halvings = 0; halvings <= prm_.max_line_search_halvings;)
           {
             trial = solution_;
@@ -380,7 +432,19 @@ namespace jointcal
             if (assemble(trial, assemble_matrix))
               {
                 residual_norms(residual_, ru_t, rp_t);
-                if (fresh || contraction(ru_t, rp_t) < 1.0 || converged(ru_t, rp_t))
+                const bool grew = !(contraction(ru_t, rp_t) < 1.0) && !converged(ru_t, rp_t);
+                if (fresh && grew && prm_.residual_line_search && residual_halvings < 4)
+                  {
+                    // A fresh Newton step that increases the residual (e.g. a contact zone changing
+                    // within the iteration) is shortened a few times before it is taken anyway.
+                    if (prm_.verbose)
+                      std::fprintf(stderr, "      step %.3g increases the residual: halved\n", alpha);
+                    alpha *= 0.5;
+                    ++residual_halvings;
+                    ++stats_.line_search_halvings;
+                    continue;
+                  }
+                if (fresh || !grew)
                   {
                     accepted = std::isfinite(ru_t) && std::isfinite(rp_t);
                     jacobian_here = assemble_matrix;

@@ -66,6 +66,9 @@ namespace jointcal
     // Consistent reaction [nN]: the internal-force residual summed over the dofs of one
     // displacement component on one boundary part (axisymmetric: the whole ring's force).
     double reaction(dealii::types::boundary_id boundary, unsigned int component) const;
+    // Total force [nN] of the scene's surface responses (e.g. contact) on the tissue at the last
+    // assembled state (axisymmetric: the whole ring's force).
+    const dealii::Tensor<1, dim> &surface_force() const { return surface_force_; }
 
     // --- pieces exposed for tests and benchmarks ---
     // Assembles the residual (and the Jacobian when asked) at the given state;
@@ -118,6 +121,7 @@ namespace jointcal
     dealii::Vector<double> magnitude_;
     std::vector<PointHistory> history_;
 
+    dealii::Tensor<1, dim> surface_force_;
     double time_ = 0, dt_ = 0;
     double scale_u_ = 0, scale_p_ = 0; // largest residual or term size of each block in the run
     SolverStatistics stats_;

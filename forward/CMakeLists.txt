@@ -14,6 +14,8 @@ add_library(jointcal_forward
   verification/UnconfinedCompressionScene.cc
   verification/Verification.cc
   indentation/SphericalIndentation.cc
+  indentation/IndentationScene.cc
+  indentation/IndentationModel.cc
 )
 jointcal_target(jointcal_forward)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)

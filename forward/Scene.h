@@ -21,6 +21,17 @@ namespace jointcal
     constexpr unsigned int ur = 0, uz = 1, pressure = 2;
   }
 
+  // A deformation-dependent load at one point of a boundary (e.g. frictionless contact with a
+  // rigid body): the traction [kPa per reference area] at the current position, its derivative
+  // with respect to that position, and whether the surface drains freely there.
+  template <int dim>
+  struct SurfaceResponse
+  {
+    dealii::Tensor<1, dim> traction;
+    dealii::Tensor<2, dim> dtraction_dx;
+    bool drained = false;
+  };
+
   template <int dim>
   class Scene
   {
@@ -37,6 +48,15 @@ namespace jointcal
     virtual bool is_loaded(dealii::types::boundary_id) const { return false; }
     virtual dealii::Tensor<1, dim> traction(const dealii::Point<dim> &, const dealii::Tensor<1, dim> &,
                                             dealii::types::boundary_id, double) const
+    {
+      return {};
+    }
+
+    // Boundary parts with a deformation-dependent response; X reference, x current position [µm],
+    // h the face size [µm]. Drained points get an outflow conductance large against k/h.
+    virtual bool has_surface_response(dealii::types::boundary_id) const { return false; }
+    virtual SurfaceResponse<dim> surface_response(const dealii::Point<dim> &, const dealii::Point<dim> &, double,
+                                                  double) const
     {
       return {};
     }

@@ -20,6 +20,7 @@ namespace jointcal
     unsigned int max_newton_iterations = 25;
     double residual_tolerance = 1e-10;    // relative to the characteristic residual of the run
     unsigned int max_line_search_halvings = 12;
+    bool residual_line_search = false;    // also halve (up to 4 times) a fresh step that increases the residual
     // Modified Newton: keep the factorised Jacobian across iterations and time steps while
     // the residual contracts at least by this factor per iteration; refactorise otherwise.
     bool reuse_factorisation = false;

@@ -4,6 +4,7 @@ add_library(jointcal_inverse
   indentation/IndentationCsv.cc
   indentation/PermeabilityFit.cc
   indentation/SyntheticCurve.cc
+  indentation/FeResidual.cc
   indentation/PermeabilityFitOutput.cc
   indentation/FitPermeabilityCommand.cc
   indentation/ForwardIndentationCommand.cc

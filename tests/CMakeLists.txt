@@ -8,6 +8,7 @@ add_executable(jointcal_tests
   test_indentation_csv.cc
   test_spherical_indentation.cc
   test_permeability_fit.cc
+  test_indentation_fe.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)

@@ -2,6 +2,7 @@
 // recovery inside the interval, honest coverage of the interval over noise draws, the weak
 // identification of K0 at the paper's parameters, and the rank deficiency of peak-normalised curves.
 #include "forward/indentation/SphericalIndentation.h"
+#include "inverse/indentation/IndentationCsv.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
@@ -154,4 +155,42 @@ TEST(PermeabilityFit, RobustLossResistsOutliers)
   const double robust = std::log10(estimate(fit_permeability({c}, gel(), o), "K0").value / 1e-3);
   EXPECT_LT(std::abs(robust), 0.5 * std::abs(plain));
   EXPECT_LT(std::abs(robust), 0.01);
+}
+
+namespace
+{
+  PermeabilityFitResult fit_bundled(const std::string &file, const MaterialParameters &m)
+  {
+    auto curves = read_indentation_csv(std::string(JOINTCAL_SOURCE_DIR) + "/data/indentation/" + file);
+    for (auto &c : curves)
+      find_ramp_and_hold(c, {}, 10);
+    PermeabilityFitOptions o;
+    o.profile_points = 21;
+    return fit_permeability(curves, m, o);
+  }
+
+  bool warns(const PermeabilityFitResult &r, const std::string &start)
+  {
+    for (const auto &w : r.warnings)
+      if (w.find(start) != std::string::npos)
+        return true;
+    return false;
+  }
+} // namespace
+
+// The bundled curves come from the finite-strain FE model; the closed form is not that model, and
+// the tool must say where that matters.
+TEST(PermeabilityFit, ClosedFormOnTheBundledGelCurveReportsItsMisfit)
+{
+  const PermeabilityFitResult r = fit_bundled("gel.csv", gel());
+  EXPECT_TRUE(warns(r, "the residuals are correlated"));
+  EXPECT_GT(r.rms_residual, 0.003); // above the 0.2 % noise of the file
+  EXPECT_NEAR(std::log10(estimate(r, "K0").value / 1e-3), 0.0, 0.2);
+}
+
+TEST(PermeabilityFit, ClosedFormOnTheBundledPaperCurveSaysK0IsWeaklyIdentified)
+{
+  const PermeabilityFitResult r = fit_bundled("paper-parameters.csv", MaterialParameters{});
+  EXPECT_LT(r.curves[0].hold_relaxation, 0.002); // under 0.1 % relaxation, plus 0.2 % noise
+  EXPECT_TRUE(warns(r, "K0 is weakly identified"));
 }

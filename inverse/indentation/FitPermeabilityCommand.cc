@@ -48,6 +48,10 @@ namespace jointcal
   {
     PermeabilityFitOptions o = s.options;
     o.free = split_list(s.free);
+    if (o.model == "fe" && !s.scan_given)
+      o.scan_points = 6;
+    if (o.model == "fe" && !s.profile_given)
+      o.profile_points = 11;
     o.progress = !s.quiet;
     o.validate();
 
@@ -113,12 +117,20 @@ namespace jointcal
     cmd->add_flag("--baseline-offset", s->corrections.baseline_offset, "subtract the mean force before contact");
     cmd->add_flag("--contact-point", s->corrections.contact_point, "move depth 0 to where the force starts to rise");
     cmd->add_option("--min-hold", s->min_hold, "fewest hold samples a curve must have (default 10)");
-    cmd->add_option("--profile-points", s->options.profile_points, "points of the profile over log10 K0 (0: none)");
+    cmd->add_option("--profile-points", s->options.profile_points,
+                    "points of the profile over log10 K0 (0: none; default 101, fe 11)");
+    cmd->add_option("--scan-points", s->options.scan_points, "start scan over log10 K0 (0: none; default 21, fe 6)");
+    cmd->add_option("--element", s->options.fe.geometry.contact_element_um, "fe: element size over the contact [um] (default 2)");
+    cmd->add_option("--penalty", s->options.fe.contact_penalty, "fe: contact penalty, x (lambda + 2 mu)/element (default 30)");
+    cmd->add_option("--sample-radius", s->options.fe.geometry.sample_radius_um, "fe: sample radius [um] (default 200)");
+    cmd->add_option("--fd-step", s->options.fd_step_log10, "fe: forward-difference step in log10 units (default 0.02)");
     cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the fit and the profile (PNG; empty: none)");
     cmd->add_flag("--quiet", s->quiet, "no per-iteration progress");
-    cmd->callback([s, &status, &app]() {
+    cmd->callback([s, &status, &app, cmd]() {
+      s->scan_given = cmd->count("--scan-points") > 0;
+      s->profile_given = cmd->count("--profile-points") > 0;
       std::string line = "jointcal fit-permeability";
       for (const auto &f : s->files)
         line += " " + f;

@@ -21,6 +21,7 @@ namespace jointcal
     CurveCorrections corrections;
     PermeabilityFitOptions options;
     bool quiet = false;
+    bool scan_given = false, profile_given = false; // else the model's defaults
   };
 
   // Exit status 0 on a converged fit.

@@ -3,6 +3,7 @@
 // with instrument-like noise and written as CSV (the generator of the bundled data).
 
 #include "forward/MaterialParameters.h"
+#include "forward/indentation/IndentationModel.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@ namespace jointcal
     MaterialParameters material;
     Sampling sampling;
     double radius = 25;
+    IndentationFeOptions fe;
   };
 
   int run_forward_indentation(const ForwardIndentationSettings &s, const std::string &command_line);

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
 #include "inverse/indentation/ClosedFormResidual.h"
+#include "inverse/indentation/FeResidual.h"
 
 #include <ceres/ceres.h>
 
@@ -42,17 +43,25 @@ namespace jointcal
       std::vector<std::string> free_names;
       ceres::Problem problem;
       UnitInterval rule;
+      std::vector<std::unique_ptr<FeCurveCache>> caches; // FE: one per curve
 
       FitProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
                  const PermeabilityFitOptions &o)
         : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
         , scales(curves.size(), 1.0), rule(o.quadrature_points)
       {
+        const bool fe = o.model == "fe";
         for (std::size_t c = 0; c < curves.size(); ++c)
-          for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
+          {
+            if (fe)
+              caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress));
+            for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
             {
-              auto *cost = new ceres::AutoDiffCostFunction<ClosedFormResidual, 1, 1, 1, 1, 1>(
-                new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule));
+              ceres::CostFunction *cost =
+                fe ? static_cast<ceres::CostFunction *>(
+                       new FeSampleResidual(curves[c], i, *caches.back(), o.absolute_force, o.fd_step_log10))
+                   : new ceres::AutoDiffCostFunction<ClosedFormResidual, 1, 1, 1, 1, 1>(
+                       new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule));
               ceres::LossFunction *loss = nullptr;
               if (o.loss == "huber")
                 loss = new ceres::HuberLoss(o.loss_scale);
@@ -60,6 +69,7 @@ namespace jointcal
                 loss = new ceres::CauchyLoss(o.loss_scale);
               problem.AddResidualBlock(cost, loss, &theta[0], &theta[1], &theta[2], &scales[c]);
             }
+          }
         for (unsigned int k = 0; k < 3; ++k)
           {
             problem.SetParameterLowerBound(&theta[k], 0, o.log10_bounds[k][0]);
@@ -207,8 +217,8 @@ namespace jointcal
   {
     if (model != "closed-form" && model != "fe")
       throw InputError("option --model: unknown model '" + model + "' (known: closed-form, fe)");
-    if (model == "fe")
-      throw InputError("option --model: the axisymmetric finite-element model 'fe' is not available in this version");
+    if (!(fd_step_log10 > 0 && fd_step_log10 < 1))
+      throw InputError("option --fd-step: must lie in (0, 1) (log10 units)");
     if (free.empty())
       throw InputError("option --free: no parameter to fit (choose from K0, mu, lambda)");
     for (const auto &f : free)
@@ -307,9 +317,17 @@ namespace jointcal
             result.profile_log10_K0.push_back(v);
             result.profile_rss.push_back(rss(v));
           }
-        const auto &x = result.profile_log10_K0, &y = result.profile_rss;
-        const double t = result.profile_threshold = std::min(s.rss, *std::min_element(y.begin(), y.end())) +
-                                                    s.residual_variance * chi_squared_95(1);
+        // The optimum joins the grid, so that a valley narrower than the grid spacing is not missed.
+        std::vector<std::pair<double, double>> points;
+        for (std::size_t i = 0; i < result.profile_rss.size(); ++i)
+          points.emplace_back(result.profile_log10_K0[i], result.profile_rss[i]);
+        points.emplace_back(best[0], s.rss);
+        std::sort(points.begin(), points.end());
+        std::vector<double> x, y;
+        for (const auto &[a, b] : points)
+          x.push_back(a), y.push_back(b);
+        const double t = result.profile_threshold =
+          std::min(s.rss, *std::min_element(y.begin(), y.end())) + s.residual_variance * chi_squared_95(1);
         auto crossing = [&](double inside, double outside) {
           for (unsigned int i = 0; i < 30 && std::abs(outside - inside) > 1e-4; ++i)
             {
@@ -417,6 +435,28 @@ namespace jointcal
       }
 
     // What the user must know.
+    for (const auto &f : result.curves)
+      {
+        // Lag-1 autocorrelation of the residuals: near 0 for noise, near 1 when the model misses the shape.
+        double num = 0, den = 0;
+        for (std::size_t i = 0; i < f.data.size(); ++i)
+          {
+            const double e = f.model[i] - f.data[i];
+            den += e * e;
+            if (i > 0)
+              num += e * (f.model[i - 1] - f.data[i - 1]);
+          }
+        const double rho = den > 0 ? num / den : 0;
+        if (rho > 0.5)
+          {
+            char w[320];
+            std::snprintf(w, sizeof w,
+                          "curve %s: the residuals are correlated (lag-1 autocorrelation %.2f): the model misses the "
+                          "curve's shape, and the intervals, which assume independent noise, omit that model error",
+                          f.name.c_str(), rho);
+            result.warnings.push_back(w);
+          }
+      }
     if (!result.converged)
       result.warnings.push_back("the optimizer did not converge: " + summary.message);
     if (s.rank < estimate.size())
@@ -451,6 +491,19 @@ namespace jointcal
           }
         if (k.at_bound)
           result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
+        // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).
+        const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.003 : 0.02);
+        const double shift = result.max_sensitivity > 0 ? accuracy / result.max_sensitivity : INFINITY;
+        if (shift > std::max(0.3, 0.5 * decades))
+          {
+            char w[480];
+            std::snprintf(w, sizeof w,
+                          "K0 is weakly identified: the curve moves by at most %.2g %% of the peak per decade of K0, so a "
+                          "model error of %.2g %% of the peak (the %s model's accuracy) moves log10 K0 by about %.2g "
+                          "decades, more than its statistical interval (%.2g decades)",
+                          100 * result.max_sensitivity, 100 * accuracy, o.model.c_str(), shift, decades);
+            result.warnings.push_back(w);
+          }
       }
     const double ratio = m.fluid_viscosity / water_viscosity;
     if (ratio > 10 || ratio < 0.1)
@@ -462,6 +515,11 @@ namespace jointcal
                       m.fluid_viscosity, ratio);
         result.warnings.push_back(w);
       }
+    for (const auto &cache : p.caches)
+      for (const auto &e : cache->evaluations())
+        result.fe_solves.push_back({e.log10_parameters[0], e.log10_parameters[1], e.log10_parameters[2], e.seconds});
+    if (!p.caches.empty())
+      result.evaluations = unsigned(result.fe_solves.size());
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
     return result;
   }

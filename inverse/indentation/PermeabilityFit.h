@@ -4,9 +4,11 @@
 // rank deficiency and the combinations the data determine.
 
 #include "forward/MaterialParameters.h"
+#include "forward/indentation/IndentationModel.h"
 #include "inverse/FitStatistics.h"
 #include "inverse/indentation/IndentationCurve.h"
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,7 +17,13 @@ namespace jointcal
 {
   struct PermeabilityFitOptions
   {
-    std::string model = "closed-form";       // closed-form (fe: the axisymmetric FE model)
+    std::string model = "closed-form";       // closed-form | fe (the axisymmetric finite-strain FE model)
+    IndentationFeOptions fe;                 // discretisation of the FE model
+    double fd_step_log10 = 0.02;             // FE: forward-difference step in log10 units (see FeResidual.h)
+    // How closely the model can follow a real curve [fraction of the peak]: the closed form departs from
+    // the finite-strain FE model by about 2 % at R = 25 µm, h = 5 µm; the FE model's default mesh and
+    // penalty are good to about 0.3 %. 0: the model's own figure.
+    double model_accuracy = 0;
     std::vector<std::string> free = {"K0"};  // any of K0, mu, lambda
     bool absolute_force = false;             // default: peak-normalised curves
     std::string loss = "none";               // none | huber | cauchy
@@ -66,6 +74,7 @@ namespace jointcal
     double max_sensitivity = 0;              // max |∂r/∂log10 K0| [fraction of the peak per decade]
     std::vector<std::string> warnings;
     std::vector<IterationRecord> iterations;
+    std::vector<std::array<double, 4>> fe_solves; // FE: log10 K0, μ, λ and wall time [s] of every solve
     std::string termination;
     bool converged = false;
     unsigned int evaluations = 0;
