@@ -12,7 +12,7 @@ namespace jointcal
 {
   struct IndentationGeometry
   {
-    double sample_radius_um = 200, sample_thickness_um = 200;
+    double sample_radius_um = 800, sample_thickness_um = 800; // ≈ 70 final contact radii (README: domain study)
     double contact_element_um = 2.0; // element size over the contact zone (1.5 × the final contact radius)
     double grading = 1.25;           // growth of the element size away from it
   };

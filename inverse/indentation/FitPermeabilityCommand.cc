@@ -122,7 +122,7 @@ namespace jointcal
     cmd->add_option("--scan-points", s->options.scan_points, "start scan over log10 K0 (0: none; default 21, fe 6)");
     cmd->add_option("--element", s->options.fe.geometry.contact_element_um, "fe: element size over the contact [um] (default 2)");
     cmd->add_option("--penalty", s->options.fe.contact_penalty, "fe: contact penalty, x (lambda + 2 mu)/element (default 30)");
-    cmd->add_option("--sample-radius", s->options.fe.geometry.sample_radius_um, "fe: sample radius [um] (default 200)");
+    cmd->add_option("--sample-radius", s->options.fe.geometry.sample_radius_um, "fe: sample radius [um] (default 800)");
     cmd->add_option("--fd-step", s->options.fd_step_log10, "fe: forward-difference step in log10 units (default 0.02)");
     cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
