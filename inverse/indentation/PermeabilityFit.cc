@@ -99,9 +99,12 @@ namespace jointcal
         ceres::Solver::Options options;
         options.linear_solver_type = ceres::DENSE_QR;
         options.max_num_iterations = int(o.max_iterations);
-        options.function_tolerance = 1e-12;
-        options.gradient_tolerance = 1e-14;
-        options.parameter_tolerance = 1e-10;
+        // The FE model is smooth only to its discretisation: stop at changes it can resolve, so that
+        // the optimizer does not spend FE solves on steps of 1e-8 decades.
+        const bool fe = !caches.empty();
+        options.function_tolerance = fe ? 1e-8 : 1e-12;
+        options.gradient_tolerance = fe ? 1e-10 : 1e-14;
+        options.parameter_tolerance = fe ? 1e-5 : 1e-10;
         options.num_threads = 2;
         options.logging_type = ceres::SILENT;
         if (callback)

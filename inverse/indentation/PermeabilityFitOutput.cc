@@ -93,6 +93,17 @@ namespace jointcal
     it.write_dataset("log10_mu_kPa", mu);
     it.write_dataset("log10_lambda_kPa", lambda);
 
+    if (!r.fe_solves.empty())
+      {
+        // Every FE solve: log10 K0, log10 μ, log10 λ, wall time [s] (row-major, 4 per solve).
+        std::vector<double> rows;
+        for (const auto &e : r.fe_solves)
+          rows.insert(rows.end(), e.begin(), e.end());
+        auto ev = h5.create_group("fe_solves");
+        ev.write_dataset("log10_K0_mu_lambda_seconds", rows);
+        ev.set_attribute("count", static_cast<unsigned int>(r.fe_solves.size()));
+      }
+
     auto est = h5.create_group("estimates");
     est.set_attribute("converged", r.converged ? 1u : 0u);
     est.set_attribute("termination", r.termination);
