@@ -186,6 +186,10 @@ TEST(PermeabilityFit, ClosedFormOnTheBundledGelCurveReportsItsMisfit)
   EXPECT_TRUE(warns(r, "the residuals are correlated"));
   EXPECT_GT(r.rms_residual, 0.003); // above the 0.2 % noise of the file
   EXPECT_NEAR(std::log10(estimate(r, "K0").value / 1e-3), 0.0, 0.2);
+  // The statistical interval misses the truth; widened by the model's stated accuracy it holds it.
+  const ParameterEstimate &k = estimate(r, "K0");
+  EXPECT_LT(k.lower_with_model, 1e-3);
+  EXPECT_GT(k.upper_with_model, 1e-3);
 }
 
 TEST(PermeabilityFit, ClosedFormOnTheBundledPaperCurveSaysK0IsWeaklyIdentified)

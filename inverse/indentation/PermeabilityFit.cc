@@ -497,6 +497,9 @@ namespace jointcal
         // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).
         const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.003 : 0.02);
         const double shift = result.max_sensitivity > 0 ? accuracy / result.max_sensitivity : INFINITY;
+        ParameterEstimate &k0 = result.estimates.front();
+        k0.lower_with_model = k0.lower * std::pow(10.0, -shift);
+        k0.upper_with_model = k0.upper * std::pow(10.0, shift);
         if (shift > std::max(0.3, 0.5 * decades))
           {
             char w[480];

@@ -43,6 +43,9 @@ namespace jointcal
     double value = 0, lower = 0, upper = 0;  // 95 % interval
     bool determined = true, at_bound = false;
     std::string interval;                    // "covariance", "profile", or "not determined"
+    // K0 only: the interval widened by the shift a model error of PermeabilityFitOptions::model_accuracy
+    // would cause (accuracy / sensitivity, in log10 K0); the statistical interval covers noise only.
+    double lower_with_model = 0, upper_with_model = 0;
   };
 
   struct CurveFit

@@ -36,6 +36,9 @@ namespace jointcal
                      e.unit.c_str(), e.lower, e.upper, e.interval.c_str(), e.at_bound ? " AT BOUND" : "");
       else
         std::fprintf(out, "  %-28s = %-11.4g %-12s not determined by these data\n", e.name.c_str(), e.value, e.unit.c_str());
+    if (!r.estimates.empty() && r.estimates.front().name == "K0" && r.estimates.front().upper_with_model > 0)
+      std::fprintf(out, "  %-28s   with the model's accuracy (%s): [%.4g, %.4g]\n", "K0", o.model.c_str(),
+                   r.estimates.front().lower_with_model, r.estimates.front().upper_with_model);
     std::fprintf(out, "  assumed fluid viscosity mu_f = %.4g kPa s\n", r.material.fluid_viscosity);
     std::fprintf(out, "  RMS residual %.3g %% of the peak force; residual SD %.3g %%\n", 100 * r.rms_residual,
                  100 * std::sqrt(r.statistics.residual_variance));
@@ -121,6 +124,11 @@ namespace jointcal
         g.set_attribute("lower95", e.lower);
         g.set_attribute("upper95", e.upper);
         g.set_attribute("interval", e.interval);
+        if (e.upper_with_model > 0)
+          {
+            g.set_attribute("lower95_with_model_accuracy", e.lower_with_model);
+            g.set_attribute("upper95_with_model_accuracy", e.upper_with_model);
+          }
         g.set_attribute("determined", e.determined ? 1u : 0u);
       }
     const auto &s = r.statistics;
@@ -176,6 +184,11 @@ namespace jointcal
         auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
         j["estimates"][e.name] = {{"value", e.value}, {"unit", e.unit}, {"lower95", finite(e.lower)},
                                   {"upper95", finite(e.upper)}, {"interval", e.interval}, {"determined", e.determined}};
+        if (e.upper_with_model > 0)
+          {
+            j["estimates"][e.name]["lower95_with_model_accuracy"] = finite(e.lower_with_model);
+            j["estimates"][e.name]["upper95_with_model_accuracy"] = finite(e.upper_with_model);
+          }
       }
     j["warnings"] = r.warnings;
     j["outputs"] = outputs;
