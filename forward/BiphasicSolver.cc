@@ -500,7 +500,8 @@ namespace jointcal
       {
         fe_values.reinit(cell);
         fe_values[u].get_function_gradients(solution_, grad_u);
-        fe_values[u].get_function_values(solution_, u_values);
+        if (Geometry<dim>::axisymmetric)
+          fe_values[u].get_function_values(solution_, u_values);
         fe_values[pe].get_function_values(solution_, p);
         for (unsigned int q = 0; q < n_q_; ++q)
           {

@@ -29,7 +29,8 @@ namespace jointcal
       {
         fv.reinit(cell);
         fv[u].get_function_gradients(solver.solution(), grad_u);
-        fv[u].get_function_values(solver.solution(), u_values);
+        if (Geometry<dim>::axisymmetric)
+          fv[u].get_function_values(solver.solution(), u_values);
         fv[pe].get_function_gradients(solver.solution(), grad_p);
         const unsigned int c = cell->active_cell_index();
         double volume = 0;

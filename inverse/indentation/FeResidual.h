@@ -55,7 +55,7 @@ namespace jointcal
 
     bool Evaluate(double const *const *p, double *residual, double **jacobians) const override
     {
-      const std::array<double, 3> x = {p[0][0], p[1][0], p[2][0]};
+      const std::array<double, 3> x = {{p[0][0], p[1][0], p[2][0]}};
       const double scale = p[3][0];
       auto value = [&](const std::array<double, 3> &y, double &model_over_peak) {
         const IndentationForceCurve &f = cache_.at(y);

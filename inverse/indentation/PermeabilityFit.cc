@@ -23,6 +23,15 @@ namespace jointcal
     constexpr double water_viscosity = 8.9e-7; // [kPa·s] at 25 °C
     const double ln10 = std::log(10.0);
 
+    // Whether parameter k (K0, μ, λ) is fitted.
+    bool is_free(const PermeabilityFitOptions &o, unsigned int k)
+    {
+      return std::find(o.free.begin(), o.free.end(), parameter_names[k]) != o.free.end();
+    }
+
+    // Point i of n evenly spaced over [lo, hi] (the start scan and the profile grid).
+    double grid_point(double lo, double hi, unsigned int n, unsigned int i) { return lo + (hi - lo) * i / (n - 1); }
+
     // Measured relaxation over the hold: 1 − (mean of its last tenth) / (mean around the peak).
     double hold_relaxation(const IndentationCurve &c)
     {
@@ -74,7 +83,7 @@ namespace jointcal
           {
             problem.SetParameterLowerBound(&theta[k], 0, o.log10_bounds[k][0]);
             problem.SetParameterUpperBound(&theta[k], 0, o.log10_bounds[k][1]);
-            if (std::find(o.free.begin(), o.free.end(), parameter_names[k]) == o.free.end())
+            if (!is_free(o, k))
               problem.SetParameterBlockConstant(&theta[k]);
             else
               {
@@ -255,7 +264,7 @@ namespace jointcal
     FitProblem p(curves, start, o);
 
     // Start from the best point of a coarse scan over log10 K0: the objective is not convex in it.
-    const bool K0_free = std::find(o.free.begin(), o.free.end(), "K0") != o.free.end();
+    const bool K0_free = is_free(o, 0);
     if (K0_free && o.scan_points > 1)
       {
         const double initial[3] = {p.theta[0], p.theta[1], p.theta[2]};
@@ -263,7 +272,7 @@ namespace jointcal
         double best = INFINITY, best_value = initial[0];
         for (unsigned int i = 0; i < o.scan_points; ++i)
           {
-            const double v = o.log10_bounds[0][0] + (o.log10_bounds[0][1] - o.log10_bounds[0][0]) * i / (o.scan_points - 1);
+            const double v = grid_point(o.log10_bounds[0][0], o.log10_bounds[0][1], o.scan_points, i);
             const double rss = p.rss_at_log10_K0(v, initial, initial_scales, o);
             if (rss < best)
               best = rss, best_value = v;
@@ -316,7 +325,7 @@ namespace jointcal
         auto rss = [&](double v) { return p.rss_at_log10_K0(v, best, best_scales, o); };
         for (unsigned int i = 0; i < o.profile_points; ++i)
           {
-            const double v = lo + (hi - lo) * i / (o.profile_points - 1);
+            const double v = grid_point(lo, hi, o.profile_points, i);
             result.profile_log10_K0.push_back(v);
             result.profile_rss.push_back(rss(v));
           }
@@ -347,9 +356,6 @@ namespace jointcal
                 ++j;
               pieces.emplace_back(i == 0 ? x[0] : crossing(x[i], x[i - 1]), j + 1 == x.size() ? x.back() : crossing(x[j], x[j + 1]));
             }
-        // The optimum belongs to the set even if it falls between grid points.
-        if (pieces.empty())
-          pieces.emplace_back(best[0], best[0]);
         profile_low = std::min(pieces.front().first, best[0]);
         profile_high = std::max(pieces.back().second, best[0]);
         open_low = profile_low <= lo, open_high = profile_high >= hi;
@@ -361,7 +367,7 @@ namespace jointcal
     // Estimates of the free parameters.
     for (unsigned int k = 0, column = 0; k < 3; ++k)
       {
-        if (std::find(o.free.begin(), o.free.end(), parameter_names[k]) == o.free.end())
+        if (!is_free(o, k))
           continue;
         const double v = p.theta[k], h = s.half_width(column);
         ParameterEstimate e{parameter_names[k], parameter_units[k], std::pow(10.0, v), std::pow(10.0, v - h),
@@ -391,7 +397,7 @@ namespace jointcal
       Eigen::VectorXd g = Eigen::VectorXd::Zero(estimate.size());
       const double d[3] = {dK0, dmu, dlambda};
       for (unsigned int k = 0, column = 0; k < 3; ++k)
-        if (std::find(o.free.begin(), o.free.end(), parameter_names[k]) != o.free.end())
+        if (is_free(o, k))
           g(column++) = d[k];
       return g;
     };
@@ -404,9 +410,7 @@ namespace jointcal
       result.estimates.push_back(k);
     }
     const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
-    if (o.free != std::vector<std::string>{"K0"})
-      result.estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
-    if (o.free == std::vector<std::string>{"K0"})
+    if (K0_free && !is_free(o, 1) && !is_free(o, 2))
       {
         // D ∝ K0 when μ and λ are fixed: D has K0's interval, however that was found.
         ParameterEstimate d = result.estimates.front();
@@ -416,8 +420,11 @@ namespace jointcal
         result.estimates.push_back(d);
       }
     else
-      result.estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
-                                         gradient(1, 2 * mu / H, lambda / H), s, true));
+      {
+        result.estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
+        result.estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
+                                           gradient(1, 2 * mu / H, lambda / H), s, true));
+      }
 
     // Fitted curves, measured relaxation and the sensitivity to log10 K0.
     std::size_t row = 0;
@@ -523,7 +530,7 @@ namespace jointcal
       }
     for (const auto &cache : p.caches)
       for (const auto &e : cache->evaluations())
-        result.fe_solves.push_back({e.log10_parameters[0], e.log10_parameters[1], e.log10_parameters[2], e.seconds});
+        result.fe_solves.push_back({{e.log10_parameters[0], e.log10_parameters[1], e.log10_parameters[2], e.seconds}});
     if (!p.caches.empty())
       result.evaluations = unsigned(result.fe_solves.size());
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
