@@ -3,6 +3,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <string>
+
 namespace jointcal
 {
   struct MaterialParameters
@@ -24,5 +26,7 @@ namespace jointcal
     void parse(dealii::ParameterHandler &prm);
     // Throws std::invalid_argument naming the offending parameter.
     void validate() const;
+    // The Material section of a parameter file (any of the project's sections may be present).
+    static MaterialParameters from_file(const std::string &file);
   };
 } // namespace jointcal

@@ -52,6 +52,18 @@ namespace jointcal
     validate();
   }
 
+  MaterialParameters MaterialParameters::from_file(const std::string &file)
+  {
+    ParameterHandler prm;
+    MaterialParameters::declare(prm);
+    GrowthParameters::declare(prm);
+    SolverParameters::declare(prm);
+    parse_parameter_file(prm, file);
+    MaterialParameters m;
+    m.parse(prm);
+    return m;
+  }
+
   void MaterialParameters::validate() const
   {
     require_positive("Material/shear modulus [kPa]", shear_modulus);

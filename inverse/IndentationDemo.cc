@@ -16,9 +16,7 @@ namespace jointcal
 
     ForwardIndentationSettings curve;
     curve.csv = directory + "/gel-closed-form.csv";
-    curve.material.shear_modulus = 100;
-    curve.material.lame_lambda = 100;
-    curve.material.initial_permeability = 1e-3;
+    curve.material = MaterialParameters::from_file(config); // the curve is made at the gel's own parameters
     std::printf("\nindentation: a gel-like curve (K0 = 1e-3 um^2, mu = lambda = 100 kPa) from the closed-form model, "
                 "0.2 %% noise, fitted back\n");
     run_forward_indentation(curve, "jointcal forward indentation --model closed-form --K0 1e-3 --mu 100 --lambda 100 --csv " +

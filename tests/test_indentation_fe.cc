@@ -10,14 +10,8 @@ using namespace jointcal;
 
 namespace
 {
-  MaterialParameters gel()
-  {
-    MaterialParameters m;
-    m.shear_modulus = 100;
-    m.lame_lambda = 100;
-    m.initial_permeability = 1e-3;
-    return m;
-  }
+  // configs/gel.prm: soft, compressible (μ = λ = 100 kPa, ν = 0.25, K0 = 1e-3 µm²): a²/D ≈ 370 s
+  MaterialParameters gel() { return MaterialParameters::from_file(JOINTCAL_SOURCE_DIR "/configs/gel.prm"); }
 
   // 0.5 µm deep (a/R = 0.14) at 50 nm/s, held 20 s; a sample of 80 µm ≈ 23 a.
   const RampHoldHistory small_indentation{0.0, 0.05, 0.5, 25.0};

@@ -12,14 +12,8 @@ using namespace jointcal;
 
 namespace
 {
-  MaterialParameters gel() // soft, compressible (ν = 0.25): a²/D ≈ 370 s, strong relaxation
-  {
-    MaterialParameters m;
-    m.shear_modulus = 100;
-    m.lame_lambda = 100;
-    m.initial_permeability = 1e-3;
-    return m;
-  }
+  // configs/gel.prm: soft, compressible (μ = λ = 100 kPa, ν = 0.25, K0 = 1e-3 µm²): a²/D ≈ 370 s
+  MaterialParameters gel() { return MaterialParameters::from_file(JOINTCAL_SOURCE_DIR "/configs/gel.prm"); }
 
   IndentationCurve closed_form_curve(const MaterialParameters &m, unsigned int seed, double noise = 0.002)
   {

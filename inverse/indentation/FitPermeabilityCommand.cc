@@ -1,8 +1,6 @@
 #include "inverse/indentation/FitPermeabilityCommand.h"
 
-#include "forward/GrowthParameters.h"
 #include "forward/ParameterFile.h"
-#include "forward/SolverParameters.h"
 #include "inverse/indentation/IndentationCsv.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
@@ -26,20 +24,14 @@ namespace jointcal
       return items;
     }
 
+    // The material of the configuration file (embedded defaults without one), and the file's text.
     MaterialParameters material_from(const std::string &config, std::string &text)
     {
-      MaterialParameters m;
       if (config.empty())
-        return m;
-      dealii::ParameterHandler prm;
-      MaterialParameters::declare(prm);
-      GrowthParameters::declare(prm);
-      SolverParameters::declare(prm);
-      parse_parameter_file(prm, config);
-      m.parse(prm);
+        return MaterialParameters{};
       std::ifstream in(config);
       text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      return m;
+      return MaterialParameters::from_file(config);
     }
 
   } // namespace
@@ -128,14 +120,13 @@ namespace jointcal
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the fit and the profile (PNG; empty: none)");
     cmd->add_flag("--quiet", s->quiet, "no per-iteration progress");
-    cmd->callback([s, &status, &app, cmd]() {
+    cmd->callback([s, &status, cmd]() {
       s->scan_given = cmd->count("--scan-points") > 0;
       s->profile_given = cmd->count("--profile-points") > 0;
       std::string line = "jointcal fit-permeability";
       for (const auto &f : s->files)
         line += " " + f;
       status = run_fit_permeability(*s, line);
-      (void)app;
     });
   }
 } // namespace jointcal

@@ -57,8 +57,7 @@ namespace
 
 int main()
 {
-  MaterialParameters gel;
-  gel.shear_modulus = 100, gel.lame_lambda = 100;
+  const MaterialParameters gel = MaterialParameters::from_file(JOINTCAL_SOURCE_DIR "/configs/gel.prm");
   std::printf("| model | data (truth K0 = 1e-3 um^2) | samples | K0 [um^2] | 95 %% interval | local fit from the truth | "
               "scan + fit + profile | coverage of the interval |\n|---|---|---|---|---|---|---|---|\n");
   run("gel-like (configs/gel.prm)", gel, {});
