@@ -1,6 +1,7 @@
 // The axisymmetric finite-element indentation model: agreement with the closed-form linear
 // poroelastic curve in the small-indentation limit, and the forward-difference step of the FE fit
 // against central differences.
+#include "forward/ParameterFile.h"
 #include "forward/indentation/IndentationModel.h"
 #include "forward/indentation/SphericalIndentation.h"
 
@@ -61,4 +62,21 @@ TEST(IndentationFe, ForwardDifferenceStepSuitsTheModelsNoise)
   // Newton to 1e-10 and an unchanged step sequence keep this model smooth even at 3e-6 (measured
   // 4e-4 off); the fit's 0.02 guards against the jumps of a changed adaptive step sequence.
   EXPECT_NEAR(ceres_default / reference, 1.0, 0.05);
+}
+
+TEST(IndentationFe, BadDiscretisationIsNamed)
+{
+  IndentationFeOptions o = coarse(0.0, 80);
+  try
+    {
+      fe_indentation_curve(gel(), small_indentation, 20.0, o);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_STREQ(e.what(), "parameter 'option --element (contact element size) [um]' = 0 must be a positive finite number");
+    }
+  o = coarse(0.5, 80);
+  o.geometry.grading = 0.9;
+  EXPECT_THROW(fe_indentation_curve(gel(), small_indentation, 20.0, o), InputError);
 }

@@ -1,5 +1,7 @@
 #include "forward/indentation/IndentationModel.h"
 
+#include "forward/ParameterFile.h"
+
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
@@ -7,9 +9,24 @@
 
 namespace jointcal
 {
+  void IndentationFeOptions::validate() const
+  {
+    require_positive("option --element (contact element size) [um]", geometry.contact_element_um);
+    require_positive("option --sample-radius [um]", geometry.sample_radius_um);
+    require_positive("option --thickness (sample thickness) [um]", geometry.sample_thickness_um);
+    require_positive("option --penalty", contact_penalty);
+    require_positive("option --first-step [s]", time_step);
+    require_positive("FE maximum time step [s]", max_time_step);
+    if (!(geometry.grading >= 1.0))
+      throw InputError("FE mesh grading = " + std::to_string(geometry.grading) + " must be at least 1");
+    if (ramp_outputs == 0 || hold_outputs == 0)
+      throw InputError("FE force samples: at least one on the ramp and one on the hold");
+  }
+
   IndentationForceCurve fe_indentation_curve(const MaterialParameters &m, const RampHoldHistory &history_in,
                                              const double hold_s, const IndentationFeOptions &o)
   {
+    o.validate();
     RampHoldHistory history = history_in;
     history.contact_time_s = 0;
     const double ramp = history.ramp_end_s(), end = ramp + hold_s;

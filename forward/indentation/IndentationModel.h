@@ -19,6 +19,7 @@ namespace jointcal
     unsigned int ramp_outputs = 40, hold_outputs = 40; // force samples (hold: geometric spacing)
     double contact_penalty = 30;   // ε = this × (λ + 2μ) / (contact element size)
     bool verbose = false;
+    void validate() const; // throws InputError naming the option
   };
 
   struct IndentationForceCurve

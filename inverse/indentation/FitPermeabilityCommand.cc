@@ -46,6 +46,8 @@ namespace jointcal
       o.profile_points = 11;
     o.progress = !s.quiet;
     o.validate();
+    o.fe.validate();
+    require_nonnegative("option --thickness [um]", s.thickness);
 
     std::vector<IndentationCurve> curves;
     CurveMetadata defaults;
