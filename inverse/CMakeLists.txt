@@ -1,5 +1,6 @@
 add_library(jointcal_inverse
   FitStatistics.cc
+  EvaluationJournal.cc
   indentation/IndentationCurve.cc
   indentation/IndentationCsv.cc
   indentation/PermeabilityFit.cc

@@ -9,6 +9,7 @@ add_executable(jointcal_tests
   test_spherical_indentation.cc
   test_permeability_fit.cc
   test_indentation_fe.cc
+  test_evaluation_journal.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)

@@ -7,6 +7,7 @@
 // would amplify into wrong slopes.
 
 #include "forward/indentation/IndentationModel.h"
+#include "inverse/EvaluationJournal.h"
 #include "inverse/indentation/CurveResidual.h"
 
 #include <ceres/ceres.h>
@@ -22,13 +23,20 @@ namespace jointcal
     std::array<double, 3> log10_parameters; // K0, μ, λ
     double seconds;
     unsigned int newton_iterations, cutbacks;
+    bool resumed;                           // read back from the journal of an interrupted run
   };
+
+  // What an FE solve of these curves depends on besides (K0, μ, λ): the journal's identity.
+  nlohmann::json fe_journal_inputs(const std::vector<IndentationCurve> &curves, const MaterialParameters &base,
+                                   const IndentationFeOptions &options);
 
   class FeCurveCache
   {
   public:
+    // journal (optional): every solve of curve number `index` is appended to it, and the solves it
+    // already holds for that curve are taken from it instead of solved again.
     FeCurveCache(const IndentationCurve &curve, const MaterialParameters &base, const IndentationFeOptions &options,
-                 bool progress);
+                 bool progress, EvaluationJournal *journal = nullptr, std::size_t index = 0);
     // The FE curve at (log10 K0, log10 μ, log10 λ), solved once.
     const IndentationForceCurve &at(const std::array<double, 3> &log10_parameters);
     const std::vector<FeEvaluation> &evaluations() const { return evaluations_; }
@@ -40,6 +48,8 @@ namespace jointcal
     RampHoldHistory history_;
     double hold_s_;
     bool progress_;
+    EvaluationJournal *journal_;
+    std::size_t index_;
     std::map<std::array<double, 3>, IndentationForceCurve> solved_;
     std::vector<FeEvaluation> evaluations_;
     std::mutex mutex_;

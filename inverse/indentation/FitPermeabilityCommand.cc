@@ -45,6 +45,11 @@ namespace jointcal
     if (o.model == "fe" && !s.profile_given)
       o.profile_points = 11;
     o.progress = !s.quiet;
+    if (o.model == "fe")
+      o.journal = s.output + ".journal";
+    o.resume = s.resume;
+    if (s.resume && o.model != "fe")
+      std::fprintf(stderr, "note: --resume applies to FE fits only; a closed-form fit is not journaled\n");
     o.validate();
     o.fe.validate();
     require_nonnegative("option --thickness [um]", s.thickness);
@@ -69,6 +74,8 @@ namespace jointcal
       std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), o.model.c_str());
     const PermeabilityFitResult r = fit_permeability(curves, start, o);
     print_permeability_fit(r, o, stdout);
+    if (r.resumed_solves > 0)
+      std::printf("resumed %u of the %zu FE solves from %s\n", r.resumed_solves, r.fe_solves.size(), o.journal.c_str());
 
     std::vector<std::string> outputs = {s.output};
     write_permeability_fit_result(s.output, inputs, o, r);
@@ -121,6 +128,8 @@ namespace jointcal
     cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the fit and the profile (PNG; empty: none)");
+    cmd->add_flag("--resume", s->resume, "fe: continue an interrupted fit from OUTPUT.journal without repeating "
+                                         "its finished FE solves");
     cmd->add_flag("--quiet", s->quiet, "no per-iteration progress");
     cmd->callback([s, &status, cmd]() {
       s->scan_given = cmd->count("--scan-points") > 0;

@@ -20,7 +20,7 @@ namespace jointcal
     std::size_t min_hold = 10;
     CurveCorrections corrections;
     PermeabilityFitOptions options;
-    bool quiet = false;
+    bool quiet = false, resume = false;
     bool scan_given = false, profile_given = false; // else the model's defaults
   };
 

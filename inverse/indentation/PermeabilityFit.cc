@@ -52,6 +52,7 @@ namespace jointcal
       std::vector<std::string> free_names;
       ceres::Problem problem;
       UnitInterval rule;
+      std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
       std::vector<std::unique_ptr<FeCurveCache>> caches; // FE: one per curve
 
       FitProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
@@ -60,10 +61,12 @@ namespace jointcal
         , scales(curves.size(), 1.0), rule(o.quadrature_points)
       {
         const bool fe = o.model == "fe";
+        if (fe && !o.journal.empty())
+          journal = std::make_unique<EvaluationJournal>(o.journal, fe_journal_inputs(curves, m, o.fe), o.resume);
         for (std::size_t c = 0; c < curves.size(); ++c)
           {
             if (fe)
-              caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress));
+              caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, journal.get(), c));
             for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
             {
               ceres::CostFunction *cost =
@@ -108,12 +111,13 @@ namespace jointcal
         ceres::Solver::Options options;
         options.linear_solver_type = ceres::DENSE_QR;
         options.max_num_iterations = int(o.max_iterations);
-        // The FE model is smooth only to its discretisation: stop at changes it can resolve, so that
-        // the optimizer does not spend FE solves on steps of 1e-8 decades.
+        // FE: forward-difference Jacobians make the last iterations converge only linearly, in steps
+        // far below any interval. Stop at steps under 1e-4 of |x| (≈ 3e-4 decades, 0.07 % of K0) or
+        // relative cost changes under 1e-6, so that FE solves are not spent on them.
         const bool fe = !caches.empty();
-        options.function_tolerance = fe ? 1e-8 : 1e-12;
+        options.function_tolerance = fe ? 1e-6 : 1e-12;
         options.gradient_tolerance = fe ? 1e-10 : 1e-14;
-        options.parameter_tolerance = fe ? 1e-5 : 1e-10;
+        options.parameter_tolerance = fe ? 1e-4 : 1e-10;
         options.num_threads = 2;
         options.logging_type = ceres::SILENT;
         if (callback)
@@ -530,7 +534,10 @@ namespace jointcal
       }
     for (const auto &cache : p.caches)
       for (const auto &e : cache->evaluations())
-        result.fe_solves.push_back({{e.log10_parameters[0], e.log10_parameters[1], e.log10_parameters[2], e.seconds}});
+        {
+          result.fe_solves.push_back({{e.log10_parameters[0], e.log10_parameters[1], e.log10_parameters[2], e.seconds}});
+          result.resumed_solves += e.resumed;
+        }
     if (!p.caches.empty())
       result.evaluations = unsigned(result.fe_solves.size());
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();

@@ -34,6 +34,8 @@ namespace jointcal
     unsigned int profile_points = 101;       // over the bounds of log10 K0 (0: none)
     unsigned int quadrature_points = 24;     // of the closed-form ramp integral
     bool progress = false;                   // one line per iteration on stderr
+    std::string journal;                     // FE: evaluation journal file (empty: none; EvaluationJournal.h)
+    bool resume = false;                     // FE: take the solves the journal already holds instead of solving
     void validate() const;                   // throws InputError naming the option
   };
 
@@ -78,6 +80,7 @@ namespace jointcal
     std::vector<std::string> warnings;
     std::vector<IterationRecord> iterations;
     std::vector<std::array<double, 4>> fe_solves; // FE: log10 K0, μ, λ and wall time [s] of every solve
+    unsigned int resumed_solves = 0;         // FE: of those, read back from the journal
     std::string termination;
     bool converged = false;
     unsigned int evaluations = 0;

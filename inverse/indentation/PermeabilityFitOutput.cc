@@ -105,6 +105,7 @@ namespace jointcal
         auto ev = h5.create_group("fe_solves");
         ev.write_dataset("log10_K0_mu_lambda_seconds", rows);
         ev.set_attribute("count", static_cast<unsigned int>(r.fe_solves.size()));
+        ev.set_attribute("resumed_from_journal", r.resumed_solves);
       }
 
     auto est = h5.create_group("estimates");
