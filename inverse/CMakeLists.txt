@@ -1,6 +1,11 @@
 add_library(jointcal_inverse
   FitStatistics.cc
   EvaluationJournal.cc
+  CsvCells.cc
+  statistics/GroupTests.cc
+  statistics/MorphometricsTable.cc
+  statistics/GroupStatistics.cc
+  statistics/StatsCommand.cc
   indentation/IndentationCurve.cc
   indentation/IndentationCsv.cc
   indentation/PermeabilityFit.cc
@@ -10,6 +15,8 @@ add_library(jointcal_inverse
   indentation/FitPermeabilityCommand.cc
   indentation/ForwardIndentationCommand.cc
   IndentationDemo.cc
+  tradeoff/IndentationTradeoff.cc
+  tradeoff/TradeoffCommand.cc
 )
 jointcal_target(jointcal_inverse)
 target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -4,6 +4,8 @@
 #include "inverse/IndentationDemo.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
 #include "inverse/indentation/ForwardIndentationCommand.h"
+#include "inverse/statistics/StatsCommand.h"
+#include "inverse/tradeoff/TradeoffCommand.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/revision.h>
@@ -96,8 +98,8 @@ int main(int argc, char **argv)
   not_yet(app, "fit-growth", "NLopt fit of (k_b, k_m) to epicondyle morphometrics");
   not_yet(app, "sensitivity", "sensitivity and identifiability analysis");
   not_yet(app, "morphometrics", "2-D surface map and epicondyle metrics");
-  not_yet(app, "stats", "group statistics of measured morphometrics");
-  not_yet(app, "tradeoff", "speed/accuracy study of a scene");
+  add_stats_command(app, status);
+  add_tradeoff_command(app, status);
 
   try
     {

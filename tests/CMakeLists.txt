@@ -10,6 +10,8 @@ add_executable(jointcal_tests
   test_permeability_fit.cc
   test_indentation_fe.cc
   test_evaluation_journal.cc
+  test_statistics.cc
+  test_tradeoff.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)
@@ -17,7 +19,10 @@ target_link_libraries(jointcal_tests jointcal_inverse GTest::gtest)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
 
 add_subdirectory(bench)
-target_compile_definitions(jointcal_tests PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The shared reference data (meshes, measured morphometrics, maps), read in place, never copied.
+set(JOINTCAL_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "the shared reference data directory")
+target_compile_definitions(jointcal_tests PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           JOINTCAL_SHARED_DATA="${JOINTCAL_SHARED_DATA}")
 
 # Command-line end-to-end runs.
 add_test(NAME cli.fit_permeability

@@ -1,5 +1,7 @@
 #include "inverse/indentation/IndentationCsv.h"
 
+#include "inverse/CsvCells.h"
+
 #include "forward/ParameterFile.h"
 
 #include <nlohmann/json.hpp>
@@ -13,25 +15,6 @@ namespace jointcal
 {
   namespace
   {
-    std::string trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t\r\"");
-      const auto e = s.find_last_not_of(" \t\r\"");
-      return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-    }
-
-    std::vector<std::string> split(const std::string &line)
-    {
-      std::vector<std::string> cells;
-      std::stringstream ss(line);
-      std::string cell;
-      while (std::getline(ss, cell, ','))
-        cells.push_back(trim(cell));
-      if (!line.empty() && line.back() == ',')
-        cells.emplace_back();
-      return cells;
-    }
-
     // A measured quantity's column: its position and the factor to internal units.
     struct Column
     {
@@ -52,29 +35,6 @@ namespace jointcal
       {"force", {{"nN", 1.0}, {"uN", 1e3}, {"mN", 1e6}, {"N", 1e9}}, "nN, uN, mN, N"},
     };
 
-    std::string where(const std::string &file, std::size_t line) { return file + ":" + std::to_string(line) + ": "; }
-
-    double number(const std::string &cell, const std::string &column, const std::string &at)
-    {
-      std::size_t used = 0;
-      double v = 0;
-      try
-        {
-          v = std::stod(cell, &used);
-        }
-      catch (const std::exception &)
-        {
-          used = 0;
-        }
-      if (cell.empty() || used != cell.size())
-        {
-          // stod accepts "nan" and "inf"; anything else unparsed is not a number.
-          throw InputError(at + "column '" + column + "': '" + cell + "' is not a number");
-        }
-      if (!std::isfinite(v))
-        throw InputError(at + "column '" + column + "': '" + cell + "' is not finite");
-      return v;
-    }
   } // namespace
 
   std::vector<IndentationCurve> read_indentation_csv(const std::string &file, const CurveMetadata &defaults)
@@ -89,15 +49,15 @@ namespace jointcal
     while (header.empty() && std::getline(in, text))
       {
         ++line_no;
-        if (!trim(text).empty() && trim(text)[0] != '#')
-          header = split(text);
+        if (!csv_trim(text).empty() && csv_trim(text)[0] != '#')
+          header = split_csv_line(text);
       }
     if (header.empty())
       throw InputError(file + ":" + std::to_string(line_no) + ": no header row");
     const std::size_t header_line = line_no;
     for (const auto &h : header)
       if (h.find_first_not_of("0123456789.+-eE ") == std::string::npos)
-        throw InputError(where(file, header_line) + "missing header row (first row is '" + trim(text) + "')");
+        throw InputError(csv_where(file, header_line) + "missing header row (first row is '" + csv_trim(text) + "')");
 
     Column columns[3];
     int curve_column = -1;
@@ -115,30 +75,30 @@ namespace jointcal
           if ((underscore == std::string::npos ? h : stem) == quantities[q].name)
             {
               if (unit.empty())
-                throw InputError(where(file, header_line) + "column '" + h + "' has no unit suffix (e.g. " +
+                throw InputError(csv_where(file, header_line) + "column '" + h + "' has no unit suffix (e.g. " +
                                  quantities[q].name + "_" + quantities[q].units.begin()->first + ")");
               const auto u = quantities[q].units.find(unit);
               if (u == quantities[q].units.end())
-                throw InputError(where(file, header_line) + "unknown unit '" + unit + "' in column '" + h +
+                throw InputError(csv_where(file, header_line) + "unknown unit '" + unit + "' in column '" + h +
                                  "' (known: " + quantities[q].known + ")");
               if (columns[q].index >= 0)
-                throw InputError(where(file, header_line) + "two " + quantities[q].name + " columns");
+                throw InputError(csv_where(file, header_line) + "two " + quantities[q].name + " columns");
               columns[q] = {int(c), u->second};
             }
       }
     for (unsigned int q = 0; q < 3; ++q)
       if (columns[q].index < 0)
-        throw InputError(where(file, header_line) + "missing column '" + quantities[q].name + "_<unit>'");
+        throw InputError(csv_where(file, header_line) + "missing column '" + quantities[q].name + "_<unit>'");
 
     std::vector<IndentationCurve> curves;
     std::map<std::string, std::size_t> by_name;
     while (std::getline(in, text))
       {
         ++line_no;
-        if (trim(text).empty() || trim(text)[0] == '#')
+        if (csv_trim(text).empty() || csv_trim(text)[0] == '#')
           continue;
-        const std::vector<std::string> cells = split(text);
-        const std::string at = where(file, line_no);
+        const std::vector<std::string> cells = split_csv_line(text);
+        const std::string at = csv_where(file, line_no);
         if (cells.size() != header.size())
           throw InputError(at + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
         const std::string name = curve_column >= 0 ? cells[curve_column] : file;
@@ -156,7 +116,7 @@ namespace jointcal
         IndentationCurve &curve = curves[found->second];
         double v[3];
         for (unsigned int q = 0; q < 3; ++q)
-          v[q] = columns[q].factor * number(cells[columns[q].index], header[columns[q].index], at);
+          v[q] = columns[q].factor * csv_number(cells[columns[q].index], header[columns[q].index], at);
         if (!curve.time_s.empty() && !(v[0] > curve.time_s.back()))
           throw InputError(at + "time " + cells[columns[0].index] + " does not increase in curve '" + name + "'");
         if (v[1] < 0)
@@ -167,7 +127,7 @@ namespace jointcal
         curve.line.push_back(line_no);
       }
     if (curves.empty())
-      throw InputError(where(file, line_no) + "no data rows after the header");
+      throw InputError(csv_where(file, line_no) + "no data rows after the header");
     return curves;
   }
 

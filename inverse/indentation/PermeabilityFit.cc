@@ -506,7 +506,7 @@ namespace jointcal
         if (k.at_bound)
           result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
         // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).
-        const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.003 : 0.02);
+        const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.005 : 0.02);
         const double shift = result.max_sensitivity > 0 ? accuracy / result.max_sensitivity : INFINITY;
         ParameterEstimate &k0 = result.estimates.front();
         k0.lower_with_model = k0.lower * std::pow(10.0, -shift);

@@ -1,13 +1,17 @@
 // Benchmark (not a test): time per permeability fit and the fitted K0, per model and data set.
-// Curves: 10 Hz, 0.2 % force noise, R = 25 µm, 100 nm/s to 5 µm, 180 s hold, made with the
-// closed-form model at 48 quadrature points (the fit uses 24).
+// First table: curves made with the closed-form model at 48 quadrature points (the fit uses 24),
+// 10 Hz, 0.2 % force noise, R = 25 µm, 100 nm/s to 5 µm, 180 s hold.
+// Second table (argument `fe`, about half an hour): the bundled FE-generated gel curve
+// (data/indentation/gel.csv, truth K0 = 1e-3 µm²) fitted by every model, with the fit's defaults.
 #include "forward/indentation/SphericalIndentation.h"
+#include "inverse/indentation/IndentationCsv.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 using namespace jointcal;
 
@@ -53,13 +57,42 @@ namespace
     std::printf("| %s | %s | %zu | %.4g | [%.4g, %.4g] (%s) | %.3f s | %.2f s | %u/%u |\n", o.model.c_str(), label,
                 c.fitted_samples(), k.value, k.lower, k.upper, k.interval.c_str(), lm, all, inside, draws);
   }
+
+  // One fit of the bundled gel curve, from K0 = 1e-2 µm², with the command's defaults for the model.
+  void run_on_bundled_gel(const char *label, const MaterialParameters &gel, PermeabilityFitOptions o)
+  {
+    std::vector<IndentationCurve> curves = read_indentation_csv(JOINTCAL_SOURCE_DIR "/data/indentation/gel.csv", {});
+    for (auto &c : curves)
+      find_ramp_and_hold(c, {}, 10);
+    MaterialParameters start = gel;
+    start.initial_permeability = 1e-2;
+    if (o.model == "fe")
+      o.scan_points = 6, o.profile_points = 11;
+    const PermeabilityFitResult r = fit_permeability(curves, start, o);
+    const ParameterEstimate &k = r.estimates.front();
+    std::printf("| %s | %.4g | [%.4g, %.4g] | [%.4g, %.4g] | %.3f %% | %u | %.1f s |\n", label, k.value, k.lower, k.upper,
+                k.lower_with_model, k.upper_with_model, 100 * r.rms_residual, r.evaluations, r.seconds);
+    std::fflush(stdout);
+  }
 } // namespace
 
-int main()
+int main(int argc, char **argv)
 {
   const MaterialParameters gel = MaterialParameters::from_file(JOINTCAL_SOURCE_DIR "/configs/gel.prm");
   std::printf("| model | data (truth K0 = 1e-3 um^2) | samples | K0 [um^2] | 95 %% interval | local fit from the truth | "
               "scan + fit + profile | coverage of the interval |\n|---|---|---|---|---|---|---|---|\n");
   run("gel-like (configs/gel.prm)", gel, {});
   run("paper (Table C.1)", MaterialParameters{}, {});
+
+  if (argc < 2 || std::strcmp(argv[1], "fe") != 0)
+    return 0;
+  std::printf("\n| model on data/indentation/gel.csv (truth 1e-3 um^2) | K0 [um^2] | 95 %% interval | with model accuracy | "
+              "RMS residual | evaluations (FE: solves) | time |\n|---|---|---|---|---|---|---|\n");
+  run_on_bundled_gel("closed form", gel, {});
+  PermeabilityFitOptions fe;
+  fe.model = "fe";
+  fe.fe.geometry.contact_element_um = 4;
+  run_on_bundled_gel("FE, fe-coarse level (4 um elements)", gel, fe);
+  fe.fe.geometry.contact_element_um = 2;
+  run_on_bundled_gel("FE, fe-default level (2 um elements)", gel, fe);
 }

@@ -1,0 +1,16 @@
+#pragma once
+// The cell-level pieces every CSV reader of the project shares: splitting a line into trimmed
+// cells and reading a finite number with a "FILE:LINE: column 'C': ..." message when it is not one.
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  std::string csv_trim(const std::string &s);                       // without surrounding blanks and quotes
+  std::vector<std::string> split_csv_line(const std::string &line); // cells trimmed of blanks and quotes
+  std::string csv_where(const std::string &file, std::size_t line); // "FILE:LINE: "
+  // The finite number in cell; throws InputError "<at>column '<column>': '<cell>' is not a number"
+  // (or "is not finite" for nan and inf).
+  double csv_number(const std::string &cell, const std::string &column, const std::string &at);
+} // namespace jointcal

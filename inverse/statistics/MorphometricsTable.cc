@@ -1,0 +1,105 @@
+#include "inverse/statistics/MorphometricsTable.h"
+
+#include "forward/ParameterFile.h"
+#include "inverse/CsvCells.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+
+namespace jointcal
+{
+  std::vector<std::string> MorphometricsTable::groups() const
+  {
+    std::vector<std::string> g;
+    for (const auto &r : rows)
+      if (std::find(g.begin(), g.end(), r.group) == g.end())
+        g.push_back(r.group);
+    return g;
+  }
+
+  MorphometricsTable MorphometricsTable::per_animal() const
+  {
+    MorphometricsTable t{metrics, {}};
+    std::map<std::pair<std::string, std::string>, std::size_t> index; // (group, animal) → row
+    std::vector<unsigned int> limbs;
+    for (const auto &r : rows)
+      {
+        const auto key = std::make_pair(r.group, r.animal);
+        auto found = index.find(key);
+        if (found == index.end())
+          {
+            index[key] = t.rows.size();
+            t.rows.push_back({r.group, r.animal, "mean", r.values});
+            limbs.push_back(1);
+            continue;
+          }
+        auto &v = t.rows[found->second].values;
+        for (std::size_t k = 0; k < v.size(); ++k)
+          v[k] += r.values[k];
+        ++limbs[found->second];
+      }
+    for (std::size_t i = 0; i < t.rows.size(); ++i)
+      for (auto &v : t.rows[i].values)
+        v /= limbs[i];
+    return t;
+  }
+
+  MorphometricsTable read_morphometrics_csv(const std::string &file)
+  {
+    std::ifstream in(file);
+    if (!in)
+      throw InputError(file + ": cannot open the file");
+    std::string text;
+    std::size_t line_no = 0;
+    std::vector<std::string> header;
+    while (header.empty() && std::getline(in, text))
+      {
+        ++line_no;
+        if (!csv_trim(text).empty() && csv_trim(text)[0] != '#')
+          header = split_csv_line(text);
+      }
+    if (header.empty())
+      throw InputError(file + ": empty file (no header row)");
+    const std::size_t header_line = line_no;
+    auto column = [&](const std::string &name) {
+      const auto found = std::find(header.begin(), header.end(), name);
+      if (found == header.end())
+        throw InputError(csv_where(file, header_line) + "missing column '" + name + "'");
+      return std::size_t(found - header.begin());
+    };
+    const std::size_t group = column("group"), animal = column("animal"), side = column("side");
+
+    MorphometricsTable t;
+    std::vector<std::size_t> metric_columns; // numeric columns, decided by the first data row
+    while (std::getline(in, text))
+      {
+        ++line_no;
+        if (csv_trim(text).empty() || csv_trim(text)[0] == '#')
+          continue;
+        const std::vector<std::string> cells = split_csv_line(text);
+        const std::string at = csv_where(file, line_no);
+        if (cells.size() != header.size())
+          throw InputError(at + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+        if (t.rows.empty())
+          for (std::size_t c = 0; c < header.size(); ++c)
+            if (c != group && c != animal && c != side && !cells[c].empty() &&
+                cells[c].find_first_not_of("0123456789+-.eE") == std::string::npos)
+              {
+                metric_columns.push_back(c);
+                t.metrics.push_back(header[c]);
+              }
+        MorphometricsTable::Row r{cells[group], cells[animal], cells[side], {}};
+        if (r.group.empty() || r.animal.empty())
+          throw InputError(at + "empty group or animal");
+        for (const std::size_t c : metric_columns)
+          r.values.push_back(csv_number(cells[c], header[c], at));
+        t.rows.push_back(std::move(r));
+      }
+    if (t.rows.empty())
+      throw InputError(csv_where(file, header_line) + "no data rows after the header");
+    if (t.metrics.empty())
+      throw InputError(csv_where(file, header_line + 1) + "no numeric metric column");
+    return t;
+  }
+} // namespace jointcal

@@ -1,0 +1,10 @@
+#pragma once
+// `jointcal tradeoff SCENE`: the speed/accuracy study of a scene's fidelity levels, as a table, an
+// HDF5 result, a JSON summary and a figure.
+
+#include <CLI/CLI.hpp>
+
+namespace jointcal
+{
+  void add_tradeoff_command(CLI::App &app, int &status);
+} // namespace jointcal
