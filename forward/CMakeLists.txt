@@ -7,6 +7,9 @@ add_library(jointcal_forward
   output/FieldOutput.cc
   output/ResultFile.cc
   geometry/IdealisedHumerusMesh.cc
+  geometry/AbaqusMesh.cc
+  humerus/HumerusCycleScene.cc
+  humerus/HumerusCycle.cc
   verification/ExactSolutions.cc
   verification/ColumnScenes.cc
   verification/MandelScene.cc

@@ -15,6 +15,7 @@ add_library(jointcal_inverse
   indentation/FitPermeabilityCommand.cc
   indentation/ForwardIndentationCommand.cc
   IndentationDemo.cc
+  humerus/ForwardHumerusCommand.cc
   tradeoff/IndentationTradeoff.cc
   tradeoff/TradeoffCommand.cc
 )

@@ -3,6 +3,7 @@
 #include "forward/verification/Verification.h"
 #include "inverse/IndentationDemo.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
+#include "inverse/humerus/ForwardHumerusCommand.h"
 #include "inverse/indentation/ForwardIndentationCommand.h"
 #include "inverse/statistics/StatsCommand.h"
 #include "inverse/tradeoff/TradeoffCommand.h"
@@ -92,7 +93,7 @@ int main(int argc, char **argv)
     status = run_verifications(name == "all" ? verification_names() : std::vector<std::string>{name}, options);
   });
   add_forward_indentation_command(*forward, status);
-  not_yet(*forward, "humerus", "humerus flexion-extension growth cycle");
+  add_forward_humerus_command(*forward, status);
 
   add_fit_permeability_command(app, status);
   not_yet(app, "fit-growth", "NLopt fit of (k_b, k_m) to epicondyle morphometrics");

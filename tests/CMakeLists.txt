@@ -12,6 +12,7 @@ add_executable(jointcal_tests
   test_evaluation_journal.cc
   test_statistics.cc
   test_tradeoff.cc
+  test_humerus.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)

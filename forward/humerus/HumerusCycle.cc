@@ -1,0 +1,152 @@
+#include "forward/humerus/HumerusCycle.h"
+
+#include "forward/Constraints.h"
+#include "forward/ParameterFile.h"
+
+#include <deal.II/base/quadrature.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <fstream>
+
+namespace jointcal
+{
+  using namespace dealii;
+
+  SurfaceSample sample_surface(const BiphasicSolver<3> &solver)
+  {
+    std::vector<Point<2>> lattice;
+    for (unsigned int j = 0; j < 3; ++j)
+      for (unsigned int i = 0; i < 3; ++i)
+        lattice.emplace_back(0.5 * i, 0.5 * j);
+    const Quadrature<2> nodes(lattice);
+    FEFaceValues<3> fv(solver.fe(), nodes, update_values | update_quadrature_points);
+    const FEValuesExtractors::Vector u(0);
+    std::vector<Tensor<1, 3>> values(nodes.size());
+    SurfaceSample s;
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            fv.reinit(cell, f);
+            fv[u].get_function_values(solver.solution(), values);
+            for (unsigned int q = 0; q < nodes.size(); ++q)
+              {
+                s.points.push_back(fv.quadrature_point(q));
+                s.displacement.push_back(values[q]);
+                s.part.push_back(cell->face(f)->boundary_id());
+              }
+          }
+    return s;
+  }
+
+  void write_surface_vtk(const SurfaceSample &s, const std::string &file)
+  {
+    std::ofstream out(file);
+    if (!out)
+      throw InputError(file + ": cannot write the surface file");
+    const std::size_t n = s.points.size(), faces = n / 9;
+    out << "# vtk DataFile Version 4.2\njointcal humerus surface (reference positions, um)\nASCII\n"
+           "DATASET UNSTRUCTURED_GRID\nPOINTS " << n << " float\n";
+    out.precision(9);
+    for (const auto &p : s.points)
+      out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    out << "CELLS " << 4 * faces << ' ' << 20 * faces << '\n';
+    for (std::size_t f = 0; f < faces; ++f)
+      for (const unsigned int corner : {0u, 1u, 3u, 4u})
+        {
+          const std::size_t a = 9 * f + corner;
+          out << "4 " << a << ' ' << a + 1 << ' ' << a + 4 << ' ' << a + 3 << '\n';
+        }
+    out << "CELL_TYPES " << 4 * faces << '\n';
+    for (std::size_t k = 0; k < 4 * faces; ++k)
+      out << "9\n";
+    out << "POINT_DATA " << n << "\nFIELD FieldData 1\ndisplacement 3 " << n << " float\n";
+    for (const auto &u : s.displacement)
+      out << u[0] << ' ' << u[1] << ' ' << u[2] << '\n';
+  }
+
+  HumerusCycleResult run_humerus_cycle(const HumerusCycleParameters &p, const MaterialParameters &m,
+                                       const GrowthParameters &g, const SolverParameters &sp,
+                                       const std::function<void(const BiphasicSolver<3> &)> &at_end)
+  {
+    Timer timer;
+    const HumerusCycleScene scene(p);
+    BiphasicSolver<3> solver(scene, m, g, sp);
+    HumerusCycleResult r;
+    r.dofs = unsigned(solver.dof_handler().n_dofs());
+    r.cells = solver.triangulation().n_active_cells();
+
+    // Tracked points: the vertices nearest the cap centre (the origin) and the distal tip, and for
+    // each patch the surface vertex nearest its start.
+    double nearest_origin = std::numeric_limits<double>::max();
+    Point<3> centre;
+    for (const auto &v : solver.triangulation().get_vertices())
+      if (v.norm() < nearest_origin)
+        nearest_origin = v.norm(), centre = v;
+    r.tracked_points.push_back(centre);
+    Point<3> tip;
+    for (const auto &v : solver.triangulation().get_vertices())
+      if (v[2] > tip[2])
+        tip = v;
+    r.tracked_points.push_back(tip);
+    for (const ContactPatch *patch : {&p.radius_patch, &p.ulna_patch})
+      {
+        const Tensor<1, 3> c = scene.patch_centre(*patch, 0.0);
+        double best = -2;
+        Point<3> nearest;
+        for (const auto &cell : solver.triangulation().active_cell_iterators())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary() && face->boundary_id() != humerus_boundary::bottom)
+              for (const unsigned int v : face->vertex_indices())
+                {
+                  const Point<3> &x = face->vertex(v);
+                  const double cosine = c * x / x.norm();
+                  if (cosine > best)
+                    best = cosine, nearest = x;
+                }
+        r.tracked_points.push_back(nearest);
+      }
+    std::vector<types::global_dof_index> pressure_dofs;
+    std::vector<std::array<types::global_dof_index, 3>> displacement_dofs;
+    for (const auto &x : r.tracked_points)
+      {
+        pressure_dofs.push_back(vertex_dof(solver.dof_handler(), x, pressure_component));
+        displacement_dofs.push_back({{vertex_dof(solver.dof_handler(), x, ux), vertex_dof(solver.dof_handler(), x, uy),
+                                      vertex_dof(solver.dof_handler(), x, uz)}});
+      }
+    r.tracked_pressure.resize(r.tracked_points.size());
+    r.tracked_displacement.resize(r.tracked_points.size());
+
+    solver.run([&](const BiphasicSolver<3> &s) {
+      r.times.push_back(s.time());
+      for (std::size_t k = 0; k < pressure_dofs.size(); ++k)
+        {
+          r.tracked_pressure[k].push_back(s.solution()[pressure_dofs[k]]);
+          const auto &d = displacement_dofs[k];
+          r.tracked_displacement[k].push_back(
+            std::sqrt(std::pow(s.solution()[d[0]], 2) + std::pow(s.solution()[d[1]], 2) + std::pow(s.solution()[d[2]], 2)));
+        }
+      if (s.time() <= p.load_end_s * (1 + 1e-12))
+        for (types::global_dof_index i = 0; i < s.n_displacement_dofs(); ++i)
+          r.max_load_displacement_um = std::max(r.max_load_displacement_um, std::abs(s.solution()[i]));
+    });
+
+    r.surface = sample_surface(solver);
+    for (const auto &u : r.surface.displacement)
+      r.max_displacement_um = std::max(r.max_displacement_um, u.norm());
+    for (const auto &h : solver.history())
+      {
+        r.theta.push_back(h.theta);
+        r.stimulus_integral.push_back(h.stimulus_integral);
+      }
+    if (at_end)
+      at_end(solver);
+    r.statistics = solver.statistics();
+    r.seconds = timer.wall_time();
+    return r;
+  }
+} // namespace jointcal

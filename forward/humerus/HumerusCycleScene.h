@@ -1,0 +1,68 @@
+#pragma once
+// MODEL.md scene 1: the humerus under one flexion–extension cycle. Two contact patches (radius
+// side and ulna side) sweep along great circles of the head and press with an intensity that
+// doubles at peak flexion; statically determinate supports at the flat proximal cut let the
+// shaft grow outwards freely; drained shaft and head over an undrained bottom (or a variant).
+
+#include "forward/Scene.h"
+
+#include <string>
+
+namespace jointcal
+{
+  namespace humerus_boundary
+  {
+    constexpr dealii::types::boundary_id bottom = 0, shaft = 1, head = 2; // bottom: the proximal cut
+  }
+
+  struct ContactPatch
+  {
+    double polar_start_deg, polar_end_deg;     // φ from +z
+    double azimuth_start_deg, azimuth_end_deg; // θ from +x
+    double angular_radius;                     // ρ [rad]
+  };
+
+  struct HumerusCycleParameters
+  {
+    std::string mesh;                 // Abaqus .inp in µm; empty: the idealised humerus (in final µm)
+    double grid_scale = 2.5;          // coordinates × this (the real mesh only)
+    std::string drainage = "shaft and head"; // | everywhere | bottom (the faces with p = 0)
+    unsigned int cycles = 1;          // N within the loading time
+    double load_end_s = 1.0;          // T
+    double time_step_s = 0.01;
+    unsigned int unload_steps = 1;    // no-load steps after T
+    double q_max_kPa = -10, q_min_kPa = -20; // q(t) between them; q_min at peak flexion
+    ContactPatch radius_patch{60, 100, 195, 190, 0.4};
+    ContactPatch ulna_patch{45, 55, 95, 120, 0.1};
+    double support_offset_um = 20;    // the anti-rotation vertex is at least this far (unscaled) from the axis
+
+    void validate() const;            // throws InputError naming the parameter
+  };
+
+  class HumerusCycleScene : public Scene<3>
+  {
+  public:
+    explicit HumerusCycleScene(const HumerusCycleParameters &p);
+
+    std::string name() const override { return "humerus cycle"; }
+    void make_mesh(dealii::Triangulation<3> &tria) const override;
+    void constrain(const dealii::DoFHandler<3> &dof, double t, dealii::AffineConstraints<double> &c) const override;
+    bool is_loaded(dealii::types::boundary_id b) const override { return b != humerus_boundary::bottom; }
+    dealii::Tensor<1, 3> traction(const dealii::Point<3> &X, const dealii::Tensor<1, 3> &N, dealii::types::boundary_id,
+                                  double t) const override;
+    double end_time() const override;
+    std::vector<double> output_times() const override;
+    // No growth in the first (load application) step nor in the no-load steps.
+    bool growth_active(double t_begin, double t_end) const override;
+
+    // q(t) [kPa], and the patch centre (unit vector) at time t.
+    double intensity(double t) const;
+    dealii::Tensor<1, 3> patch_centre(const ContactPatch &patch, double t) const;
+    // The two support vertices of MODEL.md (reference positions, µm): the bottom vertex nearest the
+    // axis (u_x = u_y = 0) and the one that stops the rotation about z (u_x = 0).
+    std::pair<dealii::Point<3>, dealii::Point<3>> support_vertices(const dealii::Triangulation<3> &tria) const;
+
+  private:
+    HumerusCycleParameters p_;
+  };
+} // namespace jointcal

@@ -1,0 +1,153 @@
+#include "inverse/humerus/ForwardHumerusCommand.h"
+
+#include "forward/ParameterFile.h"
+#include "forward/humerus/HumerusCycle.h"
+#include "forward/output/FieldOutput.h"
+
+#include <deal.II/base/hdf5.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <cstdio>
+#include <memory>
+
+namespace jointcal
+{
+  namespace
+  {
+    struct ForwardHumerusSettings
+    {
+      std::string config, output = "humerus-cycle.h5", vtu, surface_vtk;
+      HumerusCycleParameters scene;
+      double kb = -1, km = -1; // < 0: the configuration's
+      bool verbose = false;
+    };
+
+    std::vector<double> flatten(const std::vector<dealii::Point<3>> &points)
+    {
+      std::vector<double> v;
+      for (const auto &p : points)
+        v.insert(v.end(), {p[0], p[1], p[2]});
+      return v;
+    }
+
+    void write_result(const std::string &file, const ForwardHumerusSettings &s, const GrowthParameters &g,
+                      const HumerusCycleResult &r)
+    {
+      using namespace dealii;
+      HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+      auto in = h5.create_group("inputs");
+      in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
+      in.set_attribute("grid_scale", s.scene.grid_scale);
+      in.set_attribute("drainage", s.scene.drainage);
+      in.set_attribute("growth_law", g.law);
+      in.set_attribute("biological_rate_per_s", g.biological_rate);
+      in.set_attribute("mechanical_rate_per_kPa_s", g.mechanical_rate);
+      in.set_attribute("units", std::string("um, s, kPa"));
+      auto surface = h5.create_group("surface");
+      surface.set_attribute("layout", std::string("per boundary face its 3 x 3 Q2 node lattice, index i + 3 j"));
+      surface.write_dataset("reference_um", flatten(r.surface.points));
+      std::vector<double> u, part;
+      for (std::size_t i = 0; i < r.surface.points.size(); ++i)
+        {
+          u.insert(u.end(), {r.surface.displacement[i][0], r.surface.displacement[i][1], r.surface.displacement[i][2]});
+          part.push_back(r.surface.part[i]);
+        }
+      surface.write_dataset("displacement_um", u);
+      surface.write_dataset("boundary_part", part);
+      auto growth = h5.create_group("growth");
+      growth.write_dataset("theta", r.theta);
+      growth.write_dataset("stimulus_integral_kPa_s", r.stimulus_integral);
+      auto tracked = h5.create_group("tracked");
+      tracked.set_attribute("points", std::string("cap centre, distal tip, start of the radius patch, start of the ulna patch"));
+      tracked.write_dataset("reference_um", flatten(r.tracked_points));
+      tracked.write_dataset("time_s", r.times);
+      for (std::size_t k = 0; k < r.tracked_pressure.size(); ++k)
+        {
+          tracked.write_dataset("pressure_kPa_" + std::to_string(k), r.tracked_pressure[k]);
+          tracked.write_dataset("displacement_norm_um_" + std::to_string(k), r.tracked_displacement[k]);
+        }
+      auto stats = h5.create_group("statistics");
+      stats.set_attribute("seconds", r.seconds);
+      stats.set_attribute("dofs", r.dofs);
+      stats.set_attribute("newton_iterations", r.statistics.newton_iterations);
+      stats.set_attribute("factorisations", r.statistics.factorisations);
+    }
+
+    int run_forward_humerus(ForwardHumerusSettings s)
+    {
+      dealii::ParameterHandler prm;
+      MaterialParameters::declare(prm);
+      GrowthParameters::declare(prm);
+      SolverParameters::declare(prm);
+      if (!s.config.empty())
+        parse_parameter_file(prm, s.config);
+      MaterialParameters m;
+      m.parse(prm);
+      GrowthParameters g;
+      g.parse(prm);
+      SolverParameters sp;
+      sp.parse(prm);
+      if (s.config.empty()) // embedded defaults: the paper's pressure-driven growth, fixed steps, factor reuse
+        {
+          g.law = "pressure";
+          sp.adaptive_time_step = false;
+          sp.reuse_factorisation = true;
+        }
+      if (s.kb >= 0)
+        g.biological_rate = s.kb;
+      if (s.km >= 0)
+        g.mechanical_rate = s.km;
+      g.validate();
+      sp.time_step = s.scene.time_step_s;
+      sp.verbose = s.verbose;
+      std::fprintf(stderr, "humerus cycle on %s: k_b = %g 1/s, k_m = %g 1/(kPa s), drainage: %s\n",
+                   s.scene.mesh.empty() ? "the idealised humerus" : s.scene.mesh.c_str(), g.biological_rate,
+                   g.mechanical_rate, s.scene.drainage.c_str());
+      const HumerusCycleResult r = run_humerus_cycle(s.scene, m, g, sp, [&](const BiphasicSolver<3> &solver) {
+        if (!s.vtu.empty())
+          write_vtu(solver, s.vtu);
+      });
+      std::printf("%u cells, %u dofs: %u steps, %u Newton iterations, %u factorisations, %.1f s\n", r.cells, r.dofs,
+                  r.statistics.steps, r.statistics.newton_iterations, r.statistics.factorisations, r.seconds);
+      std::printf("largest displacement: %.4g um during loading, %.4g um at the end of the cycle; cap centre "
+                  "|u| = %.4g um after the first step\n",
+                  r.max_load_displacement_um, r.max_displacement_um, r.tracked_displacement[0].front());
+      double theta_max = 0, stimulus_max = 0;
+      for (std::size_t q = 0; q < r.theta.size(); ++q)
+        theta_max = std::max(theta_max, r.theta[q] - 1), stimulus_max = std::max(stimulus_max, r.stimulus_integral[q]);
+      std::printf("growth: max (theta - 1) = %.4g, max integral of <p> dt = %.4g kPa s\n", theta_max, stimulus_max);
+      write_result(s.output, s, g, r);
+      std::printf("wrote %s", s.output.c_str());
+      if (!s.vtu.empty())
+        std::printf(", %s", s.vtu.c_str());
+      if (!s.surface_vtk.empty())
+        {
+          write_surface_vtk(r.surface, s.surface_vtk);
+          std::printf(", %s", s.surface_vtk.c_str());
+        }
+      std::printf("\n");
+      return 0;
+    }
+  } // namespace
+
+  void add_forward_humerus_command(CLI::App &forward, int &status)
+  {
+    auto s = std::make_shared<ForwardHumerusSettings>();
+    auto *cmd = forward.add_subcommand("humerus", "one flexion-extension growth cycle of the humerus (MODEL.md scene 1)");
+    cmd->add_option("--mesh", s->scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus), e.g. "
+                                             "../shared/data/humerus/humerus_mesh_17dpa_coarse.inp")
+      ->check(CLI::ExistingFile);
+    cmd->add_option("--grid-scale", s->scene.grid_scale, "mesh coordinates x this (default 2.5)");
+    cmd->add_option("--drainage", s->scene.drainage, "faces with p = 0: 'shaft and head' (default) | everywhere | bottom");
+    cmd->add_option("--config", s->config, "parameter file (.prm): material, growth, time stepping, Newton")
+      ->check(CLI::ExistingFile);
+    cmd->add_option("--kb", s->kb, "biological growth rate k_b [1/s] (default 2e-5)");
+    cmd->add_option("--km", s->km, "mechanical growth rate k_m [1/(kPa s)] (default 1e-5)");
+    cmd->add_option("--output", s->output, "HDF5 result (default humerus-cycle.h5)");
+    cmd->add_option("--vtu", s->vtu, "ParaView file of the end of the cycle");
+    cmd->add_option("--surface-vtk", s->surface_vtk, "legacy-VTK boundary surface with the displacement "
+                                                     "(the layout of the published results)");
+    cmd->add_flag("--verbose", s->verbose, "print every Newton iteration");
+    cmd->callback([s, &status]() { status = run_forward_humerus(*s); });
+  }
+} // namespace jointcal
