@@ -386,14 +386,11 @@ namespace jointcal
     // Converged when each block is below the tolerance relative to the largest residual or
     // term size of that block seen in the run.
     const auto converged = [&](double a, double b) { return a <= tol * scale_u_ && b <= tol * scale_p_; };
-    // Contraction: the worst ratio new/old over the blocks that are not converged yet.
+    // Contraction: new/old of the larger block residual relative to its scale. (A ratio per block
+    // misreads a block that starts near zero, e.g. the mass balance after a load change, as
+    // divergence, and refactorises for nothing.)
     const auto contraction = [&](double a, double b) {
-      double c = 0;
-      if (ru > tol * scale_u_)
-        c = std::max(c, a / ru);
-      if (rp > tol * scale_p_)
-        c = std::max(c, b / rp);
-      return c;
+      return std::max(a / scale_u_, b / scale_p_) / std::max(ru / scale_u_, rp / scale_p_);
     };
 
     Vector<double> update(dof_.n_dofs()), trial(dof_.n_dofs()), current_residual(dof_.n_dofs());
@@ -451,6 +448,9 @@ namespace jointcal
                     break;
                   }
                 // stale factors, no contraction: refactorise at the current point, new direction
+                if (prm_.verbose)
+                  std::fprintf(stderr, "      stale factorisation: |R_u| = %.3e, |R_p| = %.3e (contraction %.3g): "
+                                       "refactorised\n", ru_t, rp_t, contraction(ru_t, rp_t));
                 residual_ = current_residual;
                 jacobian_here = false;
                 refresh();

@@ -21,6 +21,7 @@
 #include "forward/Scene.h"
 #include "forward/SolverParameters.h"
 
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -87,10 +88,11 @@ namespace jointcal
 
   private:
     bool newton(unsigned int &iterations);
-    // Modified Newton may keep the factors: they exist and were made with this step length.
+    // Modified Newton may keep the factors: they exist and were made with this step length (to
+    // round-off: a step that lands on an output time differs from the nominal one in its last bits).
     bool factorisation_reusable() const
     {
-      return prm_.reuse_factorisation && factorisation_valid_ && factorised_dt_ == dt_;
+      return prm_.reuse_factorisation && factorisation_valid_ && std::abs(factorised_dt_ - dt_) <= 1e-9 * dt_;
     }
     void commit_step(bool grow);
     void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;

@@ -101,6 +101,8 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
     }
   // Newton stops at 1e-10 of the residual scale: measured 1.0e-9 of the largest displacement.
   EXPECT_LT(worst, 1e-8 * largest) << "largest displacement " << largest << " um";
+  // Stress-free: no pore pressure (a support that constrained the dilation would give p of order
+  // λ(ϑ − 1) = 40 kPa).
   for (const auto &history : r.tracked_pressure)
-    EXPECT_LT(std::abs(history.back()), 1e-9); // stress-free: no pore pressure
+    EXPECT_LT(std::abs(history.back()), 1e-6 * m.lame_lambda * growth);
 }
