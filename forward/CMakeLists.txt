@@ -10,6 +10,8 @@ add_library(jointcal_forward
   geometry/AbaqusMesh.cc
   humerus/HumerusCycleScene.cc
   humerus/HumerusCycle.cc
+  morphometrics/SurfaceMap.cc
+  morphometrics/EpicondyleMetrics.cc
   verification/ExactSolutions.cc
   verification/ColumnScenes.cc
   verification/MandelScene.cc
@@ -22,4 +24,4 @@ add_library(jointcal_forward
 )
 jointcal_target(jointcal_forward)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
-target_link_libraries(jointcal_forward ${UMFPACK_LIBRARY})
+target_link_libraries(jointcal_forward ${UMFPACK_LIBRARY} Ceres::ceres)

@@ -13,6 +13,7 @@ add_executable(jointcal_tests
   test_statistics.cc
   test_tradeoff.cc
   test_humerus.cc
+  test_morphometrics.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)

@@ -1,0 +1,199 @@
+#include "forward/morphometrics/SurfaceMap.h"
+
+#include "forward/ParameterFile.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace jointcal
+{
+  using dealii::Point;
+
+  namespace
+  {
+    // Radial residual ρ − R of a point about a vertical axis through (x0, y0) (step 3).
+    struct RadialResidual
+    {
+      double x, y;
+      template <typename T>
+      bool operator()(const T *axis, const T *radius, T *r) const
+      {
+        r[0] = ceres::sqrt((x - axis[0]) * (x - axis[0]) + (y - axis[1]) * (y - axis[1])) - radius[0];
+        return true;
+      }
+    };
+
+    // Distance to a free axis through (x0, y0, z_ref) along (a, b, 1), minus R (the tilt diagnostic).
+    struct TiltedRadialResidual
+    {
+      double x, y, z;
+      template <typename T>
+      bool operator()(const T *axis, const T *radius, T *r) const
+      {
+        const T d[3] = {x - axis[0], y - axis[1], T(z)};
+        const T n = ceres::sqrt(axis[2] * axis[2] + axis[3] * axis[3] + T(1));
+        const T e[3] = {axis[2] / n, axis[3] / n, T(1) / n};
+        const T along = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
+        r[0] = ceres::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - along * along) - radius[0];
+        return true;
+      }
+    };
+
+    ceres::Solver::Summary solve(ceres::Problem &problem)
+    {
+      ceres::Solver::Options o;
+      o.linear_solver_type = ceres::DENSE_QR;
+      o.max_num_iterations = 100;
+      o.function_tolerance = 1e-14;
+      o.parameter_tolerance = 1e-12;
+      o.logging_type = ceres::SILENT;
+      ceres::Solver::Summary s;
+      ceres::Solve(o, &problem, &s);
+      return s;
+    }
+
+    ceres::LossFunction *loss(const std::string &name, double radius)
+    {
+      return name == "huber" ? new ceres::HuberLoss(0.05 * radius) : nullptr;
+    }
+
+    // (x0, y0, R) of the shaft points below z_max − R_guess.
+    void fit_cylinder(const std::vector<Point<3>> &p, double z_max, const SurfaceMapOptions &o, double axis[2],
+                      double &R)
+    {
+      ceres::Problem problem;
+      for (const auto &x : p)
+        if (x[2] < z_max - R)
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RadialResidual, 1, 2, 1>(new RadialResidual{x[0], x[1]}),
+                                   loss(o.cylinder_loss, R), axis, &R);
+      if (problem.NumResidualBlocks() < 3)
+        throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
+      solve(problem);
+    }
+
+    // Linear interpolation over the empty bins of a periodic row (rows with no value stay empty).
+    void fill_row(std::vector<double> &h, unsigned int j)
+    {
+      const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
+      std::vector<unsigned int> filled;
+      for (unsigned int i = 0; i < n; ++i)
+        if (!std::isnan(h[i * m + j]))
+          filled.push_back(i);
+      if (filled.empty() || filled.size() == n)
+        return;
+      for (std::size_t k = 0; k < filled.size(); ++k)
+        {
+          const unsigned int a = filled[k], b = filled[(k + 1) % filled.size()];
+          const unsigned int gap = (b + n - a) % n == 0 ? n : (b + n - a) % n; // bins from a to b
+          for (unsigned int g = 1; g < gap; ++g)
+            h[((a + g) % n) * m + j] = h[a * m + j] + (h[b * m + j] - h[a * m + j]) * g / gap;
+        }
+    }
+
+    // Steps 3–4: the shaft cylinder, started from the median radial distance about the centroid
+    // axis, fitted, then refitted once on the shaft points the fitted radius selects; then the
+    // hemisphere on the point of the distal end nearest the axis.
+    BulletFrame fit_bullet(const std::vector<Point<3>> &points, double z_max, const SurfaceMapOptions &o, double &tilt_deg)
+    {
+      double axis[2] = {0, 0};
+      for (const auto &x : points)
+        axis[0] += x[0] / points.size(), axis[1] += x[1] / points.size();
+      std::vector<double> rho;
+      for (const auto &x : points)
+        rho.push_back(std::hypot(x[0] - axis[0], x[1] - axis[1]));
+      std::nth_element(rho.begin(), rho.begin() + rho.size() / 2, rho.end());
+      double R = rho[rho.size() / 2];
+      fit_cylinder(points, z_max, o, axis, R);
+      fit_cylinder(points, z_max, o, axis, R);
+      if (!(R > 0))
+        throw InputError("morphometrics: the cylinder fit gave no positive radius");
+
+      double tilted[4] = {axis[0], axis[1], 0, 0}, r = R;
+      ceres::Problem problem;
+      for (const auto &x : points)
+        if (x[2] < z_max - R)
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TiltedRadialResidual, 1, 4, 1>(
+                                     new TiltedRadialResidual{x[0], x[1], x[2] - (z_max - R)}),
+                                   nullptr, tilted, &r);
+      solve(problem);
+      tilt_deg = std::atan(std::hypot(tilted[2], tilted[3])) * 180 / M_PI;
+
+      double nearest = std::numeric_limits<double>::max(), z_top = z_max;
+      for (const auto &x : points)
+        if (x[2] > z_max - R)
+          {
+            const double d = std::hypot(x[0] - axis[0], x[1] - axis[1]);
+            if (d < nearest)
+              nearest = d, z_top = x[2];
+          }
+      return {R, axis[0], axis[1], z_top - R};
+    }
+  } // namespace
+
+  SurfaceMap surface_map(std::vector<Point<3>> points, const SurfaceMapOptions &o)
+  {
+    if (points.size() < 10)
+      throw InputError("morphometrics: the surface has " + std::to_string(points.size()) + " points (at least 10)");
+    for (const auto &x : points)
+      if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
+        throw InputError("morphometrics: the surface has a NaN or infinite coordinate");
+    // Step 1: duplicated points (shared edges of sampled faces) are counted once.
+    double z_min = std::numeric_limits<double>::max(), z_max = -z_min;
+    for (const auto &x : points)
+      z_min = std::min(z_min, x[2]), z_max = std::max(z_max, x[2]);
+    const double quantum = 1e-9 * (z_max - z_min);
+    auto key = [&](const Point<3> &x) {
+      return std::array<long long, 3>{{std::llround(x[0] / quantum), std::llround(x[1] / quantum), std::llround(x[2] / quantum)}};
+    };
+    std::sort(points.begin(), points.end(), [&](const Point<3> &a, const Point<3> &b) { return key(a) < key(b); });
+    points.erase(std::unique(points.begin(), points.end(), [&](const Point<3> &a, const Point<3> &b) { return key(a) == key(b); }),
+                 points.end());
+
+    // Step 2: trim the proximal end.
+    const double cut = z_min + o.trim_fraction * (z_max - z_min);
+    points.erase(std::remove_if(points.begin(), points.end(), [&](const Point<3> &x) { return x[2] < cut; }), points.end());
+
+    SurfaceMap map;
+    map.frame = o.frame.radius > 0 ? o.frame : fit_bullet(points, z_max, o, map.tilt_deg);
+    const double R = map.frame.radius, axis[2] = {map.frame.axis_x, map.frame.axis_y};
+
+    // Steps 5–7: signed normalised distance, unwrapped, binned (mean per bin), rows filled.
+    const double s = SurfaceMap::bin_width(), H = o.shaft_height;
+    const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
+    std::vector<double> sum(n * m, 0.0);
+    std::vector<unsigned int> count(n * m, 0);
+    for (const auto &x : points)
+      {
+        const double dx = x[0] - axis[0], dy = x[1] - axis[1], dz = x[2] - map.frame.cap_centre_z;
+        double h, Y;
+        if (dz <= 0)
+          {
+            h = (std::hypot(dx, dy) - R) / R;
+            Y = H + dz / R;
+            if (Y < 0)
+              continue;
+          }
+        else
+          {
+            const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+            h = (d - R) / R;
+            Y = H + std::asin(std::min(1.0, dz / d));
+          }
+        const long i = (std::lround((std::atan2(dy, dx) + M_PI) / s) - 1 + long(n)) % long(n);
+        const unsigned int j = std::min<unsigned int>(unsigned(std::lround(Y / s)), m - 1);
+        sum[i * m + j] += h;
+        ++count[i * m + j];
+        ++map.points_used;
+      }
+    map.h.assign(n * m, std::numeric_limits<double>::quiet_NaN());
+    for (unsigned int k = 0; k < n * m; ++k)
+      if (count[k] > 0)
+        map.h[k] = sum[k] / count[k];
+    for (unsigned int j = 0; j < m; ++j)
+      fill_row(map.h, j);
+    return map;
+  }
+} // namespace jointcal

@@ -1,0 +1,49 @@
+#pragma once
+// MORPHOMETRICS.md steps 2–7: a humerus surface (points in the aligned frame: z proximo-distal with
+// the distal end at max z, lateral at +y) → trimmed, cylinder-fitted, capped by a hemisphere →
+// the signed normalised distance h unwrapped onto the 2-D surface map.
+//
+// Map convention (that of ../shared/data/maps/heatmap_means.h5): square bins of width
+// s = 2π/209; column i sits at azimuth θ_i = −π + (i + 1)s (i = 0 … 208, periodic), row j at the
+// proximo-distal coordinate Y_j = j s (j = 0 … 151; Y ≤ 3 on the shaft, 3 + elevation on the cap).
+// A point goes to the bin whose coordinates are nearest (bins centred on them).
+
+#include <deal.II/base/point.h>
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  // The reference "bullet": the shaft cylinder (axis along z through (axis_x, axis_y), radius) capped
+  // by the hemisphere centred on the axis at cap_centre_z; in the input's units.
+  struct BulletFrame
+  {
+    double radius = 0, axis_x = 0, axis_y = 0, cap_centre_z = 0;
+  };
+
+  struct SurfaceMapOptions
+  {
+    double trim_fraction = 0.02;  // of the z-extent, cut at the proximal end (FE 0.02, segmented 0.2)
+    double shaft_height = 3.0;    // H, radii of shaft under the cap
+    std::string cylinder_loss = "none"; // none | huber (scale 0.05 R) for the cylinder fit
+    BulletFrame frame;            // radius > 0: use this frame instead of fitting steps 3–4
+  };
+
+  struct SurfaceMap
+  {
+    static constexpr unsigned int n_azimuth = 209, n_height = 152;
+    static double bin_width() { return 2 * M_PI / n_azimuth; }
+    static double azimuth(unsigned int i) { return -M_PI + (i + 1) * bin_width(); }
+    static double height(unsigned int j) { return j * bin_width(); }
+    std::vector<double> h;        // [i * n_height + j], NaN = empty bin
+    double at(unsigned int i, unsigned int j) const { return h[i * n_height + j]; }
+
+    BulletFrame frame;            // fitted (or given)
+    double tilt_deg = 0;          // of a free-axis cylinder fit (a diagnostic; 0 with a given frame)
+    unsigned int points_used = 0;
+  };
+
+  // Steps 2–7 on a point cloud (duplicates are removed first).
+  SurfaceMap surface_map(std::vector<dealii::Point<3>> points, const SurfaceMapOptions &options);
+} // namespace jointcal
