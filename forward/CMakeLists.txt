@@ -12,6 +12,7 @@ add_library(jointcal_forward
   humerus/HumerusCycle.cc
   morphometrics/SurfaceMap.cc
   morphometrics/EpicondyleMetrics.cc
+  morphometrics/SurfaceInput.cc
   verification/ExactSolutions.cc
   verification/ColumnScenes.cc
   verification/MandelScene.cc

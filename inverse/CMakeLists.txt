@@ -16,6 +16,7 @@ add_library(jointcal_inverse
   indentation/ForwardIndentationCommand.cc
   IndentationDemo.cc
   humerus/ForwardHumerusCommand.cc
+  morphometrics/MorphometricsCommand.cc
   tradeoff/IndentationTradeoff.cc
   tradeoff/TradeoffCommand.cc
 )

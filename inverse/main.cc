@@ -5,6 +5,7 @@
 #include "inverse/indentation/FitPermeabilityCommand.h"
 #include "inverse/humerus/ForwardHumerusCommand.h"
 #include "inverse/indentation/ForwardIndentationCommand.h"
+#include "inverse/morphometrics/MorphometricsCommand.h"
 #include "inverse/statistics/StatsCommand.h"
 #include "inverse/tradeoff/TradeoffCommand.h"
 
@@ -98,7 +99,7 @@ int main(int argc, char **argv)
   add_fit_permeability_command(app, status);
   not_yet(app, "fit-growth", "NLopt fit of (k_b, k_m) to epicondyle morphometrics");
   not_yet(app, "sensitivity", "sensitivity and identifiability analysis");
-  not_yet(app, "morphometrics", "2-D surface map and epicondyle metrics");
+  add_morphometrics_command(app, status);
   add_stats_command(app, status);
   add_tradeoff_command(app, status);
 

@@ -29,3 +29,5 @@ target_compile_definitions(jointcal_tests PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT
 # Command-line end-to-end runs.
 add_test(NAME cli.fit_permeability
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_permeability.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.stats_morphometrics
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stats_morphometrics.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})

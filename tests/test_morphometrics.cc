@@ -3,6 +3,7 @@
 // under scaling and translation along z; the published mean surfaces giving back the published
 // mean maps.
 #include "forward/morphometrics/EpicondyleMetrics.h"
+#include "forward/morphometrics/SurfaceInput.h"
 #include "forward/morphometrics/SurfaceMap.h"
 
 #include <deal.II/base/hdf5.h>
@@ -173,4 +174,20 @@ TEST(Morphometrics, MeanSurfacesGiveBackThePublishedMeanMaps)
       EXPECT_EQ(empty_here, 0u);
       EXPECT_LT(worst, 1e-9);
     }
+}
+
+TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoRealLateralEpicondyle)
+{
+  // MODEL.md: the 17-dpa mesh has no lateral epicondyle. Its published surface (FE frame, turned
+  // 180° about z) shows a medial one near −90° and, on the radius side, only a sliver of 0.011 R²
+  // at the cap top, against 1.02 ± 0.07 R² in the GSK101 group at 33 dpa.
+  std::vector<Point<3>> points = read_vtk_surface(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
+  EXPECT_EQ(points.size(), 896u * 121u); // 11 × 11 per quadrilateral
+  rotate_half_turn_about_z(points);
+  const EpicondyleMetrics m = epicondyle_metrics(surface_map(points, {}));
+  const Feature &medial = m.feature("medial_epicondyle"), &lateral = m.feature("lateral_epicondyle");
+  ASSERT_TRUE(medial.found);
+  EXPECT_NEAR(medial.region.centroid_azimuth_deg, -88, 2);
+  EXPECT_NEAR(medial.region.area, 0.69, 0.01);
+  EXPECT_LT(lateral.region.area, 0.02);
 }

@@ -70,31 +70,40 @@ namespace jointcal
     };
     const std::size_t group = column("group"), animal = column("animal"), side = column("side");
 
-    MorphometricsTable t;
-    std::vector<std::size_t> metric_columns; // numeric columns, decided by the first data row
+    // A column is a metric when any of its cells is a number; then every cell of it must be one.
+    std::vector<std::vector<std::string>> cells;
+    std::vector<std::size_t> lines;
     while (std::getline(in, text))
       {
         ++line_no;
         if (csv_trim(text).empty() || csv_trim(text)[0] == '#')
           continue;
-        const std::vector<std::string> cells = split_csv_line(text);
-        const std::string at = csv_where(file, line_no);
-        if (cells.size() != header.size())
-          throw InputError(at + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
-        if (t.rows.empty())
-          for (std::size_t c = 0; c < header.size(); ++c)
-            if (c != group && c != animal && c != side && !cells[c].empty() &&
-                cells[c].find_first_not_of("0123456789+-.eE") == std::string::npos)
-              {
-                metric_columns.push_back(c);
-                t.metrics.push_back(header[c]);
-              }
-        MorphometricsTable::Row r{cells[group], cells[animal], cells[side], {}};
-        if (r.group.empty() || r.animal.empty())
+        cells.push_back(split_csv_line(text));
+        lines.push_back(line_no);
+        if (cells.back().size() != header.size())
+          throw InputError(csv_where(file, line_no) + std::to_string(cells.back().size()) + " cells, the header has " +
+                           std::to_string(header.size()));
+      }
+    MorphometricsTable t;
+    std::vector<std::size_t> metric_columns;
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (c != group && c != animal && c != side)
+        for (const auto &row : cells)
+          if (!row[c].empty() && row[c].find_first_not_of("0123456789+-.eE") == std::string::npos)
+            {
+              metric_columns.push_back(c);
+              t.metrics.push_back(header[c]);
+              break;
+            }
+    for (std::size_t r = 0; r < cells.size(); ++r)
+      {
+        const std::string at = csv_where(file, lines[r]);
+        MorphometricsTable::Row row{cells[r][group], cells[r][animal], cells[r][side], {}};
+        if (row.group.empty() || row.animal.empty())
           throw InputError(at + "empty group or animal");
         for (const std::size_t c : metric_columns)
-          r.values.push_back(csv_number(cells[c], header[c], at));
-        t.rows.push_back(std::move(r));
+          row.values.push_back(csv_number(cells[r][c], header[c], at));
+        t.rows.push_back(std::move(row));
       }
     if (t.rows.empty())
       throw InputError(csv_where(file, header_line) + "no data rows after the header");

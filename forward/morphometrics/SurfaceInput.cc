@@ -1,0 +1,174 @@
+#include "forward/morphometrics/SurfaceInput.h"
+
+#include "forward/ParameterFile.h"
+
+#include <deal.II/base/hdf5.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace jointcal
+{
+  using dealii::Point;
+
+  namespace
+  {
+    // A whitespace-separated token stream that knows its line, for messages.
+    class Tokens
+    {
+    public:
+      explicit Tokens(const std::string &file) : file_(file), in_(file)
+      {
+        if (!in_)
+          throw InputError(file + ": cannot open the surface file");
+      }
+      bool next(std::string &token)
+      {
+        while (!(line_stream_ >> token))
+          {
+            std::string text;
+            if (!std::getline(in_, text))
+              return false;
+            ++line_;
+            line_stream_.clear();
+            line_stream_.str(text);
+          }
+        return true;
+      }
+      std::string word(const char *what)
+      {
+        std::string t;
+        if (!next(t))
+          throw InputError(where() + "the file ends where " + what + " was expected");
+        return t;
+      }
+      double number(const char *what)
+      {
+        const std::string t = word(what);
+        std::size_t used = 0;
+        double v = 0;
+        try
+          {
+            v = std::stod(t, &used);
+          }
+        catch (const std::exception &)
+          {
+            used = 0;
+          }
+        if (used != t.size() || !std::isfinite(v))
+          throw InputError(where() + "'" + t + "' is not a finite number (" + what + ")");
+        return v;
+      }
+      std::string where() const { return file_ + ":" + std::to_string(line_) + ": "; }
+
+    private:
+      std::string file_;
+      std::ifstream in_;
+      std::istringstream line_stream_;
+      std::size_t line_ = 0;
+    };
+  } // namespace
+
+  std::vector<Point<3>> read_vtk_surface(const std::string &file, const double displacement_scale,
+                                         const unsigned int lattice)
+  {
+    Tokens t(file);
+    std::vector<Point<3>> x;
+    std::vector<std::array<unsigned int, 4>> quads;
+    std::vector<dealii::Tensor<1, 3>> u;
+    for (std::string token; t.next(token);)
+      if (token == "POINTS")
+        {
+          const double n = t.number("the number of points");
+          t.word("the point type");
+          x.resize(std::size_t(n));
+          for (auto &p : x)
+            for (unsigned int d = 0; d < 3; ++d)
+              p[d] = t.number("a coordinate");
+        }
+      else if (token == "CELLS")
+        {
+          const double n = t.number("the number of cells");
+          t.number("the size of the cell list");
+          for (std::size_t c = 0; c < std::size_t(n); ++c)
+            {
+              if (t.number("a cell's vertex count") != 4)
+                throw InputError(t.where() + "only quadrilateral cells (4 vertices) are supported");
+              std::array<unsigned int, 4> q;
+              for (auto &v : q)
+                {
+                  const double k = t.number("a vertex index");
+                  if (k < 0 || k >= x.size() || k != std::floor(k))
+                    throw InputError(t.where() + "vertex index " + std::to_string(k) + " is not one of the " +
+                                     std::to_string(x.size()) + " points");
+                  v = unsigned(k);
+                }
+              quads.push_back(q);
+            }
+        }
+      else if (token == "displacement")
+        {
+          if (t.number("the displacement's components") != 3)
+            throw InputError(t.where() + "the displacement field must have 3 components");
+          const double n = t.number("the displacement's length");
+          if (std::size_t(n) != x.size())
+            throw InputError(t.where() + "the displacement has " + std::to_string(std::size_t(n)) + " values for " +
+                             std::to_string(x.size()) + " points");
+          t.word("the displacement's type");
+          u.resize(x.size());
+          for (auto &v : u)
+            for (unsigned int d = 0; d < 3; ++d)
+              v[d] = t.number("a displacement component");
+        }
+    if (x.empty() || quads.empty())
+      throw InputError(file + ": no POINTS or no CELLS section (a legacy-VTK quadrilateral surface is expected)");
+    if (displacement_scale != 0 && u.empty())
+      throw InputError(file + ": a displacement scale is given but the file has no 'displacement' field");
+    for (std::size_t k = 0; k < u.size(); ++k)
+      x[k] += displacement_scale * u[k];
+
+    std::vector<Point<3>> sampled;
+    for (const auto &q : quads)
+      for (unsigned int j = 0; j < lattice; ++j)
+        for (unsigned int i = 0; i < lattice; ++i)
+          {
+            const double a = double(i) / (lattice - 1), b = double(j) / (lattice - 1);
+            sampled.push_back(Point<3>((1 - a) * (1 - b) * x[q[0]] + a * (1 - b) * x[q[1]] + a * b * x[q[2]] +
+                                       (1 - a) * b * x[q[3]]));
+          }
+    return sampled;
+  }
+
+  std::vector<Point<3>> read_point_cloud(const std::string &file, const std::string &dataset)
+  {
+    std::ifstream probe(file);
+    if (!probe)
+      throw InputError(file + ": cannot open the point-cloud file");
+    dealii::FullMatrix<double> xyz;
+    try
+      {
+        dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
+        xyz = h5.open_dataset(dataset).read<dealii::FullMatrix<double>>();
+      }
+    catch (const std::exception &)
+      {
+        throw InputError(file + ": no readable dataset '" + dataset + "' of shape (points, 3)");
+      }
+    if (xyz.n() != 3)
+      throw InputError(file + ": dataset '" + dataset + "' has " + std::to_string(xyz.n()) + " columns, 3 expected");
+    std::vector<Point<3>> p;
+    for (unsigned int k = 0; k < xyz.m(); ++k)
+      if (std::isfinite(xyz(k, 0)) && std::isfinite(xyz(k, 1)) && std::isfinite(xyz(k, 2)))
+        p.emplace_back(xyz(k, 0), xyz(k, 1), xyz(k, 2));
+    return p;
+  }
+
+  void rotate_half_turn_about_z(std::vector<Point<3>> &points)
+  {
+    for (auto &p : points)
+      p = Point<3>(-p[0], -p[1], p[2]);
+  }
+} // namespace jointcal

@@ -1,0 +1,19 @@
+#pragma once
+// Surfaces for the shape metrics: a legacy-VTK quadrilateral surface (the published layout, with
+// an optional `displacement` point field), sampled on an n × n bilinear lattice per quadrilateral
+// (MORPHOMETRICS.md step 1), or a point cloud from an HDF5 dataset of shape (points, 3).
+
+#include <deal.II/base/point.h>
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  // Points X + displacement_scale · u; throws InputError "FILE:LINE: ..." for malformed files.
+  std::vector<dealii::Point<3>> read_vtk_surface(const std::string &file, double displacement_scale,
+                                                 unsigned int lattice = 11);
+  std::vector<dealii::Point<3>> read_point_cloud(const std::string &file, const std::string &dataset);
+  // The paper's FE frame → the aligned frame of the metrics: 180° about z.
+  void rotate_half_turn_about_z(std::vector<dealii::Point<3>> &points);
+} // namespace jointcal
