@@ -34,6 +34,11 @@ namespace jointcal
             scale = R * std::cos(polar);
             z = cap * std::sin(polar) + (1 - x * x - y * y) * 0.35 * cap * s;
           }
+        // The medial epicondyle: a radial Gaussian bump on the +y side (the ulna side in the
+        // paper's FE frame), centred 0.4 R below the head.
+        const double azimuth = std::atan2(y, x), d_azimuth = std::remainder(azimuth - M_PI / 2, 2 * M_PI),
+                     d_height = (z + 0.4 * R) / R;
+        scale *= 1 + g.medial_bump * std::exp(-(d_azimuth * d_azimuth + d_height * d_height) / (2 * 0.35 * 0.35));
         return Point<3>(scale * x, scale * y, z);
       },
       tria);

@@ -33,7 +33,9 @@ namespace jointcal
   {
     if (p_.mesh.empty())
       {
-        make_idealised_humerus(tria, IdealisedHumerusGeometry{});
+        IdealisedHumerusGeometry g;
+        g.medial_bump = 0.35;
+        make_idealised_humerus(tria, g);
         return;
       }
     read_abaqus_mesh(p_.mesh, p_.grid_scale, tria);
