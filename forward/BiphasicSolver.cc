@@ -9,6 +9,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 
 #include <algorithm>
 #include <cmath>
@@ -347,6 +349,43 @@ namespace jointcal
   }
 
   template <int dim>
+  bool BiphasicSolver<dim>::krylov_step(Vector<double> &update)
+  {
+    if (!direct_.factorised())
+      return false;
+    Timer timer;
+    const Vector<double> rhs = update;
+    update = 0;
+    struct StaleFactors
+    {
+      const DirectSolver &lu;
+      void vmult(Vector<double> &x, const Vector<double> &b) const
+      {
+        x = b;
+        lu.solve(x);
+      }
+    } preconditioner{direct_};
+    SolverControl control(prm_.krylov_iterations, prm_.krylov_tolerance * rhs.l2_norm(), false, false);
+    SolverGMRES<Vector<double>> gmres(control, SolverGMRES<Vector<double>>::AdditionalData(prm_.krylov_iterations + 2));
+    bool converged = true;
+    try
+      {
+        gmres.solve(jacobian_, update, rhs, preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &)
+      {
+        converged = false;
+      }
+    update_constraints_.distribute(update);
+    stats_.krylov_iterations += control.last_step();
+    stats_.solve_seconds += timer.wall_time();
+    if (prm_.verbose)
+      std::fprintf(stderr, "      GMRES on the current Jacobian, stale factors as preconditioner: %u iterations%s\n",
+                   control.last_step(), converged ? "" : ", not converged: refactorising");
+    return converged;
+  }
+
+  template <int dim>
   void BiphasicSolver<dim>::residual_norms(const Vector<double> &r, double &ru, double &rp) const
   {
     ru = rp = 0;
@@ -401,7 +440,7 @@ namespace jointcal
         if (iterations == prm_.max_newton_iterations)
           return false;
 
-        bool fresh = false;
+        bool fresh = false, krylov = false;
         const auto refresh = [&]() {
           if (!jacobian_here)
             assemble(solution_, true);
@@ -447,16 +486,26 @@ namespace jointcal
                     jacobian_here = assemble_matrix;
                     break;
                   }
-                // stale factors, no contraction: refactorise at the current point, new direction
+                // Stale factors, no contraction: the Newton step of the Jacobian at the current point,
+                // by GMRES preconditioned with the stale factors (a few modes that changed are all
+                // it has to correct); refactorise only if that does not converge.
                 if (prm_.verbose)
-                  std::fprintf(stderr, "      stale factorisation: |R_u| = %.3e, |R_p| = %.3e (contraction %.3g): "
-                                       "refactorised\n", ru_t, rp_t, contraction(ru_t, rp_t));
+                  std::fprintf(stderr, "      stale factorisation: |R_u| = %.3e, |R_p| = %.3e (contraction %.3g)\n",
+                               ru_t, rp_t, contraction(ru_t, rp_t));
                 residual_ = current_residual;
-                jacobian_here = false;
-                refresh();
+                assemble(solution_, true);
                 update = current_residual;
                 update *= -1.0;
-                solve_linear(update);
+                krylov = krylov_step(update);
+                if (!krylov)
+                  {
+                    jacobian_here = true;
+                    refresh();
+                    update = current_residual;
+                    update *= -1.0;
+                    solve_linear(update);
+                  }
+                fresh = true; // a step of the current Jacobian
                 alpha = 1.0;
                 continue;
               }
@@ -477,7 +526,8 @@ namespace jointcal
         const double rate = contraction(ru_t, rp_t);
         if (prm_.verbose)
           std::fprintf(stderr, "    t = %.6g s  it %u  |R_u| = %.3e  |R_p| = %.3e  step %.3g  contraction %.3g%s\n",
-                       time_ + dt_, iterations + 1, ru_t, rp_t, alpha, rate, fresh ? "  (new factorisation)" : "");
+                       time_ + dt_, iterations + 1, ru_t, rp_t, alpha, rate,
+                       krylov ? "  (GMRES step)" : fresh ? "  (new factorisation)" : "");
         solution_ = trial;
         ru = ru_t;
         rp = rp_t;

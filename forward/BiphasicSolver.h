@@ -39,6 +39,7 @@ namespace jointcal
   struct SolverStatistics
   {
     unsigned int steps = 0, newton_iterations = 0, cutbacks = 0, factorisations = 0, line_search_halvings = 0;
+    unsigned int krylov_iterations = 0;   // GMRES steps preconditioned by stale factors
     double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
   };
 
@@ -95,6 +96,9 @@ namespace jointcal
       return prm_.reuse_factorisation && factorisation_valid_ && std::abs(factorised_dt_ - dt_) <= 1e-9 * dt_;
     }
     void commit_step(bool grow);
+    // The Newton step J update = rhs (update holds rhs on entry) of the assembled Jacobian, by GMRES
+    // with the stale factorisation as preconditioner; false if it does not converge.
+    bool krylov_step(dealii::Vector<double> &update);
     void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;
 
     const Scene<dim> &scene_;

@@ -23,6 +23,7 @@ namespace jointcal
   {
     umfpack_dl_defaults(control_.data());
     control_[UMFPACK_IRSTEP] = 0;
+    control_[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS;
   }
 
   DirectSolver::~DirectSolver()

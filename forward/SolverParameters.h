@@ -24,7 +24,11 @@ namespace jointcal
     // Modified Newton: keep the factorised Jacobian across iterations and time steps while
     // the residual contracts at least by this factor per iteration; refactorise otherwise.
     bool reuse_factorisation = false;
-    double max_contraction = 0.25;
+    double max_contraction = 0.5;         // (a stale step that does not contract at all gets a GMRES step, below)
+    // When stale factors stop contracting, first try the current Jacobian's Newton step by GMRES with
+    // the stale factors as preconditioner (an assembly and a few solves instead of a factorisation).
+    unsigned int krylov_iterations = 20;  // 0: refactorise at once
+    double krylov_tolerance = 1e-6;       // relative to the right-hand side
 
     bool verbose = false;                 // print every Newton iteration to stderr
 

@@ -18,8 +18,8 @@ namespace jointcal
     // rises like a sphere and ends in a domed top face short of the pole (no degenerate cells).
     Triangulation<2> disc;
     GridGenerator::hyper_ball(disc, Point<2>(), 1.0);
+    disc.refine_global(1); // with the ball's manifolds, so that the new boundary vertices lie on the circle
     disc.reset_all_manifolds();
-    disc.refine_global(1);
     GridGenerator::extrude_triangulation(disc, g.layers + 1, g.layers, tria);
     GridTools::transform(
       [&](const Point<3> &p) {
