@@ -15,6 +15,7 @@ add_library(jointcal_inverse
   indentation/FitPermeabilityCommand.cc
   indentation/ForwardIndentationCommand.cc
   IndentationDemo.cc
+  HumerusDemo.cc
   humerus/ForwardHumerusCommand.cc
   morphometrics/MorphometricsCommand.cc
   tradeoff/IndentationTradeoff.cc

@@ -1,6 +1,7 @@
 // The jointcal command line: one executable, one subcommand per task (DESIGN.md).
 #include "forward/ParameterFile.h"
 #include "forward/verification/Verification.h"
+#include "inverse/HumerusDemo.h"
 #include "inverse/IndentationDemo.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
 #include "inverse/humerus/ForwardHumerusCommand.h"
@@ -72,12 +73,14 @@ int main(int argc, char **argv)
   VerificationOptions options;
 
   auto *demo = app.add_subcommand("demo", "the main job on the embedded defaults: every verification scene "
-                                          "against its exact solution, then an indentation curve fitted by Ceres");
+                                          "against its exact solution, an indentation curve fitted by Ceres, a "
+                                          "humerus growth cycle and shape metrics");
   std::string demo_directory = "jointcal-demo";
   demo->add_option("--output", demo_directory, "directory of the demo's files (default jointcal-demo)");
   demo->callback([&]() {
     status = run_verifications(verification_names(), options);
     status = std::max(status, run_indentation_demo(demo_directory));
+    status = std::max(status, run_humerus_demo(demo_directory));
     std::printf("\ndemo files (result, summary, figure) in %s/\n", demo_directory.c_str());
   });
 

@@ -17,14 +17,6 @@ namespace jointcal
 {
   namespace
   {
-    struct MorphometricsSettings
-    {
-      std::string surface, dataset, frame = "aligned", output = "morphometrics.h5", summary,
-                                    figure = "morphometrics.png";
-      double displacement_scale = 0;
-      SurfaceMapOptions map;
-    };
-
     void write_map(const std::string &file, const MorphometricsSettings &s, const SurfaceMap &map,
                    const EpicondyleMetrics &m)
     {
@@ -65,7 +57,9 @@ namespace jointcal
         }
     }
 
-    int run_morphometrics(const MorphometricsSettings &s)
+  } // namespace
+
+  int run_morphometrics(const MorphometricsSettings &s)
     {
       if (s.frame != "aligned" && s.frame != "fe")
         throw InputError("option --frame: unknown frame '" + s.frame + "' (known: aligned, fe)");
@@ -122,7 +116,6 @@ namespace jointcal
       std::printf("\n");
       return 0;
     }
-  } // namespace
 
   void add_morphometrics_command(CLI::App &app, int &status)
   {
