@@ -492,8 +492,7 @@ namespace jointcal
                 if (prm_.verbose)
                   std::fprintf(stderr, "      stale factorisation: |R_u| = %.3e, |R_p| = %.3e (contraction %.3g)\n",
                                ru_t, rp_t, contraction(ru_t, rp_t));
-                residual_ = current_residual;
-                assemble(solution_, true);
+                assemble(solution_, true); // the Jacobian (and again the residual) at the current point
                 update = current_residual;
                 update *= -1.0;
                 krylov = krylov_step(update);

@@ -82,6 +82,20 @@ namespace jointcal
     }
   } // namespace
 
+  bool parse_number(const std::string &text, double &value)
+  {
+    std::size_t used = 0;
+    try
+      {
+        value = std::stod(text, &used);
+      }
+    catch (const std::exception &)
+      {
+        return false;
+      }
+    return used == text.size();
+  }
+
   void require_positive(const char *name, double value)
   {
     if (!(value > 0.0) || !std::isfinite(value))

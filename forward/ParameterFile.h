@@ -18,6 +18,8 @@ namespace jointcal
   void parse_parameter_text(dealii::ParameterHandler &prm, const std::string &text);
 
   // Range checks: throw InputError "parameter 'SECTION/NAME' = VALUE must ...".
+  // The number a whole string spells (nan and inf included: callers check finiteness); false if none.
+  bool parse_number(const std::string &text, double &value);
   void require_positive(const char *name, double value);
   void require_nonnegative(const char *name, double value);
   void require_open_interval(const char *name, double value, double low, double high);

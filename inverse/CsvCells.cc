@@ -28,19 +28,30 @@ namespace jointcal
 
   std::string csv_where(const std::string &file, std::size_t line) { return file + ":" + std::to_string(line) + ": "; }
 
+  bool next_csv_line(std::istream &in, std::string &text, std::size_t &line_no)
+  {
+    while (std::getline(in, text))
+      {
+        ++line_no;
+        const std::string t = csv_trim(text);
+        if (!t.empty() && t[0] != '#')
+          return true;
+      }
+    return false;
+  }
+
+  std::vector<std::string> csv_row(const std::string &text, const std::size_t header_cells, const std::string &at)
+  {
+    std::vector<std::string> cells = split_csv_line(text);
+    if (cells.size() != header_cells)
+      throw InputError(at + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header_cells));
+    return cells;
+  }
+
   double csv_number(const std::string &cell, const std::string &column, const std::string &at)
   {
-    std::size_t used = 0;
     double v = 0;
-    try
-      {
-        v = std::stod(cell, &used);
-      }
-    catch (const std::exception &)
-      {
-        used = 0;
-      }
-    if (cell.empty() || used != cell.size()) // stod accepts "nan" and "inf"; anything else unparsed is not a number
+    if (!parse_number(cell, v))
       throw InputError(at + "column '" + column + "': '" + cell + "' is not a number");
     if (!std::isfinite(v))
       throw InputError(at + "column '" + column + "': '" + cell + "' is not finite");

@@ -48,19 +48,7 @@ namespace jointcal
       return true;
     }
 
-    bool real(const std::string &s, double &v)
-    {
-      std::size_t used = 0;
-      try
-        {
-          v = std::stod(s, &used);
-        }
-      catch (const std::exception &)
-        {
-          return false;
-        }
-      return used == s.size() && std::isfinite(v);
-    }
+    bool real(const std::string &s, double &v) { return parse_number(s, v) && std::isfinite(v); }
   } // namespace
 
   AbaqusMeshInfo read_abaqus_mesh(const std::string &file, const double scale, dealii::Triangulation<3> &tria)

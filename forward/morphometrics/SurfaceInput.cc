@@ -48,17 +48,8 @@ namespace jointcal
       double number(const char *what)
       {
         const std::string t = word(what);
-        std::size_t used = 0;
         double v = 0;
-        try
-          {
-            v = std::stod(t, &used);
-          }
-        catch (const std::exception &)
-          {
-            used = 0;
-          }
-        if (used != t.size() || !std::isfinite(v))
+        if (!parse_number(t, v) || !std::isfinite(v))
           throw InputError(where() + "'" + t + "' is not a finite number (" + what + ")");
         return v;
       }

@@ -45,15 +45,9 @@ namespace jointcal
 
     std::string text;
     std::size_t line_no = 0;
-    std::vector<std::string> header;
-    while (header.empty() && std::getline(in, text))
-      {
-        ++line_no;
-        if (!csv_trim(text).empty() && csv_trim(text)[0] != '#')
-          header = split_csv_line(text);
-      }
-    if (header.empty())
+    if (!next_csv_line(in, text, line_no))
       throw InputError(file + ":" + std::to_string(line_no) + ": no header row");
+    const std::vector<std::string> header = split_csv_line(text);
     const std::size_t header_line = line_no;
     for (const auto &h : header)
       if (h.find_first_not_of("0123456789.+-eE ") == std::string::npos)
@@ -92,15 +86,10 @@ namespace jointcal
 
     std::vector<IndentationCurve> curves;
     std::map<std::string, std::size_t> by_name;
-    while (std::getline(in, text))
+    while (next_csv_line(in, text, line_no))
       {
-        ++line_no;
-        if (csv_trim(text).empty() || csv_trim(text)[0] == '#')
-          continue;
-        const std::vector<std::string> cells = split_csv_line(text);
         const std::string at = csv_where(file, line_no);
-        if (cells.size() != header.size())
-          throw InputError(at + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+        const std::vector<std::string> cells = csv_row(text, header.size(), at);
         const std::string name = curve_column >= 0 ? cells[curve_column] : file;
         if (name.empty())
           throw InputError(at + "empty curve name");

@@ -52,15 +52,9 @@ namespace jointcal
       throw InputError(file + ": cannot open the file");
     std::string text;
     std::size_t line_no = 0;
-    std::vector<std::string> header;
-    while (header.empty() && std::getline(in, text))
-      {
-        ++line_no;
-        if (!csv_trim(text).empty() && csv_trim(text)[0] != '#')
-          header = split_csv_line(text);
-      }
-    if (header.empty())
+    if (!next_csv_line(in, text, line_no))
       throw InputError(file + ": empty file (no header row)");
+    const std::vector<std::string> header = split_csv_line(text);
     const std::size_t header_line = line_no;
     auto column = [&](const std::string &name) {
       const auto found = std::find(header.begin(), header.end(), name);
@@ -73,16 +67,10 @@ namespace jointcal
     // A column is a metric when any of its cells is a number; then every cell of it must be one.
     std::vector<std::vector<std::string>> cells;
     std::vector<std::size_t> lines;
-    while (std::getline(in, text))
+    while (next_csv_line(in, text, line_no))
       {
-        ++line_no;
-        if (csv_trim(text).empty() || csv_trim(text)[0] == '#')
-          continue;
-        cells.push_back(split_csv_line(text));
+        cells.push_back(csv_row(text, header.size(), csv_where(file, line_no)));
         lines.push_back(line_no);
-        if (cells.back().size() != header.size())
-          throw InputError(csv_where(file, line_no) + std::to_string(cells.back().size()) + " cells, the header has " +
-                           std::to_string(header.size()));
       }
     MorphometricsTable t;
     std::vector<std::size_t> metric_columns;
