@@ -2,6 +2,7 @@ add_library(jointcal_inverse
   FitStatistics.cc
   EvaluationJournal.cc
   CsvCells.cc
+  RunOutputs.cc
   statistics/GroupTests.cc
   statistics/MorphometricsTable.cc
   statistics/GroupStatistics.cc

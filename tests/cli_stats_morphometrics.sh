@@ -32,4 +32,7 @@ if "$jointcal" morphometrics "$out/bad.csv" --figure "" --output "$out/x.h5" 2> 
   echo "bad surface accepted"; exit 1
 fi
 grep -q "no POINTS or no CELLS section" "$out/err2.txt"
+if "$jointcal" stats "$data/morphometrics/humeri_morphometrics.csv" --summary "$out/no/such/dir/s.json" \
+  > /dev/null 2> "$out/err3.txt"; then echo "unwritable summary accepted"; exit 1; fi
+grep -q "no/such/dir/s.json: cannot write the summary" "$out/err3.txt"
 echo "cli stats and morphometrics: ok"

@@ -2,9 +2,9 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/indentation/IndentationCsv.h"
+#include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -79,22 +79,10 @@ namespace jointcal
 
     std::vector<std::string> outputs = {s.output};
     write_permeability_fit_result(s.output, inputs, o, r);
-    if (!s.figure.empty())
-      {
-        const std::string script = std::string(JOINTCAL_SOURCE_DIR) + "/reports/permeability_fit.py";
-        const std::string cmd = "/usr/bin/python3 '" + script + "' '" + s.output + "' '" + s.figure + "'";
-        if (std::system(cmd.c_str()) == 0)
-          outputs.push_back(s.figure);
-        else
-          std::fprintf(stderr, "warning: the figure was not drawn (%s failed; it needs python3-matplotlib and "
-                               "python3-h5py)\n", cmd.c_str());
-      }
+    draw_report_figure("permeability_fit.py", s.output, s.figure, outputs);
     if (!s.summary.empty())
-      write_permeability_fit_summary(s.summary, r, outputs);
-    std::printf("wrote %s", s.output.c_str());
-    for (std::size_t i = 1; i < outputs.size(); ++i)
-      std::printf(", %s", outputs[i].c_str());
-    std::printf("%s%s\n", s.summary.empty() ? "" : ", ", s.summary.c_str());
+      write_json_summary(s.summary, permeability_fit_summary(r), outputs);
+    print_outputs(outputs);
     return r.converged ? 0 : 1;
   }
 

@@ -1,6 +1,7 @@
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -171,8 +172,7 @@ namespace jointcal
       }
   }
 
-  void write_permeability_fit_summary(const std::string &file, const PermeabilityFitResult &r,
-                                      const std::vector<std::string> &outputs)
+  nlohmann::json permeability_fit_summary(const PermeabilityFitResult &r)
   {
     nlohmann::json j;
     j["command"] = "fit-permeability";
@@ -182,20 +182,15 @@ namespace jointcal
     j["fluid_viscosity_kPa_s"] = r.material.fluid_viscosity;
     for (const auto &e : r.estimates)
       {
-        auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-        j["estimates"][e.name] = {{"value", e.value}, {"unit", e.unit}, {"lower95", finite(e.lower)},
-                                  {"upper95", finite(e.upper)}, {"interval", e.interval}, {"determined", e.determined}};
+        j["estimates"][e.name] = {{"value", e.value}, {"unit", e.unit}, {"lower95", finite_or_null(e.lower)},
+                                  {"upper95", finite_or_null(e.upper)}, {"interval", e.interval}, {"determined", e.determined}};
         if (e.upper_with_model > 0)
           {
-            j["estimates"][e.name]["lower95_with_model_accuracy"] = finite(e.lower_with_model);
-            j["estimates"][e.name]["upper95_with_model_accuracy"] = finite(e.upper_with_model);
+            j["estimates"][e.name]["lower95_with_model_accuracy"] = finite_or_null(e.lower_with_model);
+            j["estimates"][e.name]["upper95_with_model_accuracy"] = finite_or_null(e.upper_with_model);
           }
       }
     j["warnings"] = r.warnings;
-    j["outputs"] = outputs;
-    std::ofstream out(file);
-    if (!out)
-      throw InputError(file + ": cannot write the summary");
-    out << j.dump(2) << '\n';
+    return j;
   }
 } // namespace jointcal

@@ -5,6 +5,8 @@
 #include "inverse/indentation/PermeabilityFit.h"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -22,6 +24,6 @@ namespace jointcal
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out);
   void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
                                      const PermeabilityFitResult &r);
-  void write_permeability_fit_summary(const std::string &file, const PermeabilityFitResult &r,
-                                      const std::vector<std::string> &outputs);
+  // The summary's content (estimates with units and intervals, status, warnings); RunOutputs writes it.
+  nlohmann::json permeability_fit_summary(const PermeabilityFitResult &r);
 } // namespace jointcal

@@ -3,14 +3,13 @@
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceInput.h"
+#include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <memory>
 
 namespace jointcal
@@ -85,15 +84,7 @@ namespace jointcal
 
       write_map(s.output, s, map, m);
       std::vector<std::string> outputs = {s.output};
-      if (!s.figure.empty())
-        {
-          const std::string script = std::string(JOINTCAL_SOURCE_DIR) + "/reports/surface_map.py";
-          const std::string cmd = "/usr/bin/python3 '" + script + "' '" + s.output + "' '" + s.figure + "'";
-          if (std::system(cmd.c_str()) == 0)
-            outputs.push_back(s.figure);
-          else
-            std::fprintf(stderr, "warning: the figure was not drawn (%s failed)\n", cmd.c_str());
-        }
+      draw_report_figure("surface_map.py", s.output, s.figure, outputs);
       if (!s.summary.empty())
         {
           nlohmann::json j;
@@ -105,15 +96,10 @@ namespace jointcal
           for (const auto &f : m.features)
             j["features"][f.name] = {{"found", f.found}, {"area", f.region.area}, {"volume", f.region.volume},
                                      {"centroid_azimuth_deg", f.region.centroid_azimuth_deg}};
-          j["outputs"] = outputs;
           j["status"] = "done";
-          std::ofstream(s.summary) << j.dump(2) << '\n';
-          outputs.push_back(s.summary);
+          write_json_summary(s.summary, j, outputs);
         }
-      std::printf("wrote");
-      for (std::size_t i = 0; i < outputs.size(); ++i)
-        std::printf("%s %s", i ? "," : "", outputs[i].c_str());
-      std::printf("\n");
+      print_outputs(outputs);
       return 0;
     }
 

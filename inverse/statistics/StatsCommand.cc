@@ -1,13 +1,12 @@
 #include "inverse/statistics/StatsCommand.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/RunOutputs.h"
 #include "inverse/statistics/GroupStatistics.h"
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 namespace jointcal
@@ -43,7 +42,6 @@ namespace jointcal
 
     nlohmann::json to_json(const std::vector<MetricStatistics> &all)
     {
-      auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
       nlohmann::json metrics;
       for (const auto &s : all)
         {
@@ -51,8 +49,8 @@ namespace jointcal
           for (std::size_t g = 0; g < s.groups.size(); ++g)
             m["groups"][s.groups[g]] = {{"n", s.summaries[g].n}, {"mean", s.summaries[g].mean},
                                         {"sd", s.summaries[g].sd}, {"se", s.summaries[g].se},
-                                        {"shapiro_wilk_W", number(s.normality[g].statistic)},
-                                        {"shapiro_wilk_p", number(s.normality[g].p)}};
+                                        {"shapiro_wilk_W", finite_or_null(s.normality[g].statistic)},
+                                        {"shapiro_wilk_p", finite_or_null(s.normality[g].p)}};
           m["anova"] = {{"F", s.anova.statistic}, {"df", {s.anova.df1, s.anova.df2}}, {"p", s.anova.p}};
           m["kruskal_wallis"] = {{"H", s.kruskal_wallis.statistic}, {"df", s.kruskal_wallis.df1},
                                  {"p", s.kruskal_wallis.p}};
@@ -93,9 +91,9 @@ namespace jointcal
       if (!s.summary.empty())
         {
           j["status"] = "done";
-          j["outputs"] = {s.summary};
-          std::ofstream(s.summary) << j.dump(2) << '\n';
-          std::printf("wrote %s\n", s.summary.c_str());
+          std::vector<std::string> outputs; // the summary is the only file
+          write_json_summary(s.summary, j, outputs);
+          print_outputs(outputs);
         }
       return 0;
     }

@@ -1,6 +1,7 @@
 #include "inverse/tradeoff/TradeoffCommand.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/RunOutputs.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
 
 #include <deal.II/base/hdf5.h>
@@ -9,8 +10,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -111,15 +110,7 @@ namespace jointcal
 
       write_result(s.output, t, s.config);
       std::vector<std::string> outputs = {s.output};
-      if (!s.figure.empty())
-        {
-          const std::string script = std::string(JOINTCAL_SOURCE_DIR) + "/reports/tradeoff_indentation.py";
-          const std::string cmd = "/usr/bin/python3 '" + script + "' '" + s.output + "' '" + s.figure + "'";
-          if (std::system(cmd.c_str()) == 0)
-            outputs.push_back(s.figure);
-          else
-            std::fprintf(stderr, "warning: the figure was not drawn (%s failed)\n", cmd.c_str());
-        }
+      draw_report_figure("tradeoff_indentation.py", s.output, s.figure, outputs);
       if (!s.summary.empty())
         {
           nlohmann::json j;
@@ -132,15 +123,10 @@ namespace jointcal
                                    {"shape_error", l.shape_error}, {"log10_K0_bias", l.log10_K0_bias}});
           j["tolerance"] = s.tolerance;
           j["cheapest_within_tolerance"] = cheapest.level.name;
-          j["outputs"] = outputs;
           j["status"] = "done";
-          std::ofstream(s.summary) << j.dump(2) << '\n';
-          outputs.push_back(s.summary);
+          write_json_summary(s.summary, j, outputs);
         }
-      std::printf("wrote");
-      for (std::size_t i = 0; i < outputs.size(); ++i)
-        std::printf("%s %s", i ? "," : "", outputs[i].c_str());
-      std::printf("\n");
+      print_outputs(outputs);
       return 0;
     }
   } // namespace
