@@ -537,7 +537,7 @@ namespace jointcal
   }
 
   template <int dim>
-  void BiphasicSolver<dim>::commit_step(const bool grow)
+  void BiphasicSolver<dim>::commit_step(const bool growth_window)
   {
     FEValues<dim> fe_values(fe_, cell_quadrature_, update_values | update_gradients | update_quadrature_points);
     const FEValuesExtractors::Vector u(0);
@@ -557,17 +557,35 @@ namespace jointcal
             PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
             const Kinematics kin(Geometry<dim>::displacement_gradient(grad_u[q], u_values[q], fe_values.quadrature_point(q)),
                                  h.theta);
-            if (grow)
+            if (growth_window) // the stimulus is integrated even at k_b = k_m = 0 (it drives the growth levels)
               {
                 const GrowthPointState state{p[q], kin.Je_minus_one, h.Je_old_minus_one, dt_};
                 h.stimulus_integral += dt_ * growth_.stimulus(state);
-                h.theta += dt_ * growth_.rate(state); // Δϑ = Δt (k_b + k_m⟨Ξ⟩), used from the next step on
+                if (growth_.grows())
+                  h.theta += dt_ * growth_.rate(state); // Δϑ = Δt (k_b + k_m⟨Ξ⟩), used from the next step on
               }
             h.Je_old_minus_one = kin.Je_minus_one; // with the ϑ of this step (MODEL.md: Je,n = J_n/ϑ_n³)
             h.Je = kin.Je;
             h.pressure = p[q];
           }
       }
+  }
+
+  template <int dim>
+  bool BiphasicSolver<dim>::step(const double dt, const bool growth_window, unsigned int &iterations)
+  {
+    begin_step(time_ + dt, dt);
+    if (!newton(iterations))
+      {
+        solution_ = solution_old_;
+        factorisation_valid_ = false;
+        ++stats_.cutbacks;
+        return false;
+      }
+    commit_step(growth_window);
+    time_ += dt;
+    ++stats_.steps;
+    return true;
   }
 
   template <int dim>
@@ -589,31 +607,24 @@ namespace jointcal
     while (next < outputs.size())
       {
         const double target = outputs[next];
-        double step = std::min(dt, target - time_);
-        if (target - (time_ + step) < 1e-3 * step) // land exactly on the output time
-          step = target - time_;
-        begin_step(time_ + step, step);
+        double length = std::min(dt, target - time_);
+        if (target - (time_ + length) < 1e-3 * length) // land exactly on the output time
+          length = target - time_;
         unsigned int iterations = 0;
-        if (!newton(iterations))
+        if (!step(length, scene_.growth_active(time_, time_ + length), iterations))
           {
-            solution_ = solution_old_;
-            factorisation_valid_ = false;
-            ++stats_.cutbacks;
-            dt = 0.5 * step;
+            dt = 0.5 * length;
             if (++cutbacks_in_step > prm_.max_cutbacks || dt < prm_.min_time_step)
               {
                 std::ostringstream msg;
-                msg << "Newton failed at t = " << time_ + step << " s after " << cutbacks_in_step - 1
-                    << " time-step cut-backs (step " << step << " s; minimum " << prm_.min_time_step
+                msg << "Newton failed at t = " << time_ + length << " s after " << cutbacks_in_step - 1
+                    << " time-step cut-backs (step " << length << " s; minimum " << prm_.min_time_step
                     << " s): the load or growth drives the tissue to its compaction point or beyond what the solver can follow";
                 throw SolverFailure(msg.str());
               }
             continue;
           }
         cutbacks_in_step = 0;
-        commit_step(growth_.grows() && scene_.growth_active(time_, time_ + step));
-        time_ += step;
-        ++stats_.steps;
         if (std::abs(time_ - target) <= eps)
           {
             time_ = target;
@@ -621,7 +632,7 @@ namespace jointcal
             if (at_output)
               at_output(*this);
           }
-        if (prm_.adaptive_time_step && iterations <= prm_.easy_iterations && step >= dt * (1 - 1e-12))
+        if (prm_.adaptive_time_step && iterations <= prm_.easy_iterations && length >= dt * (1 - 1e-12))
           dt = std::min(dt * prm_.step_growth_factor, prm_.max_time_step);
       }
   }

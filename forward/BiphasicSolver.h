@@ -53,6 +53,10 @@ namespace jointcal
     // Runs the scene to its end time; at_output is called after each requested output time.
     void run(const std::function<void(const BiphasicSolver &)> &at_output = {});
 
+    // One backward-Euler step of length dt [s] from time(): true when Newton converged (the step is
+    // committed, in the growth window with its growth); false leaves the state as it was.
+    bool step(double dt, bool growth_window, unsigned int &iterations);
+
     // --- state ---
     double time() const { return time_; }
     const dealii::DoFHandler<dim> &dof_handler() const { return dof_; }
@@ -95,7 +99,8 @@ namespace jointcal
     {
       return prm_.reuse_factorisation && factorisation_valid_ && std::abs(factorised_dt_ - dt_) <= 1e-9 * dt_;
     }
-    void commit_step(bool grow);
+    // Converged state into the history; in the scene's growth window also the stimulus and ϑ.
+    void commit_step(bool growth_window);
     // The Newton step J update = rhs (update holds rhs on entry) of the assembled Jacobian, by GMRES
     // with the stale factorisation as preconditioner; false if it does not converge.
     bool krylov_step(dealii::Vector<double> &update);

@@ -10,6 +10,8 @@ add_library(jointcal_forward
   geometry/AbaqusMesh.cc
   humerus/HumerusCycleScene.cc
   humerus/HumerusCycle.cc
+  humerus/GrowthResponse.cc
+  humerus/GrownEquilibrium.cc
   morphometrics/SurfaceMap.cc
   morphometrics/EpicondyleMetrics.cc
   morphometrics/SurfaceInput.cc

@@ -18,12 +18,25 @@ add_library(jointcal_inverse
   IndentationDemo.cc
   HumerusDemo.cc
   humerus/ForwardHumerusCommand.cc
+  humerus/GrowthTargets.cc
+  humerus/HumerusConfiguration.cc
+  humerus/ResponseCycles.cc
+  humerus/GrowthModel.cc
+  humerus/GrowthObjective.cc
+  humerus/GrowthFit.cc
+  humerus/GrowthFitOutput.cc
+  humerus/FitGrowthCommand.cc
   morphometrics/MorphometricsCommand.cc
   tradeoff/IndentationTradeoff.cc
   tradeoff/TradeoffCommand.cc
 )
 jointcal_target(jointcal_inverse)
-target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen NLopt::nlopt_cxx nlohmann_json::nlohmann_json CLI11::CLI11)
+# The growth fit's embedded default targets, compiled in from configs/.
+file(READ ${PROJECT_SOURCE_DIR}/configs/growth-targets.csv JOINTCAL_GROWTH_TARGETS_CSV)
+configure_file(humerus/EmbeddedGrowthTargets.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedGrowthTargets.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/growth-targets.csv)
+target_include_directories(jointcal_inverse PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(jointcal_inverse PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(jointcal main.cc)

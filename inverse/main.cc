@@ -4,6 +4,7 @@
 #include "inverse/HumerusDemo.h"
 #include "inverse/IndentationDemo.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
+#include "inverse/humerus/FitGrowthCommand.h"
 #include "inverse/humerus/ForwardHumerusCommand.h"
 #include "inverse/indentation/ForwardIndentationCommand.h"
 #include "inverse/morphometrics/MorphometricsCommand.h"
@@ -100,7 +101,7 @@ int main(int argc, char **argv)
   add_forward_humerus_command(*forward, status);
 
   add_fit_permeability_command(app, status);
-  not_yet(app, "fit-growth", "NLopt fit of (k_b, k_m) to epicondyle morphometrics");
+  add_fit_growth_command(app, status);
   not_yet(app, "sensitivity", "sensitivity and identifiability analysis");
   add_morphometrics_command(app, status);
   add_stats_command(app, status);

@@ -43,26 +43,43 @@ namespace jointcal
     return s;
   }
 
+  std::vector<Quadrilateral> surface_quads(const SurfaceSample &s)
+  {
+    std::vector<Quadrilateral> quads;
+    for (unsigned int f = 0; f < s.points.size() / 9; ++f)
+      for (const unsigned int corner : {0u, 1u, 3u, 4u})
+        {
+          const unsigned int a = 9 * f + corner;
+          quads.push_back({{a, a + 1, a + 4, a + 3}});
+        }
+    return quads;
+  }
+
+  std::vector<Point<3>> sampled_shape(const SurfaceSample &s, const unsigned int lattice)
+  {
+    std::vector<Point<3>> x = s.points;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      x[k] += s.displacement[k];
+    return sample_quadrilaterals(x, surface_quads(s), lattice);
+  }
+
   void write_surface_vtk(const SurfaceSample &s, const std::string &file)
   {
     std::ofstream out(file);
     if (!out)
       throw InputError(file + ": cannot write the surface file");
-    const std::size_t n = s.points.size(), faces = n / 9;
+    const std::size_t n = s.points.size();
+    const std::vector<Quadrilateral> quads = surface_quads(s);
     out << "# vtk DataFile Version 4.2\njointcal humerus surface (reference positions, um)\nASCII\n"
            "DATASET UNSTRUCTURED_GRID\nPOINTS " << n << " float\n";
     out.precision(9);
     for (const auto &p : s.points)
       out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    out << "CELLS " << 4 * faces << ' ' << 20 * faces << '\n';
-    for (std::size_t f = 0; f < faces; ++f)
-      for (const unsigned int corner : {0u, 1u, 3u, 4u})
-        {
-          const std::size_t a = 9 * f + corner;
-          out << "4 " << a << ' ' << a + 1 << ' ' << a + 4 << ' ' << a + 3 << '\n';
-        }
-    out << "CELL_TYPES " << 4 * faces << '\n';
-    for (std::size_t k = 0; k < 4 * faces; ++k)
+    out << "CELLS " << quads.size() << ' ' << 5 * quads.size() << '\n';
+    for (const auto &q : quads)
+      out << "4 " << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
+    out << "CELL_TYPES " << quads.size() << '\n';
+    for (std::size_t k = 0; k < quads.size(); ++k)
       out << "9\n";
     out << "POINT_DATA " << n << "\nFIELD FieldData 1\ndisplacement 3 " << n << " float\n";
     for (const auto &u : s.displacement)

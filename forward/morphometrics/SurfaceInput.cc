@@ -68,7 +68,7 @@ namespace jointcal
   {
     Tokens t(file);
     std::vector<Point<3>> x;
-    std::vector<std::array<unsigned int, 4>> quads;
+    std::vector<Quadrilateral> quads;
     std::vector<dealii::Tensor<1, 3>> u;
     for (std::string token; t.next(token);)
       if (token == "POINTS")
@@ -88,7 +88,7 @@ namespace jointcal
             {
               if (t.number("a cell's vertex count") != 4)
                 throw InputError(t.where() + "only quadrilateral cells (4 vertices) are supported");
-              std::array<unsigned int, 4> q;
+              Quadrilateral q;
               for (auto &v : q)
                 {
                   const double k = t.number("a vertex index");
@@ -121,7 +121,14 @@ namespace jointcal
     for (std::size_t k = 0; k < u.size(); ++k)
       x[k] += displacement_scale * u[k];
 
+    return sample_quadrilaterals(x, quads, lattice);
+  }
+
+  std::vector<Point<3>> sample_quadrilaterals(const std::vector<Point<3>> &x, const std::vector<Quadrilateral> &quads,
+                                              const unsigned int lattice)
+  {
     std::vector<Point<3>> sampled;
+    sampled.reserve(quads.size() * lattice * lattice);
     for (const auto &q : quads)
       for (unsigned int j = 0; j < lattice; ++j)
         for (unsigned int i = 0; i < lattice; ++i)

@@ -5,11 +5,17 @@
 
 #include <deal.II/base/point.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace jointcal
 {
+  using Quadrilateral = std::array<unsigned int, 4>; // vertex indices, counter-clockwise
+
+  // The n × n bilinear lattice of every quadrilateral (MORPHOMETRICS.md step 1).
+  std::vector<dealii::Point<3>> sample_quadrilaterals(const std::vector<dealii::Point<3>> &vertices,
+                                                      const std::vector<Quadrilateral> &quads, unsigned int lattice);
   // Points X + displacement_scale · u; throws InputError "FILE:LINE: ..." for malformed files.
   std::vector<dealii::Point<3>> read_vtk_surface(const std::string &file, double displacement_scale,
                                                  unsigned int lattice = 11);

@@ -14,16 +14,33 @@ namespace jointcal
 
   namespace
   {
-    // Radial residual ρ − R of a point about a vertical axis through (x0, y0) (step 3).
-    struct RadialResidual
+    // Radial residuals ρ_i − R of points about a vertical axis through (x0, y0) (step 3), with the
+    // analytic Jacobian: one block holds every point (plain least squares) or one point (a robust
+    // loss acts per point).
+    class RadialResiduals : public ceres::CostFunction
     {
-      double x, y;
-      template <typename T>
-      bool operator()(const T *axis, const T *radius, T *r) const
+    public:
+      explicit RadialResiduals(std::vector<std::array<double, 2>> xy) : xy_(std::move(xy))
       {
-        r[0] = ceres::sqrt((x - axis[0]) * (x - axis[0]) + (y - axis[1]) * (y - axis[1])) - radius[0];
+        set_num_residuals(int(xy_.size()));
+        mutable_parameter_block_sizes()->assign({2, 1});
+      }
+      bool Evaluate(double const *const *p, double *r, double **J) const override
+      {
+        for (std::size_t i = 0; i < xy_.size(); ++i)
+          {
+            const double dx = xy_[i][0] - p[0][0], dy = xy_[i][1] - p[0][1], rho = std::hypot(dx, dy);
+            r[i] = rho - p[1][0];
+            if (J && J[0])
+              J[0][2 * i] = -dx / rho, J[0][2 * i + 1] = -dy / rho;
+            if (J && J[1])
+              J[1][i] = -1;
+          }
         return true;
       }
+
+    private:
+      std::vector<std::array<double, 2>> xy_;
     };
 
     // Distance to a free axis through (x0, y0, z_ref) along (a, b, 1), minus R (the tilt diagnostic).
@@ -64,13 +81,18 @@ namespace jointcal
     void fit_cylinder(const std::vector<Point<3>> &p, double z_max, const SurfaceMapOptions &o, double axis[2],
                       double &R)
     {
-      ceres::Problem problem;
+      std::vector<std::array<double, 2>> shaft;
       for (const auto &x : p)
         if (x[2] < z_max - R)
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RadialResidual, 1, 2, 1>(new RadialResidual{x[0], x[1]}),
-                                   loss(o.cylinder_loss, R), axis, &R);
-      if (problem.NumResidualBlocks() < 3)
+          shaft.push_back({{x[0], x[1]}});
+      if (shaft.size() < 3)
         throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
+      ceres::Problem problem;
+      if (o.cylinder_loss == "none")
+        problem.AddResidualBlock(new RadialResiduals(std::move(shaft)), nullptr, axis, &R);
+      else
+        for (const auto &xy : shaft)
+          problem.AddResidualBlock(new RadialResiduals({xy}), loss(o.cylinder_loss, R), axis, &R);
       solve(problem);
     }
 
@@ -111,15 +133,19 @@ namespace jointcal
       if (!(R > 0))
         throw InputError("morphometrics: the cylinder fit gave no positive radius");
 
-      double tilted[4] = {axis[0], axis[1], 0, 0}, r = R;
-      ceres::Problem problem;
-      for (const auto &x : points)
-        if (x[2] < z_max - R)
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TiltedRadialResidual, 1, 4, 1>(
-                                     new TiltedRadialResidual{x[0], x[1], x[2] - (z_max - R)}),
-                                   nullptr, tilted, &r);
-      solve(problem);
-      tilt_deg = std::atan(std::hypot(tilted[2], tilted[3])) * 180 / M_PI;
+      tilt_deg = 0;
+      if (o.tilt_diagnostic)
+        {
+          double tilted[4] = {axis[0], axis[1], 0, 0}, r = R;
+          ceres::Problem problem;
+          for (const auto &x : points)
+            if (x[2] < z_max - R)
+              problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TiltedRadialResidual, 1, 4, 1>(
+                                         new TiltedRadialResidual{x[0], x[1], x[2] - (z_max - R)}),
+                                       nullptr, tilted, &r);
+          solve(problem);
+          tilt_deg = std::atan(std::hypot(tilted[2], tilted[3])) * 180 / M_PI;
+        }
 
       double nearest = std::numeric_limits<double>::max(), z_top = z_max;
       for (const auto &x : points)
@@ -145,12 +171,16 @@ namespace jointcal
     for (const auto &x : points)
       z_min = std::min(z_min, x[2]), z_max = std::max(z_max, x[2]);
     const double quantum = 1e-9 * (z_max - z_min);
-    auto key = [&](const Point<3> &x) {
-      return std::array<long long, 3>{{std::llround(x[0] / quantum), std::llround(x[1] / quantum), std::llround(x[2] / quantum)}};
-    };
-    std::sort(points.begin(), points.end(), [&](const Point<3> &a, const Point<3> &b) { return key(a) < key(b); });
-    points.erase(std::unique(points.begin(), points.end(), [&](const Point<3> &a, const Point<3> &b) { return key(a) == key(b); }),
-                 points.end());
+    using Key = std::array<long long, 3>;
+    std::vector<std::pair<Key, Point<3>>> keyed;
+    keyed.reserve(points.size());
+    for (const auto &x : points)
+      keyed.push_back({{{std::llround(x[0] / quantum), std::llround(x[1] / quantum), std::llround(x[2] / quantum)}}, x});
+    std::sort(keyed.begin(), keyed.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    points.clear();
+    for (std::size_t k = 0; k < keyed.size(); ++k)
+      if (k == 0 || keyed[k].first != keyed[k - 1].first)
+        points.push_back(keyed[k].second);
 
     // Step 2: trim the proximal end.
     const double cut = z_min + o.trim_fraction * (z_max - z_min);

@@ -27,6 +27,7 @@ namespace jointcal
     double trim_fraction = 0.02;  // of the z-extent, cut at the proximal end (FE 0.02, segmented 0.2)
     double shaft_height = 3.0;    // H, radii of shaft under the cap
     std::string cylinder_loss = "none"; // none | huber (scale 0.05 R) for the cylinder fit
+    bool tilt_diagnostic = true;  // also fit a free-axis cylinder and report its tilt (a check, not used)
     BulletFrame frame;            // radius > 0: use this frame instead of fitting steps 3–4
   };
 

@@ -1,4 +1,5 @@
 #include "inverse/humerus/ForwardHumerusCommand.h"
+#include "inverse/humerus/HumerusConfiguration.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
@@ -75,24 +76,10 @@ namespace jointcal
 
     int run_forward_humerus(ForwardHumerusSettings s)
     {
-      dealii::ParameterHandler prm;
-      MaterialParameters::declare(prm);
-      GrowthParameters::declare(prm);
-      SolverParameters::declare(prm);
-      if (!s.config.empty())
-        parse_parameter_file(prm, s.config);
-      MaterialParameters m;
-      m.parse(prm);
-      GrowthParameters g;
-      g.parse(prm);
-      SolverParameters sp;
-      sp.parse(prm);
-      if (s.config.empty()) // embedded defaults: the paper's pressure-driven growth, fixed steps, factor reuse
-        {
-          g.law = "pressure";
-          sp.adaptive_time_step = false;
-          sp.reuse_factorisation = true;
-        }
+      HumerusConfiguration c = read_humerus_configuration(s.config);
+      const MaterialParameters &m = c.material;
+      GrowthParameters &g = c.growth;
+      SolverParameters &sp = c.solver;
       if (s.kb >= 0)
         g.biological_rate = s.kb;
       if (s.km >= 0)

@@ -1,0 +1,172 @@
+#include "inverse/humerus/FitGrowthCommand.h"
+
+#include "forward/ParameterFile.h"
+#include "inverse/RunOutputs.h"
+#include "inverse/humerus/GrowthFitOutput.h"
+#include "inverse/humerus/HumerusConfiguration.h"
+#include "inverse/humerus/ResponseCycles.h"
+#include "inverse/indentation/PermeabilityFitOutput.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+namespace jointcal
+{
+  namespace
+  {
+    // K0 [µm²] of a `jointcal fit-permeability` result file.
+    double permeability_from(const std::string &file)
+    {
+      std::ifstream probe(file);
+      if (!probe)
+        throw InputError("option --permeability-from: cannot open " + file);
+      try
+        {
+          dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
+          const double K0 = h5.open_group("estimates").open_group("K0").get_attribute<double>("value");
+          if (!(K0 > 0) || !std::isfinite(K0))
+            throw InputError(file + ": /estimates/K0 is not a positive permeability");
+          return K0;
+        }
+      catch (const InputError &)
+        {
+          throw;
+        }
+      catch (const std::exception &)
+        {
+          throw InputError(file + ": not a permeability-fit result (no /estimates/K0 value)");
+        }
+    }
+
+    void log10_range(const std::vector<double> &range, const char *option, double &lower, double &upper)
+    {
+      if (range.empty())
+        return;
+      if (range.size() != 2 || !(range[0] > 0) || !(range[1] > range[0]))
+        throw InputError(std::string("option ") + option + ": give two positive rates, lower,upper");
+      lower = std::log10(range[0]), upper = std::log10(range[1]);
+    }
+
+    // What a journaled evaluation depends on: the response cycles' set-up and the shape pipeline.
+    nlohmann::json journal_inputs(const FitGrowthSettings &s, const HumerusConfiguration &c)
+    {
+      const auto &p = s.scene;
+      const auto &m = c.material;
+      return {{"fit", "growth"},
+              {"mesh", p.mesh.empty() ? std::string("(idealised)") : file_hash(p.mesh)},
+              {"scene", {p.grid_scale, p.drainage, p.cycles, p.load_end_s, p.time_step_s, p.unload_steps, p.q_max_kPa,
+                         p.q_min_kPa, p.support_offset_um}},
+              {"material", {m.shear_modulus, m.lame_lambda, m.initial_solid_fraction, m.initial_permeability,
+                            m.fluid_viscosity, m.permeability_exponent}},
+              {"growth", {c.growth.law, c.growth.consistent_volume, s.reference_kb, s.reference_km}},
+              {"model", {s.model.fidelity, s.model.horizon_cycles, s.model.lattice, s.model.map.trim_fraction,
+                         s.model.map.shaft_height, s.model.map.cylinder_loss}}};
+    }
+  } // namespace
+
+  int run_fit_growth(FitGrowthSettings s, const std::string &command_line)
+  {
+    s.scene.validate();
+    s.model.validate();
+    log10_range(s.kb_range, "--kb-range", s.fit.log10_kb_min, s.fit.log10_kb_max);
+    log10_range(s.km_range, "--km-range", s.fit.log10_km_min, s.fit.log10_km_max);
+    s.fit.progress = !s.quiet;
+    s.fit.validate();
+    const GrowthTargets targets = s.targets.empty() ? embedded_growth_targets(s.se_unit)
+                                                    : read_growth_targets(s.targets, s.se_unit);
+
+    HumerusConfiguration c = read_humerus_configuration(s.config);
+    if (c.growth.law != "pressure" && c.growth.law != "seepage divergence")
+      throw InputError("Growth/law: the fit needs a mechanical stimulus ('pressure' or 'seepage divergence'), not '" +
+                       c.growth.law + "'");
+    GrowthFitInputs in;
+    if (!s.permeability_from.empty())
+      {
+        c.material.initial_permeability = permeability_from(s.permeability_from);
+        in.permeability_source = s.permeability_from;
+      }
+    else
+      in.permeability_source = s.config.empty() ? "embedded default" : s.config;
+    c.material.validate();
+    s.reference_kb = s.reference_kb > 0 ? s.reference_kb : c.growth.biological_rate;
+    s.reference_km = s.reference_km > 0 ? s.reference_km : c.growth.mechanical_rate;
+    if (!(s.reference_kb > 0) || !(s.reference_km > 0))
+      throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");
+    c.solver.time_step = s.scene.time_step_s;
+    c.growth.validate();
+
+    const std::string journal_file = s.output + ".journal";
+    EvaluationJournal journal(journal_file, journal_inputs(s, c), s.resume);
+    if (!s.quiet)
+      std::printf("growth fit on %s: K0 = %.4g um^2 (%s); %zu journaled records%s\n",
+                  s.scene.mesh.empty() ? "the idealised humerus" : s.scene.mesh.c_str(), c.material.initial_permeability,
+                  in.permeability_source.c_str(), journal.resumed().size(), s.resume ? " resumed" : "");
+    GrowthResponse response = response_cycles(s.scene, c.material, c.growth, c.solver, s.reference_kb, s.reference_km,
+                                              &journal, !s.quiet, in.cycles);
+    const GrowthModel model(std::move(response), s.model, s.scene, c.material, c.growth, c.solver);
+    const GrowthFitResult r = fit_growth(model, targets, s.fit, &journal);
+
+    in.command_line = command_line, in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
+    in.targets = targets, in.model = s.model, in.options = s.fit;
+    in.reference_kb = s.reference_kb, in.reference_km = s.reference_km;
+    in.permeability_um2 = c.material.initial_permeability;
+    if (!s.config.empty())
+      {
+        std::ifstream config(s.config);
+        in.configuration.assign(std::istreambuf_iterator<char>(config), std::istreambuf_iterator<char>());
+      }
+    const MapDifference d = map_difference(s.mean_maps, r.best_prediction);
+    print_growth_fit(in, r, d, stdout);
+
+    std::vector<std::string> outputs = {s.output, journal_file};
+    write_growth_fit_result(s.output, in, r, d);
+    draw_report_figure("growth_fit.py", s.output, s.figure, outputs);
+    if (!s.summary.empty())
+      write_json_summary(s.summary, growth_fit_summary(in, r, d), outputs);
+    print_outputs(outputs);
+    return 0;
+  }
+
+  void add_fit_growth_command(CLI::App &app, int &status)
+  {
+    auto s = std::make_shared<FitGrowthSettings>();
+    auto *cmd = app.add_subcommand("fit-growth", "NLopt fit of the growth rates (k_b, k_m) to the control and GSK101 "
+                                                 "group means of the epicondyle metrics");
+    cmd->add_option("--targets", s->targets, "per-limb morphometrics CSV (e.g. ../shared/data/morphometrics/"
+                                             "humeri_morphometrics.csv) or a group summary CSV (default: the embedded "
+                                             "configs/growth-targets.csv)")->check(CLI::ExistingFile);
+    cmd->add_option("--se-unit", s->se_unit, "sampling unit of the standard errors: limb (default) | animal");
+    cmd->add_option("--objective", s->fit.objective, "absolute (default) | treatment-effect");
+    cmd->add_option("--mesh", s->scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus), e.g. "
+                                             "../shared/data/humerus/humerus_mesh_17dpa_coarse.inp")->check(CLI::ExistingFile);
+    cmd->add_option("--grid-scale", s->scene.grid_scale, "mesh coordinates x this (default 2.5)");
+    cmd->add_option("--drainage", s->scene.drainage, "faces with p = 0: 'shaft and head' (default) | everywhere | bottom");
+    cmd->add_option("--time-step", s->scene.time_step_s, "time step of the cycles [s] (default 0.01)");
+    cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
+    cmd->add_option("--permeability-from", s->permeability_from, "K0 from a fit-permeability result file (HDF5)");
+    cmd->add_option("--fidelity", s->model.fidelity, "extrapolated (level a, default) | equilibrium (level b)");
+    cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] of the grown shape (default 3600)");
+    cmd->add_option("--reference-kb", s->reference_kb, "k_b of the biological response cycle [1/s] (default 2e-5)");
+    cmd->add_option("--reference-km", s->reference_km, "k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)");
+    cmd->add_option("--kb-range", s->kb_range, "bounds of k_b [1/s] (default 1e-7,1e-3)")->delimiter(',')->expected(2);
+    cmd->add_option("--km-range", s->km_range, "bounds of k_m [1/(kPa s)] (default 1e-8,1e-4)")->delimiter(',')->expected(2);
+    cmd->add_option("--global-evaluations", s->fit.global_evaluations, "DIRECT-L evaluations (default 60)");
+    cmd->add_option("--local-evaluations", s->fit.local_evaluations, "BOBYQA evaluations (default 60)");
+    cmd->add_option("--tolerance", s->fit.tolerance_decades, "stop when steps are below this [decades] (default 1e-3)");
+    cmd->add_option("--max-time", s->fit.max_seconds, "time limit of the search [s] (default 0: none)");
+    cmd->add_option("--map-points", s->fit.map_points, "chi2 map points per axis (0: none; default 15)");
+    cmd->add_option("--profile-points", s->fit.profile_points, "profile points per parameter (0: none; default 15)");
+    cmd->add_option("--mean-maps", s->mean_maps, "measured mean maps (heatmap_means.h5) to compare the predicted maps "
+                                                 "with")->check(CLI::ExistingFile);
+    cmd->add_option("--output", s->output, "HDF5 result (default growth-fit.h5; the journal is OUTPUT.journal)");
+    cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_option("--figure", s->figure, "figure: chi2 map, profiles, metrics, maps (PNG; empty: none)");
+    cmd->add_flag("--resume", s->resume, "continue an interrupted fit from OUTPUT.journal without repeating its "
+                                         "finished cycles and evaluations");
+    cmd->add_flag("--quiet", s->quiet, "no progress");
+    cmd->callback([s, &status]() { status = run_fit_growth(*s, "jointcal fit-growth"); });
+  }
+} // namespace jointcal

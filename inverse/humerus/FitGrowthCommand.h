@@ -1,0 +1,28 @@
+#pragma once
+// `jointcal fit-growth`: the NLopt fit of (k_b, k_m) to the control and GSK101 group means of the
+// epicondyle metrics (GrowthFit), with its report, HDF5 result, JSON summary and figure.
+
+#include "forward/humerus/HumerusCycleScene.h"
+#include "inverse/humerus/GrowthFit.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace jointcal
+{
+  struct FitGrowthSettings
+  {
+    HumerusCycleParameters scene;
+    GrowthModelSettings model;
+    GrowthFitOptions fit;
+    std::string targets, se_unit = "limb", config, permeability_from, mean_maps;
+    std::vector<double> kb_range, km_range;           // [1/s], [1/(kPa·s)]; empty: the defaults
+    double reference_kb = -1, reference_km = -1;      // rates of the response cycles; < 0: the configuration's
+    std::string output = "growth-fit.h5", summary, figure = "growth-fit.png";
+    bool resume = false, quiet = false;
+  };
+
+  int run_fit_growth(FitGrowthSettings s, const std::string &command_line);
+  void add_fit_growth_command(CLI::App &app, int &status);
+} // namespace jointcal

@@ -1,0 +1,384 @@
+#include "inverse/humerus/GrowthFit.h"
+
+#include "forward/ParameterFile.h"
+#include "forward/humerus/HumerusCycle.h"
+
+#include <deal.II/base/timer.h>
+
+#include <boost/math/distributions/chi_squared.hpp>
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace jointcal
+{
+  namespace
+  {
+    using nlohmann::json;
+    constexpr double delta_chi2_95 = 3.841458820694124; // χ²(1) 95 % quantile: one-parameter profile
+
+    // Every (k_b, k_m) the fit asks for: from the journal when an interrupted run did it already,
+    // else from the model, then journaled. A failing forward model is reported and scored with a
+    // penalty, so the search can go round it.
+    class Evaluator
+    {
+    public:
+      Evaluator(const GrowthModel &model, const GrowthTargets &targets, const std::string &objective,
+                EvaluationJournal *journal, bool progress, std::vector<GrowthEvaluation> &out)
+        : model_(model), targets_(targets), objective_(objective), journal_(journal), progress_(progress), out_(out)
+      {
+        if (journal_)
+          for (const auto &r : journal_->resumed())
+            if (r.contains("x"))
+              done_[{r.at("x")[0].get<double>(), r.at("x")[1].get<double>()}] = r;
+      }
+
+      double operator()(const double lkb, const double lkm, const std::string &stage)
+      {
+        GrowthEvaluation e;
+        e.log10_kb = lkb, e.log10_km = lkm, e.stage = stage;
+        const auto it = done_.find({lkb, lkm});
+        if (it != done_.end())
+          {
+            const json &r = it->second;
+            e.error = r.value("error", "");
+            if (e.error.empty())
+              {
+                e.control = r.at("control").get<MetricValues>();
+                e.gsk101 = r.at("gsk101").get<MetricValues>();
+              }
+            e.seconds = r.at("seconds").get<double>();
+            e.resumed = true;
+          }
+        else
+          {
+            dealii::Timer timer;
+            try
+              {
+                const GroupPrediction p = model_.predict(std::pow(10.0, lkb), std::pow(10.0, lkm));
+                e.control = p.control.metrics, e.gsk101 = p.gsk101.metrics;
+              }
+            catch (const std::exception &x) // InputError, SolverFailure: the shape cannot be made or measured
+              {
+                e.error = x.what();
+              }
+            e.seconds = timer.wall_time();
+            if (journal_)
+              {
+                json r = {{"x", {lkb, lkm}}, {"seconds", e.seconds}};
+                if (e.error.empty())
+                  r["control"] = e.control, r["gsk101"] = e.gsk101;
+                else
+                  r["error"] = e.error;
+                journal_->append(r);
+              }
+          }
+        if (e.error.empty())
+          {
+            e.chi2 = chi_square(chi_square_terms(objective_, e.control, e.gsk101, targets_));
+            worst_ = std::max(worst_, e.chi2);
+          }
+        else
+          std::fprintf(stderr, "evaluation %zu (%s) at k_b = %.4g 1/s, k_m = %.4g 1/(kPa s) failed: %s\n",
+                       out_.size() + 1, stage.c_str(), std::pow(10.0, lkb), std::pow(10.0, lkm), e.error.c_str());
+        if (progress_ && e.seconds > 2)
+          std::printf("  %s evaluation %zu: k_b = %.4g 1/s, k_m = %.4g 1/(kPa s): chi2 = %.5g (%.1f s)\n", stage.c_str(),
+                      out_.size() + 1, std::pow(10.0, lkb), std::pow(10.0, lkm), e.chi2, e.seconds), std::fflush(stdout);
+        out_.push_back(e);
+        return e.error.empty() ? e.chi2 : 10 * std::max(worst_, 1e3); // a penalty the search avoids
+      }
+
+    private:
+      const GrowthModel &model_;
+      const GrowthTargets &targets_;
+      std::string objective_;
+      EvaluationJournal *journal_;
+      bool progress_;
+      std::vector<GrowthEvaluation> &out_;
+      std::map<std::pair<double, double>, json> done_;
+      double worst_ = 0;
+    };
+
+    struct Stage
+    {
+      Evaluator *evaluate;
+      std::string name;
+      int profiled = -1; // 0 (k_b) or 1 (k_m): held at `held` while a 1-D search moves the other
+      double held = 0;
+    };
+
+    double objective(unsigned n, const double *x, double *, void *data)
+    {
+      const Stage &s = *static_cast<Stage *>(data);
+      if (n == 2)
+        return (*s.evaluate)(x[0], x[1], s.name);
+      return s.profiled == 0 ? (*s.evaluate)(s.held, x[0], s.name) : (*s.evaluate)(x[0], s.held, s.name);
+    }
+
+    std::string termination(const nlopt::result r)
+    {
+      switch (r)
+        {
+          case nlopt::SUCCESS: return "success";
+          case nlopt::STOPVAL_REACHED: return "objective below the stop value";
+          case nlopt::FTOL_REACHED: return "objective tolerance reached";
+          case nlopt::XTOL_REACHED: return "parameter tolerance reached";
+          case nlopt::MAXEVAL_REACHED: return "evaluation limit reached";
+          case nlopt::MAXTIME_REACHED: return "time limit reached";
+          default: return "stopped (" + std::to_string(int(r)) + ")";
+        }
+    }
+
+    // Runs one NLopt stage; NLopt's own failures (round-off) end the stage, not the fit.
+    std::string run_stage(nlopt::opt &opt, std::vector<double> &x, Stage &stage, double tolerance)
+    {
+      opt.set_min_objective(objective, &stage);
+      opt.set_xtol_abs(tolerance);
+      double f = 0;
+      try
+        {
+          return termination(opt.optimize(x, f));
+        }
+      catch (const nlopt::roundoff_limited &)
+        {
+          return "round-off limited";
+        }
+    }
+
+    std::vector<double> grid(double a, double b, unsigned int n)
+    {
+      std::vector<double> x;
+      for (unsigned int i = 0; i < n; ++i)
+        x.push_back(n == 1 ? 0.5 * (a + b) : a + (b - a) * i / (n - 1));
+      return x;
+    }
+
+    ProfileInterval interval(const std::vector<ProfilePoint> &profile, double chi2_min)
+    {
+      ProfileInterval r;
+      if (profile.empty())
+        return r;
+      const double level = chi2_min + delta_chi2_95;
+      std::size_t first = profile.size(), last = 0;
+      for (std::size_t k = 0; k < profile.size(); ++k)
+        if (profile[k].chi2 <= level)
+          first = std::min(first, k), last = std::max(last, k);
+      if (first == profile.size())
+        return r;
+      // Linear interpolation of the crossing between the grid points around each end.
+      const auto cross = [&](std::size_t in, std::size_t out) {
+        const ProfilePoint &a = profile[in], &b = profile[out];
+        return a.log10_value + (level - a.chi2) / (b.chi2 - a.chi2) * (b.log10_value - a.log10_value);
+      };
+      r.open_below = first == 0, r.open_above = last + 1 == profile.size();
+      r.lower = r.open_below ? profile.front().log10_value : cross(first, first - 1);
+      r.upper = r.open_above ? profile.back().log10_value : cross(last, last + 1);
+      return r;
+    }
+
+    std::string describe(const char *name, const char *unit, const ProfileInterval &i)
+    {
+      std::ostringstream s;
+      s.precision(3);
+      if (i.open_below && i.open_above)
+        s << name << " is not identified: chi2 stays within 3.84 of its minimum over the whole range searched ("
+          << std::pow(10.0, i.lower) << " to " << std::pow(10.0, i.upper) << " " << unit << ")";
+      else if (i.open_below)
+        s << name << " has only an upper bound: " << name << " < " << std::pow(10.0, i.upper) << " " << unit
+          << " (95 % profile; the profile is flat down to the lower bound " << std::pow(10.0, i.lower) << ")";
+      else if (i.open_above)
+        s << name << " has only a lower bound: " << name << " > " << std::pow(10.0, i.lower) << " " << unit
+          << " (95 % profile; the profile is flat up to the upper bound " << std::pow(10.0, i.upper) << ")";
+      else
+        s << name << " is identified: 95 % profile interval [" << std::pow(10.0, i.lower) << ", "
+          << std::pow(10.0, i.upper) << "] " << unit << " (" << i.upper - i.lower << " decades)";
+      return s.str();
+    }
+  } // namespace
+
+  void GrowthFitOptions::validate() const
+  {
+    check_objective(objective);
+    if (!(log10_kb_min < log10_kb_max) || !(log10_km_min < log10_km_max))
+      throw InputError("options --kb-range/--km-range: each range needs lower < upper (positive rates)");
+    if (global_evaluations + local_evaluations == 0)
+      throw InputError("options --global-evaluations/--local-evaluations: the search needs at least one evaluation");
+    if (!(tolerance_decades > 0))
+      throw InputError("option --tolerance: must be positive (decades of k_b and k_m)");
+    if (max_seconds < 0)
+      throw InputError("option --max-time: must be 0 (no limit) or positive seconds");
+    if (map_points == 1 || profile_points == 1)
+      throw InputError("options --map-points/--profile-points: 0 (none) or at least 2");
+  }
+
+  double growth_combination(const GrowthModel &model, const double kb, const double km)
+  {
+    const double S = model.settings().horizon_cycles, t = model.response().growth_window_s;
+    return S * km / (1 + S * kb * t);
+  }
+
+  GrowthFitResult fit_growth(const GrowthModel &model, const GrowthTargets &targets, const GrowthFitOptions &o,
+                             EvaluationJournal *journal)
+  {
+    o.validate();
+    dealii::Timer timer;
+    GrowthFitResult r;
+    r.objective = o.objective;
+    Evaluator evaluate(model, targets, o.objective, journal, o.progress, r.evaluations);
+    const std::vector<double> lower{o.log10_kb_min, o.log10_km_min}, upper{o.log10_kb_max, o.log10_km_max};
+    const auto best_index = [&]() {
+      std::size_t b = 0;
+      for (std::size_t k = 0; k < r.evaluations.size(); ++k)
+        if (r.evaluations[k].error.empty() &&
+            (!r.evaluations[b].error.empty() || r.evaluations[k].chi2 < r.evaluations[b].chi2))
+          b = k;
+      return b;
+    };
+    const auto remaining = [&]() { return o.max_seconds > 0 ? std::max(1e-3, o.max_seconds - timer.wall_time()) : 0.0; };
+
+    // Global stage over the whole box, then the local one from its best point.
+    std::vector<double> x{0.5 * (lower[0] + upper[0]), 0.5 * (lower[1] + upper[1])};
+    if (o.global_evaluations > 0)
+      {
+        nlopt::opt direct(nlopt::GN_DIRECT_L, 2);
+        direct.set_lower_bounds(lower), direct.set_upper_bounds(upper);
+        direct.set_maxeval(int(o.global_evaluations));
+        direct.set_maxtime(remaining());
+        Stage stage{&evaluate, "global"};
+        r.global_termination = run_stage(direct, x, stage, o.tolerance_decades);
+        r.global_evaluations = unsigned(r.evaluations.size());
+        if (o.progress)
+          std::printf("global stage (DIRECT-L): %u evaluations, %s; best chi2 = %.5g\n", r.global_evaluations,
+                      r.global_termination.c_str(), r.evaluations[best_index()].chi2);
+      }
+    if (o.local_evaluations > 0 && (o.max_seconds == 0 || timer.wall_time() < o.max_seconds))
+      {
+        if (!r.evaluations.empty())
+          x = {r.evaluations[best_index()].log10_kb, r.evaluations[best_index()].log10_km};
+        nlopt::opt bobyqa(nlopt::LN_BOBYQA, 2);
+        bobyqa.set_lower_bounds(lower), bobyqa.set_upper_bounds(upper);
+        bobyqa.set_initial_step(std::vector<double>{0.05 * (upper[0] - lower[0]), 0.05 * (upper[1] - lower[1])});
+        bobyqa.set_maxeval(int(o.local_evaluations));
+        bobyqa.set_maxtime(remaining());
+        Stage stage{&evaluate, "local"};
+        r.local_termination = run_stage(bobyqa, x, stage, o.tolerance_decades);
+        r.local_evaluations = unsigned(r.evaluations.size()) - r.global_evaluations;
+        if (o.progress)
+          std::printf("local stage (BOBYQA): %u evaluations, %s; best chi2 = %.5g\n", r.local_evaluations,
+                      r.local_termination.c_str(), r.evaluations[best_index()].chi2);
+      }
+
+    // The χ² map, then the profiles (each point a 1-D search from the best map point of its row).
+    if (o.map_points > 0)
+      {
+        r.map_log10_kb = grid(lower[0], upper[0], o.map_points);
+        r.map_log10_km = grid(lower[1], upper[1], o.map_points);
+        for (const double a : r.map_log10_kb)
+          for (const double b : r.map_log10_km)
+            r.map_chi2.push_back(evaluate(a, b, "map"));
+        if (o.progress)
+          std::printf("chi2 map: %u x %u points\n", o.map_points, o.map_points);
+      }
+    for (int p = 0; p < 2 && o.profile_points > 0; ++p)
+      {
+        const int other = 1 - p;
+        auto &profile = p == 0 ? r.profile_kb : r.profile_km;
+        for (const double held : grid(lower[p], upper[p], o.profile_points))
+          {
+            const GrowthEvaluation &b = r.evaluations[best_index()];
+            std::vector<double> y{other == 0 ? b.log10_kb : b.log10_km};
+            double start_chi2 = std::numeric_limits<double>::max();
+            for (std::size_t k = 0; k < r.evaluations.size(); ++k) // the best point seen with this value held
+              {
+                const GrowthEvaluation &e = r.evaluations[k];
+                if (e.error.empty() && (p == 0 ? e.log10_kb : e.log10_km) == held && e.chi2 < start_chi2)
+                  start_chi2 = e.chi2, y[0] = other == 0 ? e.log10_kb : e.log10_km;
+              }
+            nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
+            cobyla.set_lower_bounds(lower[other]), cobyla.set_upper_bounds(upper[other]);
+            cobyla.set_initial_step(0.05 * (upper[other] - lower[other]));
+            cobyla.set_maxeval(25);
+            Stage stage{&evaluate, p == 0 ? "profile k_b" : "profile k_m", p, held};
+            run_stage(cobyla, y, stage, 10 * o.tolerance_decades);
+            ProfilePoint point{held, std::numeric_limits<double>::max(), y[0]};
+            for (const auto &e : r.evaluations)
+              if (e.error.empty() && (p == 0 ? e.log10_kb : e.log10_km) == held && e.chi2 < point.chi2)
+                point.chi2 = e.chi2, point.log10_other = p == 0 ? e.log10_km : e.log10_kb;
+            profile.push_back(point);
+          }
+        // The best point belongs to both profiles: it brackets a minimum narrower than the grid.
+        const GrowthEvaluation &b = r.evaluations[best_index()];
+        profile.push_back({p == 0 ? b.log10_kb : b.log10_km, b.chi2, p == 0 ? b.log10_km : b.log10_kb});
+        std::sort(profile.begin(), profile.end(),
+                  [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
+        if (o.progress)
+          std::printf("profile of chi2 along %s: %u points\n", p == 0 ? "k_b" : "k_m", o.profile_points);
+      }
+
+    // The estimate and what the data determine.
+    r.best = best_index();
+    const GrowthEvaluation &b = r.evaluations[r.best];
+    if (!b.error.empty())
+      throw SolverFailure("growth fit: every evaluation failed; the first: " + r.evaluations.front().error);
+    r.terms = chi_square_terms(o.objective, b.control, b.gsk101, targets);
+    r.degrees_of_freedom = unsigned(r.terms.size()) - 2;
+    r.p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(r.degrees_of_freedom), b.chi2));
+    r.kb = interval(r.profile_kb, b.chi2);
+    r.km = interval(r.profile_km, b.chi2);
+    const double kb = std::pow(10.0, b.log10_kb), km = std::pow(10.0, b.log10_km);
+    r.combination = growth_combination(model, kb, km);
+    r.combination_lower = r.combination_upper = r.combination;
+    r.floor = std::numeric_limits<double>::max();
+    for (const auto &e : r.evaluations)
+      {
+        if (!e.error.empty())
+          {
+            ++r.failed;
+            continue;
+          }
+        r.resumed += e.resumed ? 1 : 0;
+        if (e.chi2 <= b.chi2 + delta_chi2_95)
+          {
+            const double c = growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km));
+            r.combination_lower = std::min(r.combination_lower, c);
+            r.combination_upper = std::max(r.combination_upper, c);
+          }
+        r.gsk101_lateral_area_max = std::max(r.gsk101_lateral_area_max, e.gsk101[0]);
+        const auto terms = chi_square_terms("absolute", e.control, e.gsk101, targets);
+        double lateral = 0;
+        for (const auto &t : terms)
+          if (t.name.rfind("gsk101 lateral", 0) == 0)
+            lateral += t.value();
+        r.floor = std::min(r.floor, lateral);
+      }
+
+    std::ostringstream f;
+    f.precision(3);
+    if (o.objective == "absolute")
+      {
+        f << "chi2 floor: the GSK101 lateral epicondyle terms add at least " << r.floor
+          << " at every evaluated (k_b, k_m) (predicted GSK101 lateral area at most " << r.gsk101_lateral_area_max
+          << " R^2 against " << targets.gsk101[0].mean << " +- " << targets.gsk101[0].se
+          << " measured): no growth rate removes it; the treatment-effect objective does not have it";
+        r.findings.push_back(f.str());
+        f.str("");
+      }
+    if (!r.profile_kb.empty())
+      r.findings.push_back(describe("k_b", "1/s", r.kb));
+    if (!r.profile_km.empty())
+      r.findings.push_back(describe("k_m", "1/(kPa s)", r.km));
+    f << "the data determine S k_m/(1 + S k_b t_active) = " << r.combination << " 1/(kPa s) (S = "
+      << model.settings().horizon_cycles << " cycles, t_active = " << model.response().growth_window_s
+      << " s): " << r.combination_lower << " to " << r.combination_upper
+      << " over the evaluations within 3.84 of the minimum";
+    r.findings.push_back(f.str());
+
+    r.best_prediction = model.predict(kb, km);
+    r.seconds = timer.wall_time();
+    return r;
+  }
+} // namespace jointcal

@@ -1,0 +1,86 @@
+#pragma once
+// The NLopt fit of the growth rates (k_b, k_m) in log space (DESIGN.md): a global stage (DIRECT-L)
+// over the bounds, then BOBYQA from its best point; then the χ² map over (k_b, k_m) and the profile
+// of χ² along each parameter, which show what the data determine (MODEL.md scene 1: the floor of
+// the absolute objective, the weakly identified k_b, the combination S·k_m/(1 + S·k_b·t_active)).
+// Every evaluation goes through the journal, so a resumed fit repeats none.
+
+#include "inverse/EvaluationJournal.h"
+#include "inverse/humerus/GrowthModel.h"
+#include "inverse/humerus/GrowthObjective.h"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct GrowthFitOptions
+  {
+    std::string objective = "absolute";            // | treatment-effect
+    double log10_kb_min = -7, log10_kb_max = -3;   // k_b bounds [1/s]
+    double log10_km_min = -8, log10_km_max = -4;   // k_m bounds [1/(kPa·s)]
+    unsigned int global_evaluations = 60;          // DIRECT-L
+    unsigned int local_evaluations = 60;           // BOBYQA
+    double tolerance_decades = 1e-3;               // both stages stop when steps are below this in log10
+    double max_seconds = 0;                        // of the search (both stages); 0: no limit
+    unsigned int map_points = 15;                  // per axis of the χ² map; 0: no map
+    unsigned int profile_points = 15;              // per parameter profile; 0: no profiles
+    bool progress = true;
+
+    void validate() const;
+  };
+
+  struct GrowthEvaluation
+  {
+    double log10_kb = 0, log10_km = 0;
+    MetricValues control{}, gsk101{};
+    double chi2 = std::numeric_limits<double>::quiet_NaN();
+    double seconds = 0;
+    std::string stage;             // global | local | map | profile k_b | profile k_m
+    std::string error;             // the forward model's message when it failed; empty when it did not
+    bool resumed = false;          // read back from the journal
+  };
+
+  struct ProfilePoint
+  {
+    double log10_value, chi2, log10_other; // the profiled parameter, min χ² over the other, where
+  };
+
+  // The 95 % profile interval {χ² ≤ χ²_min + 3.84} of a parameter (log10), and whether it reaches a bound.
+  struct ProfileInterval
+  {
+    double lower = 0, upper = 0;
+    bool open_below = false, open_above = false;
+  };
+
+  struct GrowthFitResult
+  {
+    std::string objective;
+    std::vector<GrowthEvaluation> evaluations;
+    std::size_t best = 0;                        // index into evaluations
+    std::vector<ChiSquareTerm> terms;            // at the best point
+    unsigned int degrees_of_freedom = 0;         // terms − 2
+    double p_value = 0;                          // of χ²_min with those degrees of freedom
+    std::string global_termination, local_termination;
+    unsigned int global_evaluations = 0, local_evaluations = 0, resumed = 0, failed = 0;
+
+    std::vector<double> map_log10_kb, map_log10_km, map_chi2; // map_chi2[i * n_km + j]
+    std::vector<ProfilePoint> profile_kb, profile_km;
+    ProfileInterval kb, km;                      // log10 [1/s], log10 [1/(kPa·s)]
+
+    double combination = 0;                      // S·k_m/(1 + S·k_b·t_active) at the best point [1/(kPa·s)]
+    double combination_lower = 0, combination_upper = 0; // over the evaluations within the 95 % region
+    double floor = 0;                            // absolute: least χ² of the GSK101 lateral terms seen
+    double gsk101_lateral_area_max = 0;          // largest predicted GSK101 lateral area seen [R²]
+    std::vector<std::string> findings;           // what the data do and do not determine
+    GroupPrediction best_prediction;             // with the maps
+    double seconds = 0;
+  };
+
+  // S·k_m/(1 + S·k_b·t_active): the control shape depends mainly on this (MODEL.md scene 1).
+  double growth_combination(const GrowthModel &model, double kb, double km);
+
+  GrowthFitResult fit_growth(const GrowthModel &model, const GrowthTargets &targets, const GrowthFitOptions &options,
+                             EvaluationJournal *journal);
+} // namespace jointcal

@@ -1,0 +1,39 @@
+#pragma once
+// The growth fit's outputs: the printed report, the HDF5 result (inputs, cycles, every
+// evaluation, estimates with the χ² breakdown, the χ² map, the profiles, the predicted maps and,
+// when given, the measured mean maps with their differences) and the JSON summary.
+
+#include "inverse/humerus/GrowthFit.h"
+#include "inverse/humerus/ResponseCycles.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct GrowthFitInputs
+  {
+    std::string command_line, mesh, configuration, mean_maps; // mean_maps: heatmap_means.h5 or empty
+    GrowthTargets targets;
+    GrowthModelSettings model;
+    GrowthFitOptions options;
+    double reference_kb = 0, reference_km = 0, permeability_um2 = 0;
+    std::string permeability_source;
+    std::vector<CycleSummary> cycles;
+  };
+
+  // RMS of predicted − measured map over the bins both have, per group (NaN without measured maps).
+  struct MapDifference
+  {
+    double control = 0, gsk101 = 0;
+  };
+  MapDifference map_difference(const std::string &mean_maps, const GroupPrediction &p);
+
+  void print_growth_fit(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d, std::FILE *out);
+  void write_growth_fit_result(const std::string &file, const GrowthFitInputs &in, const GrowthFitResult &r,
+                               const MapDifference &d);
+  nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d);
+} // namespace jointcal

@@ -1,0 +1,78 @@
+#include "inverse/humerus/GrowthModel.h"
+
+#include "forward/ParameterFile.h"
+#include "forward/morphometrics/EpicondyleMetrics.h"
+#include "forward/morphometrics/SurfaceInput.h"
+
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+
+namespace jointcal
+{
+  void GrowthModelSettings::validate() const
+  {
+    if (fidelity != "extrapolated" && fidelity != "equilibrium")
+      throw InputError("option --fidelity: unknown level '" + fidelity + "' (known: extrapolated, equilibrium)");
+    if (!(horizon_cycles > 0) || !std::isfinite(horizon_cycles))
+      throw InputError("option --horizon: the horizon S must be a positive number of cycles");
+    if (lattice < 2)
+      throw InputError("option --lattice: at least 2 samples per quadrilateral edge");
+  }
+
+  ShapePrediction shape_metrics(const SurfaceSample &surface, const GrowthModelSettings &s)
+  {
+    dealii::Timer timer;
+    std::vector<dealii::Point<3>> points = sampled_shape(surface, s.lattice);
+    rotate_half_turn_about_z(points); // FE frame → the aligned frame of the metrics
+    ShapePrediction p;
+    p.map = surface_map(points, s.map);
+    const EpicondyleMetrics m = epicondyle_metrics(p.map);
+    for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      {
+        const std::string &name = GrowthTargets::metrics[k];
+        const bool volume = name.find("_volume") != std::string::npos;
+        const Feature &f = m.feature(name.substr(0, name.rfind('_')));
+        p.metrics[k] = f.found ? (volume ? f.region.volume : f.region.area) : 0.0;
+      }
+    p.seconds = timer.wall_time();
+    return p;
+  }
+
+  GrowthModel::GrowthModel(GrowthResponse response, const GrowthModelSettings &settings,
+                           const HumerusCycleParameters &scene, const MaterialParameters &material,
+                           const GrowthParameters &growth, const SolverParameters &solver)
+    : response_(std::move(response)), settings_(settings), scene_(scene), material_(material), growth_(growth),
+      solver_(solver)
+  {
+    settings_.validate();
+  }
+
+  SurfaceSample GrowthModel::grown_surface(const double kb, const double km) const
+  {
+    if (settings_.fidelity == "extrapolated")
+      return extrapolated_shape(response_, kb, km, settings_.horizon_cycles);
+    return grown_equilibrium(scene_, material_, growth_, solver_, growth_increment(response_, kb, km),
+                             settings_.horizon_cycles)
+      .surface;
+  }
+
+  ShapePrediction GrowthModel::shape(const double kb, const double km) const
+  {
+    dealii::Timer timer;
+    ShapePrediction p = shape_metrics(grown_surface(kb, km), settings_);
+    p.seconds = timer.wall_time();
+    return p;
+  }
+
+  GroupPrediction GrowthModel::predict(const double kb, const double km) const
+  {
+    GroupPrediction g;
+    g.control = shape(kb, km);
+    auto it = gsk101_.find(kb);
+    if (it == gsk101_.end())
+      it = gsk101_.emplace(kb, shape(kb, 0.0)).first;
+    g.gsk101 = it->second;
+    return g;
+  }
+} // namespace jointcal

@@ -1,0 +1,76 @@
+#pragma once
+// The forward model of the growth fit: (k_b, k_m) → the predicted shapes of both groups after a
+// horizon of S cycles (control ← (k_b, k_m), GSK101 ← (k_b, 0)) at a fidelity level → their
+// epicondyle metrics through the same surface → map → metrics pipeline as the measured limbs
+// (MORPHOMETRICS.md, FE frame turned 180° about z).
+
+#include "forward/humerus/GrowthResponse.h"
+#include "forward/humerus/GrownEquilibrium.h"
+#include "forward/morphometrics/SurfaceMap.h"
+#include "inverse/humerus/GrowthTargets.h"
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct GrowthModelSettings
+  {
+    std::string fidelity = "extrapolated"; // extrapolated (level a) | equilibrium (level b)
+    double horizon_cycles = 3600;          // S: the paper's "one hour" of 1-s cycles
+    unsigned int lattice = 11;             // samples per quadrilateral edge (MORPHOMETRICS.md step 1)
+    SurfaceMapOptions map = fit_map();     // trim 0.02 of the z-extent, as for the published FE surfaces
+
+    static SurfaceMapOptions fit_map()
+    {
+      SurfaceMapOptions o;
+      o.tilt_diagnostic = false; // a check of measured limbs; costs more than the rest of the metrics
+      return o;
+    }
+
+    void validate() const;
+  };
+
+  using MetricValues = std::array<double, GrowthTargets::n_metrics>; // in GrowthTargets::metrics order
+
+  struct ShapePrediction
+  {
+    MetricValues metrics{};      // a feature not found counts as area and volume 0
+    SurfaceMap map;
+    double seconds = 0;
+  };
+
+  struct GroupPrediction
+  {
+    ShapePrediction control, gsk101;
+  };
+
+  // The metrics of a surface in the FE frame.
+  ShapePrediction shape_metrics(const SurfaceSample &surface, const GrowthModelSettings &settings);
+
+  class GrowthModel
+  {
+  public:
+    // The cycle's set-up is needed by level (b) only.
+    GrowthModel(GrowthResponse response, const GrowthModelSettings &settings, const HumerusCycleParameters &scene,
+                const MaterialParameters &material, const GrowthParameters &growth, const SolverParameters &solver);
+
+    // Throws InputError or SolverFailure with the reason when a shape cannot be made or measured.
+    GroupPrediction predict(double kb, double km) const;
+    ShapePrediction shape(double kb, double km) const;
+    SurfaceSample grown_surface(double kb, double km) const;
+    const GrowthResponse &response() const { return response_; }
+    const GrowthModelSettings &settings() const { return settings_; }
+
+  private:
+    GrowthResponse response_;
+    GrowthModelSettings settings_;
+    HumerusCycleParameters scene_;
+    MaterialParameters material_;
+    GrowthParameters growth_;
+    SolverParameters solver_;
+    mutable std::map<double, ShapePrediction> gsk101_; // by k_b: the GSK101 shape does not depend on k_m
+  };
+} // namespace jointcal

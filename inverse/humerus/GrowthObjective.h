@@ -1,0 +1,27 @@
+#pragma once
+// The growth fit's χ² (DESIGN.md, MODEL.md scene 1), over the four epicondyle metrics:
+//   absolute:          Σ over both groups of ((predicted − mean)/SE)²            (8 terms)
+//   treatment effect:  Σ of ((Δpredicted − Δmean)/√(SE_c² + SE_g²))², Δ = control − GSK101 (4 terms)
+// The second removes the baseline mismatch of the 17-dpa mesh (it has no lateral epicondyle).
+
+#include "inverse/humerus/GrowthModel.h"
+#include "inverse/humerus/GrowthTargets.h"
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct ChiSquareTerm
+  {
+    std::string name;        // "control lateral_epicondyle_area", "effect medial_epicondyle_volume", ...
+    double predicted = 0, measured = 0, se = 0;
+    double value() const { return ((predicted - measured) / se) * ((predicted - measured) / se); }
+  };
+
+  // objective: absolute | treatment-effect
+  std::vector<ChiSquareTerm> chi_square_terms(const std::string &objective, const MetricValues &control,
+                                              const MetricValues &gsk101, const GrowthTargets &targets);
+  double chi_square(const std::vector<ChiSquareTerm> &terms);
+  void check_objective(const std::string &objective); // InputError naming --objective
+} // namespace jointcal

@@ -1,0 +1,138 @@
+#include "inverse/humerus/GrowthTargets.h"
+
+#include "forward/ParameterFile.h"
+#include "inverse/CsvCells.h"
+#include "inverse/statistics/GroupStatistics.h"
+#include "inverse/statistics/MorphometricsTable.h"
+
+#include "EmbeddedGrowthTargets.h" // generated from configs/growth-targets.csv
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace jointcal
+{
+  const std::array<std::string, GrowthTargets::n_metrics> GrowthTargets::metrics = {
+    {"lateral_epicondyle_area", "lateral_epicondyle_volume", "medial_epicondyle_area", "medial_epicondyle_volume"}};
+
+  namespace
+  {
+    std::string lower(std::string s)
+    {
+      std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      return s;
+    }
+
+    std::size_t column(const std::vector<std::string> &header, const std::string &name, const std::string &at)
+    {
+      const auto it = std::find(header.begin(), header.end(), name);
+      if (it == header.end())
+        throw InputError(at + "the summary has no column '" + name + "'");
+      return std::size_t(it - header.begin());
+    }
+
+    // Rows group, metric, unit, n, mean, sd, se.
+    GrowthTargets read_summary(std::istream &in, const std::string &name, const std::string &unit)
+    {
+      std::string text;
+      std::size_t line = 0;
+      next_csv_line(in, text, line);
+      const std::vector<std::string> header = split_csv_line(text);
+      const std::string head = csv_where(name, line);
+      const std::size_t g = column(header, "group", head), m = column(header, "metric", head),
+                        u = column(header, "unit", head), n = column(header, "n", head),
+                        mean = column(header, "mean", head), se = column(header, "se", head);
+      GrowthTargets t;
+      t.source = name, t.unit = unit;
+      std::map<std::string, bool> seen;
+      while (next_csv_line(in, text, line))
+        {
+          const std::string at = csv_where(name, line);
+          const std::vector<std::string> cells = csv_row(text, header.size(), at);
+          if (cells[u] != unit)
+            continue;
+          const std::string group = lower(cells[g]);
+          const auto k = std::find(GrowthTargets::metrics.begin(), GrowthTargets::metrics.end(), cells[m]);
+          if (k == GrowthTargets::metrics.end() || (group != "control" && group != "gsk101"))
+            continue;
+          MetricTarget target{unsigned(csv_number(cells[n], "n", at)), csv_number(cells[mean], "mean", at),
+                              csv_number(cells[se], "se", at)};
+          if (!(target.se > 0))
+            throw InputError(at + "column 'se': the standard error must be positive");
+          (group == "control" ? t.control : t.gsk101)[std::size_t(k - GrowthTargets::metrics.begin())] = target;
+          seen[group + "/" + cells[m]] = true;
+        }
+      for (const char *group : {"control", "gsk101"})
+        for (const auto &metric : GrowthTargets::metrics)
+          if (!seen.count(std::string(group) + "/" + metric))
+            throw InputError(name + ": no row for group '" + group + "', metric '" + metric + "', unit '" + unit + "'");
+      return t;
+    }
+
+    // A per-limb table: the group statistics of each metric.
+    GrowthTargets read_table(const std::string &file, const std::string &unit)
+    {
+      MorphometricsTable table = read_morphometrics_csv(file);
+      if (unit == "animal")
+        table = table.per_animal();
+      const auto stats = group_statistics(table);
+      GrowthTargets t;
+      t.source = file, t.unit = unit;
+      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+        {
+          if (std::find(table.metrics.begin(), table.metrics.end(), GrowthTargets::metrics[k]) == table.metrics.end())
+            throw InputError(file + ": no column '" + GrowthTargets::metrics[k] + "'");
+          const MetricStatistics &s = statistics_of(stats, GrowthTargets::metrics[k]);
+          for (const char *group : {"control", "gsk101"})
+            {
+              std::size_t index = s.groups.size();
+              for (std::size_t i = 0; i < s.groups.size(); ++i)
+                if (lower(s.groups[i]) == group)
+                  index = i;
+              if (index == s.groups.size())
+                throw InputError(file + ": no group '" + group + "' (the fit needs control and gsk101)");
+              const Summary &x = s.summaries[index];
+              if (x.n < 2)
+                throw InputError(file + ": group '" + group + "' has " + std::to_string(x.n) +
+                                 " sample(s) of " + GrowthTargets::metrics[k] + "; a standard error needs 2");
+              (std::string(group) == "control" ? t.control : t.gsk101)[k] = {x.n, x.mean, x.se};
+            }
+        }
+      return t;
+    }
+
+    void check_unit(const std::string &unit)
+    {
+      if (unit != "limb" && unit != "animal")
+        throw InputError("option --se-unit: unknown unit '" + unit + "' (known: limb, animal)");
+    }
+  } // namespace
+
+  GrowthTargets read_growth_targets(const std::string &file, const std::string &unit)
+  {
+    check_unit(unit);
+    std::ifstream in(file);
+    if (!in)
+      throw InputError(file + ": cannot open the targets file");
+    std::string text;
+    std::size_t line = 0;
+    if (!next_csv_line(in, text, line))
+      throw InputError(file + ": the targets file is empty");
+    const std::vector<std::string> header = split_csv_line(text);
+    const bool summary = std::find(header.begin(), header.end(), "metric") != header.end();
+    if (!summary)
+      return read_table(file, unit);
+    in.clear();
+    in.seekg(0);
+    return read_summary(in, file, unit);
+  }
+
+  GrowthTargets embedded_growth_targets(const std::string &unit)
+  {
+    check_unit(unit);
+    std::istringstream in(embedded_growth_targets_csv);
+    return read_summary(in, "configs/growth-targets.csv (embedded)", unit);
+  }
+} // namespace jointcal

@@ -1,0 +1,101 @@
+#include "inverse/humerus/ResponseCycles.h"
+
+#include "forward/ParameterFile.h"
+
+#include <cstdio>
+
+namespace jointcal
+{
+  namespace
+  {
+    using nlohmann::json;
+
+    std::vector<double> flat(const std::vector<dealii::Tensor<1, 3>> &v)
+    {
+      std::vector<double> x;
+      for (const auto &t : v)
+        x.insert(x.end(), {t[0], t[1], t[2]});
+      return x;
+    }
+
+    json cycle_record(const CycleSummary &c, const HumerusCycleResult &r)
+    {
+      std::vector<double> points;
+      for (const auto &p : r.surface.points)
+        points.insert(points.end(), {p[0], p[1], p[2]});
+      return {{"cycle", c.name},
+              {"kb", c.kb},
+              {"km", c.km},
+              {"seconds", c.seconds},
+              {"newton_iterations", c.newton_iterations},
+              {"factorisations", c.factorisations},
+              {"max_displacement_um", c.max_displacement_um},
+              {"points", points},
+              {"part", r.surface.part},
+              {"displacement", flat(r.surface.displacement)},
+              {"stimulus_integral", r.stimulus_integral}};
+    }
+
+    HumerusCycleResult cycle_from_record(const json &j, CycleSummary &c)
+    {
+      HumerusCycleResult r;
+      const auto points = j.at("points").get<std::vector<double>>();
+      const auto u = j.at("displacement").get<std::vector<double>>();
+      r.surface.part = j.at("part").get<std::vector<dealii::types::boundary_id>>();
+      for (std::size_t k = 0; k + 2 < points.size(); k += 3)
+        {
+          r.surface.points.emplace_back(points[k], points[k + 1], points[k + 2]);
+          r.surface.displacement.push_back(dealii::Tensor<1, 3>({u[k], u[k + 1], u[k + 2]}));
+        }
+      r.stimulus_integral = j.at("stimulus_integral").get<std::vector<double>>();
+      c.seconds = j.at("seconds").get<double>();
+      c.newton_iterations = j.at("newton_iterations").get<unsigned int>();
+      c.factorisations = j.at("factorisations").get<unsigned int>();
+      c.max_displacement_um = j.at("max_displacement_um").get<double>();
+      c.resumed = true;
+      return r;
+    }
+  } // namespace
+
+  GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
+                                 const GrowthParameters &growth, const SolverParameters &solver, const double kb,
+                                 const double km, EvaluationJournal *journal, const bool progress,
+                                 std::vector<CycleSummary> &summaries)
+  {
+    std::vector<HumerusCycleResult> results;
+    summaries.clear();
+    for (const CycleSummary &wanted : {CycleSummary{"no growth", 0, 0}, CycleSummary{"biological", kb, 0},
+                                       CycleSummary{"mechanical", 0, km}})
+      {
+        CycleSummary c = wanted;
+        const json *done = nullptr;
+        if (journal)
+          for (const auto &record : journal->resumed())
+            if (record.value("cycle", "") == c.name && record.at("kb").get<double>() == c.kb &&
+                record.at("km").get<double>() == c.km)
+              done = &record;
+        if (done)
+          results.push_back(cycle_from_record(*done, c));
+        else
+          {
+            if (progress)
+              std::printf("cycle %zu/3 (%s: k_b = %.3g 1/s, k_m = %.3g 1/(kPa s)) ...\n", results.size() + 1,
+                          c.name.c_str(), c.kb, c.km), std::fflush(stdout);
+            GrowthParameters g = growth;
+            g.biological_rate = c.kb, g.mechanical_rate = c.km;
+            results.push_back(run_humerus_cycle(scene, material, g, solver));
+            const HumerusCycleResult &r = results.back();
+            c.seconds = r.seconds, c.max_displacement_um = r.max_displacement_um;
+            c.newton_iterations = r.statistics.newton_iterations, c.factorisations = r.statistics.factorisations;
+            if (journal)
+              journal->append(cycle_record(c, r));
+          }
+        if (progress)
+          std::printf("cycle %zu/3 (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n",
+                      results.size(), c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds,
+                      c.newton_iterations, c.factorisations, c.max_displacement_um), std::fflush(stdout);
+        summaries.push_back(c);
+      }
+    return growth_response(results[0], results[1], kb, results[2], km, growth_window_seconds(HumerusCycleScene(scene)));
+  }
+} // namespace jointcal

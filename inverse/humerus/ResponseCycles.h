@@ -1,0 +1,29 @@
+#pragma once
+// The three poroelastic cycles behind the growth response (forward/humerus/GrowthResponse.h):
+// no growth, biological growth only (k_b) and mechanical growth only (k_m), at reference rates.
+// Each finished cycle is journaled, so a resumed fit reads it back instead of solving it again.
+
+#include "forward/humerus/GrowthResponse.h"
+#include "inverse/EvaluationJournal.h"
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct CycleSummary
+  {
+    std::string name;             // no growth | biological | mechanical
+    double kb = 0, km = 0;        // [1/s], [1/(kPa·s)]
+    double seconds = 0, max_displacement_um = 0;
+    unsigned int newton_iterations = 0, factorisations = 0;
+    bool resumed = false;         // read back from the journal
+  };
+
+  // growth: the law (pressure or seepage divergence) and volume convention; its rates are replaced
+  // by 0 and the reference rates. journal may be null.
+  GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
+                                 const GrowthParameters &growth, const SolverParameters &solver, double reference_kb,
+                                 double reference_km, EvaluationJournal *journal, bool progress,
+                                 std::vector<CycleSummary> &summaries);
+} // namespace jointcal
