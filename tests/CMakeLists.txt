@@ -14,6 +14,7 @@ add_executable(jointcal_tests
   test_tradeoff.cc
   test_humerus.cc
   test_morphometrics.cc
+  test_growth_fit.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)

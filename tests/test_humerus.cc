@@ -5,6 +5,7 @@
 // support allows.
 #include "forward/ParameterFile.h"
 #include "forward/geometry/AbaqusMesh.h"
+#include "forward/humerus/GrownEquilibrium.h"
 #include "forward/humerus/HumerusCycle.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +23,29 @@ namespace
     HumerusCycleParameters p;
     p.mesh = humerus + "humerus_mesh_17dpa_coarse.inp";
     return p;
+  }
+
+  // Largest distance of a surface's displacement from the stress-free growth x = X0 + ϑ R_z(ω)(X − X0)
+  // (the angle ω from u_x = 0 at the anti-rotation vertex), and the largest exact displacement.
+  std::pair<double, double> distance_from_dilation(const HumerusCycleParameters &p, const SurfaceSample &surface,
+                                                   const double growth)
+  {
+    dealii::Triangulation<3> tria;
+    const HumerusCycleScene scene(p);
+    scene.make_mesh(tria);
+    const auto [X0, A] = scene.support_vertices(tria);
+    const double ax = A[0] - X0[0], ay = A[1] - X0[1], alpha = std::atan2(ay, ax);
+    const double omega = std::acos(ax / ((1 + growth) * std::hypot(ax, ay))) - alpha;
+    const double c = (1 + growth) * std::cos(omega), sn = (1 + growth) * std::sin(omega);
+    double worst = 0, largest = 0;
+    for (std::size_t i = 0; i < surface.points.size(); ++i)
+      {
+        const dealii::Tensor<1, 3> d = surface.points[i] - X0;
+        const dealii::Tensor<1, 3> exact({c * d[0] - sn * d[1] - d[0], sn * d[0] + c * d[1] - d[1], growth * d[2]});
+        worst = std::max(worst, (surface.displacement[i] - exact).norm());
+        largest = std::max(largest, exact.norm());
+      }
+    return {worst, largest};
   }
 } // namespace
 
@@ -83,26 +107,28 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
   const double growth = 4e-4;
   for (const double theta : r.theta)
     EXPECT_NEAR(theta - 1, growth, 1e-15);
-  // x = X0 + ϑ R_z(ω)(X − X0): the angle ω from u_x = 0 at the anti-rotation vertex.
-  dealii::Triangulation<3> tria;
-  const HumerusCycleScene scene(p);
-  scene.make_mesh(tria);
-  const auto [X0, A] = scene.support_vertices(tria);
-  const double ax = A[0] - X0[0], ay = A[1] - X0[1], alpha = std::atan2(ay, ax);
-  const double omega = std::acos(ax / ((1 + growth) * std::hypot(ax, ay))) - alpha;
-  double worst = 0, largest = 0;
-  for (std::size_t i = 0; i < r.surface.points.size(); ++i)
-    {
-      const dealii::Tensor<1, 3> d = r.surface.points[i] - X0;
-      const double c = (1 + growth) * std::cos(omega), sn = (1 + growth) * std::sin(omega);
-      const dealii::Tensor<1, 3> exact({c * d[0] - sn * d[1] - d[0], sn * d[0] + c * d[1] - d[1], growth * d[2]});
-      worst = std::max(worst, (r.surface.displacement[i] - exact).norm());
-      largest = std::max(largest, exact.norm());
-    }
+  const auto [worst, largest] = distance_from_dilation(p, r.surface, growth);
   // Newton stops at 1e-10 of the residual scale: measured 1.0e-9 of the largest displacement.
   EXPECT_LT(worst, 1e-8 * largest) << "largest displacement " << largest << " um";
   // Stress-free: no pore pressure (a support that constrained the dilation would give p of order
   // λ(ϑ − 1) = 40 kPa).
   for (const auto &history : r.tracked_pressure)
     EXPECT_LT(std::abs(history.back()), 1e-6 * m.lame_lambda * growth);
+}
+
+// Fidelity level (b) with a uniform growth increment: the grown equilibrium is the same stress-free
+// dilation, here at finite strain (ϑ = 1.1), reached in one step of the imposed ϑ.
+TEST(Humerus, GrownEquilibriumOfUniformGrowthIsTheExactFiniteDilation)
+{
+  const HumerusCycleParameters p = coarse_mesh();
+  GrowthParameters g;
+  SolverParameters s;
+  s.reuse_factorisation = true;
+  const std::vector<double> increment(512 * 27, 1e-4); // Δϑ per cycle at each of 27 points of 512 cells
+  const GrownEquilibriumResult r = grown_equilibrium(p, MaterialParameters{}, g, s, increment, 1000);
+  EXPECT_NEAR(r.max_theta, 1.1, 1e-12);
+  EXPECT_EQ(r.halvings, 0u);
+  const auto [worst, largest] = distance_from_dilation(p, r.surface, 0.1);
+  EXPECT_GT(largest, 100.0); // um: ϑ − 1 = 0.1 over ≈ 1270 um
+  EXPECT_LT(worst, 1e-8 * largest) << "largest displacement " << largest << " um";
 }

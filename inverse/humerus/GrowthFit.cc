@@ -34,7 +34,7 @@ namespace jointcal
         if (journal_)
           for (const auto &r : journal_->resumed())
             if (r.contains("x"))
-              done_[{r.at("x")[0].get<double>(), r.at("x")[1].get<double>()}] = r;
+              done_[{r.at("x")[0].get<double>(), r.at("x")[1].get<double>()}] = {r, true};
       }
 
       double operator()(const double lkb, const double lkm, const std::string &stage)
@@ -44,7 +44,7 @@ namespace jointcal
         const auto it = done_.find({lkb, lkm});
         if (it != done_.end())
           {
-            const json &r = it->second;
+            const json &r = it->second.first;
             e.error = r.value("error", "");
             if (e.error.empty())
               {
@@ -52,7 +52,7 @@ namespace jointcal
                 e.gsk101 = r.at("gsk101").get<MetricValues>();
               }
             e.seconds = r.at("seconds").get<double>();
-            e.resumed = true;
+            e.resumed = it->second.second;
           }
         else
           {
@@ -67,15 +67,14 @@ namespace jointcal
                 e.error = x.what();
               }
             e.seconds = timer.wall_time();
+            json r = {{"x", {lkb, lkm}}, {"seconds", e.seconds}};
+            if (e.error.empty())
+              r["control"] = e.control, r["gsk101"] = e.gsk101;
+            else
+              r["error"] = e.error;
             if (journal_)
-              {
-                json r = {{"x", {lkb, lkm}}, {"seconds", e.seconds}};
-                if (e.error.empty())
-                  r["control"] = e.control, r["gsk101"] = e.gsk101;
-                else
-                  r["error"] = e.error;
-                journal_->append(r);
-              }
+              journal_->append(r);
+            done_[{lkb, lkm}] = {r, false}; // a point asked for again in this run is not solved again
           }
         if (e.error.empty())
           {
@@ -99,7 +98,7 @@ namespace jointcal
       EvaluationJournal *journal_;
       bool progress_;
       std::vector<GrowthEvaluation> &out_;
-      std::map<std::pair<double, double>, json> done_;
+      std::map<std::pair<double, double>, std::pair<json, bool>> done_; // record, read from the journal
       double worst_ = 0;
     };
 

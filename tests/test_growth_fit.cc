@@ -1,0 +1,245 @@
+// The growth fit: its targets (the embedded summary is the statistics of the measured limbs), its
+// two χ² objectives, the level-(a) response of short cycles of the idealised humerus (biological
+// growth is nearly a uniform dilation, so the GSK101 shape metrics hardly depend on k_b), the fit's
+// recovery of the rates behind synthetic targets, and a resumed fit that repeats nothing.
+#include "forward/ParameterFile.h"
+#include "inverse/humerus/GrowthFit.h"
+#include "inverse/humerus/ResponseCycles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+using namespace jointcal;
+
+namespace
+{
+  const std::string measured = JOINTCAL_SHARED_DATA "/morphometrics/humeri_morphometrics.csv";
+
+  std::string write_file(const std::string &name, const std::string &text)
+  {
+    const std::string path = testing::TempDir() + name;
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  // Short cycles (Δt = 0.25 s, 5 steps) of the idealised humerus: the response all fit tests share.
+  class GrowthFitTest : public testing::Test
+  {
+  protected:
+    static void SetUpTestSuite()
+    {
+      scene.time_step_s = 0.25;
+      growth.law = "pressure";
+      solver.adaptive_time_step = false;
+      solver.reuse_factorisation = true;
+      solver.time_step = scene.time_step_s;
+      std::vector<CycleSummary> cycles;
+      model = new GrowthModel(response_cycles(scene, MaterialParameters{}, growth, solver, 2e-5, 1e-5, nullptr, false, cycles),
+                              GrowthModelSettings{}, scene, MaterialParameters{}, growth, solver);
+    }
+    static void TearDownTestSuite() { delete model; }
+
+    // Targets the model meets exactly at (k_b, k_m), with SEs of 5 % of each value (at least 0.005).
+    static GrowthTargets synthetic_targets(double kb, double km)
+    {
+      const GroupPrediction p = model->predict(kb, km);
+      GrowthTargets t;
+      t.source = "synthetic", t.unit = "limb";
+      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+        {
+          t.control[k] = {10, p.control.metrics[k], std::max(0.005, 0.05 * p.control.metrics[k])};
+          t.gsk101[k] = {12, p.gsk101.metrics[k], std::max(0.005, 0.05 * p.gsk101.metrics[k])};
+        }
+      return t;
+    }
+
+    static GrowthFitOptions quick_options()
+    {
+      GrowthFitOptions o;
+      o.global_evaluations = 40, o.local_evaluations = 40, o.map_points = 0, o.profile_points = 9;
+      o.progress = false;
+      return o;
+    }
+
+    static HumerusCycleParameters scene;
+    static GrowthParameters growth;
+    static SolverParameters solver;
+    static GrowthModel *model;
+  };
+  HumerusCycleParameters GrowthFitTest::scene;
+  GrowthParameters GrowthFitTest::growth;
+  SolverParameters GrowthFitTest::solver;
+  GrowthModel *GrowthFitTest::model = nullptr;
+} // namespace
+
+TEST(GrowthTargets, EmbeddedSummaryIsTheStatisticsOfTheMeasuredLimbs)
+{
+  for (const char *unit : {"limb", "animal"})
+    {
+      const GrowthTargets embedded = embedded_growth_targets(unit), table = read_growth_targets(measured, unit);
+      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+        for (const auto &[a, b] : {std::pair{embedded.control[k], table.control[k]}, std::pair{embedded.gsk101[k], table.gsk101[k]}})
+          {
+            EXPECT_EQ(a.n, b.n) << unit << " " << GrowthTargets::metrics[k];
+            EXPECT_NEAR(a.mean, b.mean, 1e-13 * std::abs(b.mean)) << unit << " " << GrowthTargets::metrics[k];
+            EXPECT_NEAR(a.se, b.se, 1e-12 * b.se) << unit << " " << GrowthTargets::metrics[k];
+          }
+    }
+  const GrowthTargets t = embedded_growth_targets("limb");
+  EXPECT_EQ(t.gsk101[0].n, 12u);
+  EXPECT_NEAR(t.gsk101[0].mean, 1.019, 5e-4); // MODEL.md: GSK101 lateral area 1.02 ± 0.07 (SE)
+  EXPECT_NEAR(t.gsk101[0].se, 0.0728, 5e-5);
+}
+
+TEST(GrowthTargets, BadTargetsNameTheFileLineOrOption)
+{
+  const std::string header = "group,metric,unit,n,mean,sd,se\n";
+  const std::string missing = write_file("missing.csv", header + "control,lateral_epicondyle_area,limb,10,1.4,0.2,0.07\n");
+  try
+    {
+      read_growth_targets(missing, "limb");
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), missing + ": no row for group 'control', metric 'lateral_epicondyle_volume', unit 'limb'");
+    }
+  const std::string bad = write_file("bad-se.csv", header + "control,lateral_epicondyle_area,limb,10,1.4,0.2,0\n");
+  try
+    {
+      read_growth_targets(bad, "limb");
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), bad + ":2: column 'se': the standard error must be positive");
+    }
+  try
+    {
+      embedded_growth_targets("mouse");
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), "option --se-unit: unknown unit 'mouse' (known: limb, animal)");
+    }
+}
+
+TEST(GrowthObjective, AbsoluteAndTreatmentEffectTerms)
+{
+  GrowthTargets t;
+  for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+    t.control[k] = {10, 1.0 + k, 0.1}, t.gsk101[k] = {12, 0.5 + k, 0.2};
+  const MetricValues control{{1.2, 2.0, 3.0, 4.0}}, gsk101{{0.0, 1.5, 2.5, 3.5}};
+  const auto absolute = chi_square_terms("absolute", control, gsk101, t);
+  ASSERT_EQ(absolute.size(), 8u);
+  EXPECT_EQ(absolute[1].name, "gsk101 lateral_epicondyle_area");
+  // (0.2/0.1)² + (0.5/0.2)² (a feature not found counts as 0): the rest are exact.
+  EXPECT_NEAR(chi_square(absolute), 4.0 + 6.25, 1e-12);
+  const auto effect = chi_square_terms("treatment-effect", control, gsk101, t);
+  ASSERT_EQ(effect.size(), 4u);
+  // Δpredicted 1.2 against Δmeasured 0.5, SE √(0.1² + 0.2²) = √0.05.
+  EXPECT_NEAR(chi_square(effect), 0.7 * 0.7 / 0.05, 1e-12);
+  EXPECT_NEAR(effect[0].se, std::sqrt(0.05), 1e-15);
+  try
+    {
+      chi_square_terms("relative", control, gsk101, t);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), "option --objective: unknown objective 'relative' (known: absolute, treatment-effect)");
+    }
+}
+
+// MODEL.md scene 1 (i): biological growth with these supports is close to a uniform dilation, which
+// leaves every size-normalised metric unchanged.
+TEST_F(GrowthFitTest, BiologicalResponseIsNearlyAUniformDilation)
+{
+  const GrowthResponse &r = model->response();
+  EXPECT_NEAR(r.growth_window_s, 0.75, 1e-12); // 4 loading steps of 0.25 s, the first without growth
+  double z0 = 0; // the bottom (u_z = 0)
+  for (const auto &p : r.surface.points)
+    z0 = std::min(z0, p[2]);
+  double worst = 0, largest = 0;
+  for (std::size_t k = 0; k < r.surface.points.size(); ++k)
+    {
+      const double dilation = r.growth_window_s * (r.surface.points[k][2] - z0);
+      worst = std::max(worst, std::abs(r.per_biological[k][2] - dilation));
+      largest = std::max(largest, std::abs(dilation));
+    }
+  // Axial part of U_b against the dilation t_active (z − z0) per unit k_b: measured 9e-8 of it (the
+  // growth is stress-free and superposes on the loaded cycle).
+  EXPECT_LT(worst, 1e-6 * largest);
+  const ShapePrediction slow = model->shape(1e-7, 0), fast = model->shape(1e-4, 0);
+  for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+    EXPECT_NEAR(fast.metrics[k], slow.metrics[k], 1e-3 * std::max(slow.metrics[k], 0.01)) << GrowthTargets::metrics[k];
+}
+
+TEST_F(GrowthFitTest, FitRecoversTheRatesBehindSyntheticTargets)
+{
+  const double kb = 2e-5, km = 1e-5;
+  const GrowthTargets targets = synthetic_targets(kb, km);
+  const GrowthFitResult r = fit_growth(*model, targets, quick_options(), nullptr);
+  const GrowthEvaluation &b = r.evaluations[r.best];
+  EXPECT_LT(b.chi2, 0.5);
+  // k_m is determined; k_b weakly (MODEL.md (iii)): its 95 % profile interval holds the truth.
+  EXPECT_NEAR(b.log10_km, std::log10(km), 0.03);
+  EXPECT_LE(r.kb.lower, std::log10(kb) + 1e-9);
+  EXPECT_GE(r.kb.upper, std::log10(kb) - 1e-9);
+  EXPECT_LE(r.km.lower, std::log10(km));
+  EXPECT_GE(r.km.upper, std::log10(km));
+  const double truth = growth_combination(*model, kb, km);
+  EXPECT_LE(r.combination_lower, truth);
+  EXPECT_GE(r.combination_upper, truth);
+  EXPECT_EQ(r.failed, 0u);
+}
+
+TEST_F(GrowthFitTest, ResumedFitRepeatsNoEvaluationAndEndsIdentically)
+{
+  const GrowthTargets targets = synthetic_targets(3e-5, 2e-5);
+  GrowthFitOptions o = quick_options();
+  o.profile_points = 5;
+  const std::string journal = testing::TempDir() + "growth-fit.journal";
+  const nlohmann::json inputs = {{"test", "resume"}};
+  GrowthFitResult first;
+  {
+    EvaluationJournal j(journal, inputs, false);
+    first = fit_growth(*model, targets, o, &j);
+  }
+  EXPECT_EQ(first.resumed, 0u);
+  // Interrupted while writing: keep the header, half of the records, and a torn line.
+  std::ifstream in(journal);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(line);
+  in.close();
+  const std::size_t kept = lines.size() / 2;
+  {
+    std::ofstream out(journal, std::ios::trunc);
+    for (std::size_t k = 0; k <= kept; ++k)
+      out << lines[k] << '\n';
+    out << lines[kept + 1].substr(0, lines[kept + 1].size() / 2);
+  }
+  GrowthFitResult second;
+  {
+    EvaluationJournal j(journal, inputs, true);
+    second = fit_growth(*model, targets, o, &j);
+  }
+  // The records kept serve the first `kept` evaluations of the replayed (deterministic) path.
+  EXPECT_GE(second.resumed, kept);
+  EXPECT_EQ(second.evaluations.size(), first.evaluations.size());
+  EXPECT_EQ(second.evaluations[second.best].log10_kb, first.evaluations[first.best].log10_kb);
+  EXPECT_EQ(second.evaluations[second.best].log10_km, first.evaluations[first.best].log10_km);
+  EXPECT_EQ(second.evaluations[second.best].chi2, first.evaluations[first.best].chi2);
+  GrowthFitResult third;
+  {
+    EvaluationJournal j(journal, inputs, true);
+    third = fit_growth(*model, targets, o, &j);
+  }
+  EXPECT_EQ(third.resumed, third.evaluations.size() - third.failed); // nothing solved again
+  EXPECT_EQ(third.evaluations[third.best].chi2, first.evaluations[first.best].chi2);
+}
