@@ -12,6 +12,7 @@ add_library(jointcal_forward
   humerus/HumerusCycle.cc
   humerus/GrowthResponse.cc
   humerus/GrownEquilibrium.cc
+  humerus/GrowthEpochs.cc
   morphometrics/SurfaceMap.cc
   morphometrics/EpicondyleMetrics.cc
   morphometrics/SurfaceInput.cc

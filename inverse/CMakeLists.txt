@@ -29,6 +29,7 @@ add_library(jointcal_inverse
   morphometrics/MorphometricsCommand.cc
   tradeoff/IndentationTradeoff.cc
   tradeoff/TradeoffCommand.cc
+  tradeoff/HumerusTradeoff.cc
 )
 jointcal_target(jointcal_inverse)
 target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen NLopt::nlopt_cxx nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -1,6 +1,6 @@
 #pragma once
-// The humerus part of `jointcal demo`: one growth cycle of the embedded idealised humerus, its
-// surface, and the shape metrics of the reference surface, with their figure.
+// The humerus part of `jointcal demo`: the growth fit (level a) on the embedded idealised humerus
+// against the embedded group means, with its report, χ² map, profiles and predicted maps.
 
 #include <string>
 

@@ -37,7 +37,8 @@ namespace jointcal
 
   GrownEquilibriumResult grown_equilibrium(const HumerusCycleParameters &p, const MaterialParameters &m,
                                            const GrowthParameters &g, const SolverParameters &sp,
-                                           const std::vector<double> &increment, const double S)
+                                           const std::vector<double> &increment, const double S,
+                                           const std::vector<double> &predictor)
   {
     dealii::Timer timer;
     const UnloadedHumerus scene(p);
@@ -49,25 +50,47 @@ namespace jointcal
       throw InputError("grown equilibrium: the growth increment has " + std::to_string(increment.size()) +
                        " quadrature-point values for " + std::to_string(history.size()) + " (another mesh or degree)");
 
+    auto &u = solver.mutable_solution();
+    if (!predictor.empty() && predictor.size() != u.size())
+      throw InputError("grown equilibrium: the predictor has " + std::to_string(predictor.size()) + " values for " +
+                       std::to_string(u.size()) + " dofs");
+
     GrownEquilibriumResult r;
     const auto impose = [&](double fraction) {
       for (std::size_t k = 0; k < history.size(); ++k)
         history[k].theta = 1 + fraction * S * increment[k]; // ϑ = 1 + S·Δϑ, a fraction of it at a time
     };
+    // The residual scale: the term sizes of the growth left unaccommodated (u = 0), at a fraction
+    // that keeps every point admissible. Without it a nearly stress-free growth (uniform ϑ) would
+    // be judged against its own round-off.
+    double largest = 0;
+    for (const double d : increment)
+      largest = std::max(largest, std::abs(S * d));
+    if (largest > 0)
+      {
+        impose(std::min(1.0, 0.2 / largest));
+        solver.assemble(dealii::Vector<double>(u.size()), false);
+      }
+
     double done = 0, fraction = 1;
+    dealii::Vector<double> converged = u;
     while (done < 1)
       {
         const double next = std::min(1.0, done + fraction);
         impose(next);
+        for (std::size_t i = 0; i < predictor.size() && i < solver.n_displacement_dofs(); ++i)
+          u[i] = converged[i] + (next - done) * predictor[i]; // pressure: drained, 0
         unsigned int iterations = 0;
         if (solver.step(drained_step_s, false, iterations))
           {
             done = next;
+            converged = u;
             ++r.increments;
             fraction = std::min(1.0, 2 * fraction);
             continue;
           }
         impose(done);
+        u = converged;
         fraction /= 2;
         ++r.halvings;
         if (fraction < smallest_fraction)

@@ -3,8 +3,9 @@
 // equilibrium. The growth stretch ϑ = 1 + S·Δϑ(X), with Δϑ the per-cycle increment of one cycle
 // (GrowthResponse), is imposed without load in the drained steady state (no pore pressure is left
 // after S cycles of far more than the drainage time); the incompatibility of a non-uniform ϑ leaves
-// residual stress, which the linear extrapolation of level (a) ignores. ϑ is applied in fractions
-// that are halved when Newton fails.
+// residual stress, which the linear extrapolation of level (a) ignores. Newton starts from a
+// predictor (the level-(a) displacement at every dof, when given; a fraction f of the growth starts
+// from f times it) and ϑ is applied in fractions that are halved when Newton fails.
 
 #include "forward/humerus/HumerusCycle.h"
 
@@ -21,8 +22,10 @@ namespace jointcal
     double seconds = 0;
   };
 
-  // increment: Δϑ per quadrature point in the cycle solver's order (HumerusCycleResult::theta).
+  // increment: Δϑ per quadrature point in the cycle solver's order (HumerusCycleResult::theta);
+  // predictor: the displacement at every dof for the whole growth (empty: none).
   GrownEquilibriumResult grown_equilibrium(const HumerusCycleParameters &scene, const MaterialParameters &material,
                                            const GrowthParameters &growth, const SolverParameters &solver,
-                                           const std::vector<double> &increment, double horizon_cycles);
+                                           const std::vector<double> &increment, double horizon_cycles,
+                                           const std::vector<double> &predictor = {});
 } // namespace jointcal

@@ -23,6 +23,13 @@ namespace jointcal
         r.per_biological.push_back((biological.surface.displacement[k] - none.surface.displacement[k]) / kb);
         r.per_mechanical.push_back((mechanical.surface.displacement[k] - none.surface.displacement[k]) / km);
       }
+    const std::size_t dofs = none.solution.size();
+    if (biological.solution.size() == dofs && mechanical.solution.size() == dofs)
+      for (std::size_t i = 0; i < dofs; ++i)
+        {
+          r.per_biological_dofs.push_back((biological.solution[i] - none.solution[i]) / kb);
+          r.per_mechanical_dofs.push_back((mechanical.solution[i] - none.solution[i]) / km);
+        }
     return r;
   }
 
@@ -32,6 +39,14 @@ namespace jointcal
     for (std::size_t k = 0; k < s.points.size(); ++k)
       s.displacement[k] = S * (kb * r.per_biological[k] + km * r.per_mechanical[k]); // X + S·(u(k_b, k_m) − u(0, 0))
     return s;
+  }
+
+  std::vector<double> extrapolated_dofs(const GrowthResponse &r, const double kb, const double km, const double S)
+  {
+    std::vector<double> u(r.per_biological_dofs.size());
+    for (std::size_t i = 0; i < u.size(); ++i)
+      u[i] = S * (kb * r.per_biological_dofs[i] + km * r.per_mechanical_dofs[i]);
+    return u;
   }
 
   std::vector<double> growth_increment(const GrowthResponse &r, const double kb, const double km)

@@ -19,6 +19,7 @@ namespace jointcal
     SurfaceSample surface;                              // reference positions X; displacement u(0, 0)
     std::vector<dealii::Tensor<1, 3>> per_biological;   // U_b = [u(k_b, 0) − u(0, 0)]/k_b [µm·s]
     std::vector<dealii::Tensor<1, 3>> per_mechanical;   // U_m = [u(0, k_m) − u(0, 0)]/k_m [µm·kPa·s]
+    std::vector<double> per_biological_dofs, per_mechanical_dofs; // the same for every dof (pressure dofs 0)
     std::vector<double> stimulus_integral;              // ∫⟨p⟩dt per quadrature point of the (0, 0) cycle [kPa·s]
     double growth_window_s = 0;                         // t_active: the growth-active time of one cycle
   };
@@ -30,6 +31,9 @@ namespace jointcal
 
   // The surface after S cycles at (k_b [1/s], k_m [1/(kPa·s)]): displacement S·(k_b·U_b + k_m·U_m).
   SurfaceSample extrapolated_shape(const GrowthResponse &response, double kb, double km, double horizon_cycles);
+
+  // S·(k_b·U_b + k_m·U_m) at every dof: the level-(a) displacement, the predictor of level (b).
+  std::vector<double> extrapolated_dofs(const GrowthResponse &response, double kb, double km, double horizon_cycles);
 
   // Per-cycle growth increment Δϑ(X) = k_b·t_active + k_m·∫⟨p⟩dt per quadrature point (DESIGN.md).
   std::vector<double> growth_increment(const GrowthResponse &response, double kb, double km);

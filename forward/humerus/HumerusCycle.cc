@@ -153,6 +153,13 @@ namespace jointcal
     });
 
     r.surface = sample_surface(solver);
+    r.solution.assign(solver.solution().begin(), solver.solution().end());
+    r.vertices = solver.triangulation().get_vertices();
+    r.vertex_displacement.assign(r.vertices.size(), Tensor<1, 3>());
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        for (unsigned int d = 0; d < 3; ++d) // a vertex's dofs in component order: u_x, u_y, u_z, p
+          r.vertex_displacement[cell->vertex_index(v)][d] = solver.solution()[cell->vertex_dof_index(v, d)];
     for (const auto &u : r.surface.displacement)
       r.max_displacement_um = std::max(r.max_displacement_um, u.norm());
     for (const auto &h : solver.history())

@@ -30,6 +30,9 @@ namespace jointcal
   struct HumerusCycleResult
   {
     SurfaceSample surface;                            // at the end of the cycle
+    std::vector<dealii::Point<3>> vertices;           // reference positions of the mesh's vertices [µm]
+    std::vector<dealii::Tensor<1, 3>> vertex_displacement; // at the end of the cycle, per vertex [µm]
+    std::vector<double> solution;                     // every dof at the end of the cycle (u [µm], p [kPa])
     std::vector<double> theta, stimulus_integral;     // per quadrature point (cell-major) [-], [kPa·s]
     std::vector<dealii::Point<3>> tracked_points;     // cap centre, distal tip, start of each patch on the surface
     std::vector<double> times;                        // every step [s]

@@ -36,24 +36,35 @@ namespace jointcal
         IdealisedHumerusGeometry g;
         g.medial_bump = 0.35;
         make_idealised_humerus(tria, g);
-        return;
       }
-    read_abaqus_mesh(p_.mesh, p_.grid_scale, tria);
-    // Boundary parts by position: the flat proximal cut, the shaft (z < 0) and the head (z ≥ 0).
-    double z_min = std::numeric_limits<double>::max();
-    for (const auto &v : tria.get_vertices())
-      z_min = std::min(z_min, v[2]);
-    const double tolerance = 1e-3 * p_.grid_scale;
+    else
+      {
+        read_abaqus_mesh(p_.mesh, p_.grid_scale, tria);
+        // Boundary parts by position: the flat proximal cut, the shaft (z < 0) and the head (z ≥ 0).
+        double z_min = std::numeric_limits<double>::max();
+        for (const auto &v : tria.get_vertices())
+          z_min = std::min(z_min, v[2]);
+        const double tolerance = 1e-3 * p_.grid_scale;
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary())
+              {
+                bool flat = true;
+                for (const unsigned int v : face->vertex_indices())
+                  flat = flat && std::abs(face->vertex(v)[2] - z_min) < tolerance;
+                face->set_boundary_id(flat ? humerus_boundary::bottom
+                                           : (face->center()[2] < 0 ? humerus_boundary::shaft : humerus_boundary::head));
+              }
+      }
+    // A grown shape: the same mesh and parts, its vertices moved.
+    if (p_.vertices.empty())
+      return;
+    if (p_.vertices.size() != tria.n_vertices())
+      throw InputError("humerus: " + std::to_string(p_.vertices.size()) + " moved vertices for a mesh of " +
+                       std::to_string(tria.n_vertices()));
     for (const auto &cell : tria.active_cell_iterators())
-      for (const auto &face : cell->face_iterators())
-        if (face->at_boundary())
-          {
-            bool flat = true;
-            for (const unsigned int v : face->vertex_indices())
-              flat = flat && std::abs(face->vertex(v)[2] - z_min) < tolerance;
-            face->set_boundary_id(flat ? humerus_boundary::bottom
-                                       : (face->center()[2] < 0 ? humerus_boundary::shaft : humerus_boundary::head));
-          }
+      for (const unsigned int v : cell->vertex_indices())
+        cell->vertex(v) = p_.vertices[cell->vertex_index(v)];
   }
 
   std::pair<Point<3>, Point<3>> HumerusCycleScene::support_vertices(const Triangulation<3> &tria) const

@@ -6,7 +6,10 @@
 
 #include "forward/Scene.h"
 
+#include <deal.II/base/point.h>
+
 #include <string>
+#include <vector>
 
 namespace jointcal
 {
@@ -35,6 +38,7 @@ namespace jointcal
     ContactPatch radius_patch{60, 100, 195, 190, 0.4};
     ContactPatch ulna_patch{45, 55, 95, 120, 0.1};
     double support_offset_um = 20;    // the anti-rotation vertex is at least this far (unscaled) from the axis
+    std::vector<dealii::Point<3>> vertices; // non-empty: the mesh's vertices moved here (a grown shape) [µm]
 
     void validate() const;            // throws InputError naming the parameter
   };

@@ -71,6 +71,9 @@ namespace jointcal
   {
     s.scene.validate();
     s.model.validate();
+    if (s.model.fidelity == "epochs")
+      throw InputError("option --fidelity: 'epochs' (level c) takes 2E cycles per shape; it checks an optimum "
+                       "(jointcal tradeoff humerus --fit RESULT.h5) and is not used inside the search");
     log10_range(s.kb_range, "--kb-range", s.fit.log10_kb_min, s.fit.log10_kb_max);
     log10_range(s.km_range, "--km-range", s.fit.log10_km_min, s.fit.log10_km_max);
     s.fit.progress = !s.quiet;
@@ -147,7 +150,8 @@ namespace jointcal
     cmd->add_option("--time-step", s->scene.time_step_s, "time step of the cycles [s] (default 0.01)");
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
     cmd->add_option("--permeability-from", s->permeability_from, "K0 from a fit-permeability result file (HDF5)");
-    cmd->add_option("--fidelity", s->model.fidelity, "extrapolated (level a, default) | equilibrium (level b)");
+    cmd->add_option("--fidelity", s->model.fidelity, "extrapolated (level a, default) | equilibrium (level b); "
+                                                     "level c (epochs) checks an optimum in `tradeoff humerus`");
     cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] of the grown shape (default 3600)");
     cmd->add_option("--reference-kb", s->reference_kb, "k_b of the biological response cycle [1/s] (default 2e-5)");
     cmd->add_option("--reference-km", s->reference_km, "k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)");

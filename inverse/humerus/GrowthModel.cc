@@ -12,8 +12,10 @@ namespace jointcal
 {
   void GrowthModelSettings::validate() const
   {
-    if (fidelity != "extrapolated" && fidelity != "equilibrium")
-      throw InputError("option --fidelity: unknown level '" + fidelity + "' (known: extrapolated, equilibrium)");
+    if (fidelity != "extrapolated" && fidelity != "equilibrium" && fidelity != "epochs")
+      throw InputError("option --fidelity: unknown level '" + fidelity + "' (known: extrapolated, equilibrium, epochs)");
+    if (epochs == 0)
+      throw InputError("option --epochs: at least one epoch");
     if (!(horizon_cycles > 0) || !std::isfinite(horizon_cycles))
       throw InputError("option --horizon: the horizon S must be a positive number of cycles");
     if (lattice < 2)
@@ -52,9 +54,11 @@ namespace jointcal
   {
     if (settings_.fidelity == "extrapolated")
       return extrapolated_shape(response_, kb, km, settings_.horizon_cycles);
-    return grown_equilibrium(scene_, material_, growth_, solver_, growth_increment(response_, kb, km),
-                             settings_.horizon_cycles)
-      .surface;
+    if (settings_.fidelity == "equilibrium")
+      return grown_equilibrium(scene_, material_, growth_, solver_, growth_increment(response_, kb, km),
+                               settings_.horizon_cycles, extrapolated_dofs(response_, kb, km, settings_.horizon_cycles))
+        .surface;
+    return growth_epochs(scene_, material_, growth_, solver_, kb, km, settings_.horizon_cycles, settings_.epochs).surface;
   }
 
   ShapePrediction GrowthModel::shape(const double kb, const double km) const

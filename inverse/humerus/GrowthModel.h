@@ -5,6 +5,7 @@
 // (MORPHOMETRICS.md, FE frame turned 180° about z).
 
 #include "forward/humerus/GrowthResponse.h"
+#include "forward/humerus/GrowthEpochs.h"
 #include "forward/humerus/GrownEquilibrium.h"
 #include "forward/morphometrics/SurfaceMap.h"
 #include "inverse/humerus/GrowthTargets.h"
@@ -18,8 +19,9 @@ namespace jointcal
 {
   struct GrowthModelSettings
   {
-    std::string fidelity = "extrapolated"; // extrapolated (level a) | equilibrium (level b)
+    std::string fidelity = "extrapolated"; // extrapolated (level a) | equilibrium (level b) | epochs (level c)
     double horizon_cycles = 3600;          // S: the paper's "one hour" of 1-s cycles
+    unsigned int epochs = 4;               // E of level (c)
     unsigned int lattice = 11;             // samples per quadrilateral edge (MORPHOMETRICS.md step 1)
     SurfaceMapOptions map = fit_map();     // trim 0.02 of the z-extent, as for the published FE surfaces
 

@@ -33,7 +33,8 @@ namespace jointcal
               {"points", points},
               {"part", r.surface.part},
               {"displacement", flat(r.surface.displacement)},
-              {"stimulus_integral", r.stimulus_integral}};
+              {"stimulus_integral", r.stimulus_integral},
+              {"solution", r.solution}};
     }
 
     HumerusCycleResult cycle_from_record(const json &j, CycleSummary &c)
@@ -48,6 +49,7 @@ namespace jointcal
           r.surface.displacement.push_back(dealii::Tensor<1, 3>({u[k], u[k + 1], u[k + 2]}));
         }
       r.stimulus_integral = j.at("stimulus_integral").get<std::vector<double>>();
+      r.solution = j.value("solution", std::vector<double>{});
       c.seconds = j.at("seconds").get<double>();
       c.newton_iterations = j.at("newton_iterations").get<unsigned int>();
       c.factorisations = j.at("factorisations").get<unsigned int>();

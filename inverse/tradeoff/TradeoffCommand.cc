@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/RunOutputs.h"
+#include "inverse/tradeoff/HumerusTradeoff.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
 
 #include <deal.II/base/hdf5.h>
@@ -152,5 +153,6 @@ namespace jointcal
     cmd->add_option("--figure", s->figure, "figure of the curves and errors (PNG; empty: none)");
     cmd->add_flag("--quiet", s->quiet, "no progress");
     cmd->callback([s, &status]() { status = run_indentation_tradeoff(*s); });
+    add_humerus_tradeoff_command(*tradeoff, status);
   }
 } // namespace jointcal

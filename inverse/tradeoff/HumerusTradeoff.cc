@@ -1,0 +1,173 @@
+#include "inverse/tradeoff/HumerusTradeoff.h"
+
+#include "forward/ParameterFile.h"
+#include "inverse/RunOutputs.h"
+#include "inverse/humerus/ResponseCycles.h"
+
+#include <deal.II/base/hdf5.h>
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace jointcal
+{
+  HumerusTradeoff humerus_tradeoff(const HumerusCycleParameters &scene, const HumerusConfiguration &c,
+                                   const GrowthModelSettings &settings, const std::vector<std::string> &levels,
+                                   const GrowthTargets &targets, const double kb, const double km, const bool progress)
+  {
+    HumerusTradeoff t;
+    t.kb = kb, t.km = km;
+    dealii::Timer timer;
+    std::vector<CycleSummary> cycles;
+    const GrowthResponse response = response_cycles(scene, c.material, c.growth, c.solver, c.growth.biological_rate,
+                                                    c.growth.mechanical_rate, nullptr, progress, cycles);
+    t.response_seconds = timer.wall_time();
+    for (const auto &level : levels)
+      {
+        GrowthModelSettings s = settings;
+        s.fidelity = level;
+        s.validate();
+        const GrowthModel model(response, s, scene, c.material, c.growth, c.solver);
+        if (progress)
+          std::printf("level %s ...\n", level.c_str()), std::fflush(stdout);
+        timer.restart();
+        const GroupPrediction p = model.predict(kb, km);
+        t.levels.push_back({level, p.control.metrics, p.gsk101.metrics, timer.wall_time(), 0});
+        if (progress)
+          std::printf("level %s: %.1f s\n", level.c_str(), t.levels.back().seconds), std::fflush(stdout);
+      }
+    const HumerusLevelResult &reference = t.levels.back();
+    for (auto &l : t.levels)
+      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+        l.largest_difference_se =
+          std::max({l.largest_difference_se, std::abs(l.control[k] - reference.control[k]) / targets.control[k].se,
+                    std::abs(l.gsk101[k] - reference.gsk101[k]) / targets.gsk101[k].se});
+    return t;
+  }
+
+  namespace
+  {
+    struct HumerusTradeoffSettings
+    {
+      HumerusCycleParameters scene;
+      GrowthModelSettings model;
+      std::string config, fit, levels = "extrapolated,equilibrium,epochs", se_unit = "limb";
+      std::string output = "tradeoff-humerus.h5", summary;
+      double kb = -1, km = -1;
+      bool quiet = false;
+    };
+
+    // (k_b, k_m) of a `jointcal fit-growth` result file.
+    std::pair<double, double> rates_from(const std::string &file)
+    {
+      try
+        {
+          dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
+          auto e = h5.open_group("estimates");
+          return {e.get_attribute<double>("kb_per_s"), e.get_attribute<double>("km_per_kPa_s")};
+        }
+      catch (const std::exception &)
+        {
+          throw InputError(file + ": not a fit-growth result (no /estimates kb_per_s and km_per_kPa_s)");
+        }
+    }
+
+    int run_humerus_tradeoff(HumerusTradeoffSettings s)
+    {
+      HumerusConfiguration c = read_humerus_configuration(s.config);
+      c.solver.time_step = s.scene.time_step_s;
+      double kb = c.growth.biological_rate, km = c.growth.mechanical_rate;
+      if (!s.fit.empty())
+        std::tie(kb, km) = rates_from(s.fit);
+      kb = s.kb >= 0 ? s.kb : kb, km = s.km >= 0 ? s.km : km;
+      std::vector<std::string> levels;
+      std::stringstream list(s.levels);
+      for (std::string l; std::getline(list, l, ',');)
+        levels.push_back(l);
+      if (levels.empty())
+        throw InputError("option --levels: give at least one level");
+      const GrowthTargets targets = embedded_growth_targets(s.se_unit);
+      const HumerusTradeoff t = humerus_tradeoff(s.scene, c, s.model, levels, targets, kb, km, !s.quiet);
+
+      std::printf("\nhumerus growth levels at k_b = %.4g 1/s, k_m = %.4g 1/(kPa s), S = %g cycles (response cycles "
+                  "of levels a and b: %.1f s)\n", kb, km, s.model.horizon_cycles, t.response_seconds);
+      std::printf("%-13s %9s", "level", "time [s]");
+      for (const char *g : {"control", "gsk101"})
+        for (const auto &m : GrowthTargets::metrics)
+          std::printf(" %10.10s", (std::string(g) + " " + m.substr(0, m.find('_')) + m.substr(m.rfind('_'))).c_str());
+      std::printf(" %12s\n", "max |d|/SE");
+      for (const auto &l : t.levels)
+        {
+          std::printf("%-13s %9.1f", l.level.c_str(), l.seconds);
+          for (const MetricValues *v : {&l.control, &l.gsk101})
+            for (const double x : *v)
+              std::printf(" %10.4f", x);
+          std::printf(" %12.3f\n", l.largest_difference_se);
+        }
+      std::printf("differences against %s (the last level), in units of the measured SE per %s\n",
+                  t.levels.back().level.c_str(), s.se_unit.c_str());
+
+      std::vector<std::string> outputs = {s.output};
+      {
+        using namespace dealii;
+        HDF5::File h5(s.output, HDF5::File::FileAccessMode::create);
+        auto in = h5.create_group("inputs");
+        in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
+        in.set_attribute("kb_per_s", kb), in.set_attribute("km_per_kPa_s", km);
+        in.set_attribute("horizon_cycles", s.model.horizon_cycles), in.set_attribute("epochs", s.model.epochs);
+        in.set_attribute("response_seconds", t.response_seconds);
+        in.set_attribute("units", std::string("areas R^2, volumes R^3, times s"));
+        auto g = h5.create_group("levels");
+        for (std::size_t k = 0; k < t.levels.size(); ++k)
+          {
+            const auto &l = t.levels[k];
+            auto x = g.create_group(l.level);
+            x.set_attribute("order", unsigned(k));
+            x.set_attribute("seconds", l.seconds);
+            x.set_attribute("largest_difference_se", l.largest_difference_se);
+            x.write_dataset("control_metrics", std::vector<double>(l.control.begin(), l.control.end()));
+            x.write_dataset("gsk101_metrics", std::vector<double>(l.gsk101.begin(), l.gsk101.end()));
+          }
+      }
+      if (!s.summary.empty())
+        {
+          nlohmann::json j = {{"command", "tradeoff humerus"}, {"kb_per_s", kb}, {"km_per_kPa_s", km},
+                              {"horizon_cycles", s.model.horizon_cycles}, {"response_seconds", t.response_seconds},
+                              {"reference", t.levels.back().level}, {"status", "done"}};
+          for (const auto &l : t.levels)
+            j["levels"].push_back({{"name", l.level}, {"seconds", l.seconds}, {"control", l.control},
+                                   {"gsk101", l.gsk101}, {"largest_difference_se", l.largest_difference_se}});
+          j["metrics"] = GrowthTargets::metrics;
+          write_json_summary(s.summary, j, outputs);
+        }
+      print_outputs(outputs);
+      return 0;
+    }
+  } // namespace
+
+  void add_humerus_tradeoff_command(CLI::App &tradeoff, int &status)
+  {
+    auto s = std::make_shared<HumerusTradeoffSettings>();
+    auto *cmd = tradeoff.add_subcommand("humerus", "the shape metrics of one (k_b, k_m) at every humerus growth level: "
+                                                   "cost and differences from the most faithful (minutes to hours)");
+    cmd->add_option("--fit", s->fit, "take (k_b, k_m) from a fit-growth result file")->check(CLI::ExistingFile);
+    cmd->add_option("--kb", s->kb, "k_b [1/s] (default: the fit's or the configuration's, 2e-5)");
+    cmd->add_option("--km", s->km, "k_m [1/(kPa s)] (default: the fit's or the configuration's, 1e-5)");
+    cmd->add_option("--mesh", s->scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus)")
+      ->check(CLI::ExistingFile);
+    cmd->add_option("--grid-scale", s->scene.grid_scale, "mesh coordinates x this (default 2.5)");
+    cmd->add_option("--time-step", s->scene.time_step_s, "time step of the cycles [s] (default 0.01)");
+    cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
+    cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] (default 3600)");
+    cmd->add_option("--epochs", s->model.epochs, "epochs E of level c (default 4)");
+    cmd->add_option("--levels", s->levels, "comma-separated, the most faithful last (default extrapolated,equilibrium,epochs)");
+    cmd->add_option("--se-unit", s->se_unit, "SE of the embedded targets used as the unit of differences: limb | animal");
+    cmd->add_option("--output", s->output, "HDF5 result (default tradeoff-humerus.h5)");
+    cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_flag("--quiet", s->quiet, "no progress");
+    cmd->callback([s, &status]() { status = run_humerus_tradeoff(*s); });
+  }
+} // namespace jointcal
