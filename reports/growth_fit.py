@@ -66,6 +66,7 @@ def main(result, figure):
     ax.axhline(3.84, color="grey", ls="--", lw=0.8, label="95 % (3.84)")
     ax.set(xlabel="log10 of the profiled parameter", ylabel="chi2 - chi2_min (other parameter minimised)",
            title="profiles", yscale="symlog")
+    ax.set_ylim(bottom=-0.1)
     ax.legend(fontsize=7)
 
     ax = fig.add_subplot(rows, 3, 3)

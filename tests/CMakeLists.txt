@@ -32,3 +32,5 @@ add_test(NAME cli.fit_permeability
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_permeability.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.stats_morphometrics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stats_morphometrics.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
+add_test(NAME cli.fit_growth
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_growth.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})

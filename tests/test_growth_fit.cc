@@ -243,3 +243,26 @@ TEST_F(GrowthFitTest, ResumedFitRepeatsNoEvaluationAndEndsIdentically)
   EXPECT_EQ(third.resumed, third.evaluations.size() - third.failed); // nothing solved again
   EXPECT_EQ(third.evaluations[third.best].chi2, first.evaluations[first.best].chi2);
 }
+
+// A forward model that throws is reported with its message, not swallowed: here level (b) is given
+// the response of the idealised humerus but the real mesh (another number of quadrature points).
+TEST_F(GrowthFitTest, FailingForwardModelIsReportedWithItsMessage)
+{
+  HumerusCycleParameters real = scene;
+  real.mesh = JOINTCAL_SHARED_DATA "/humerus/humerus_mesh_17dpa_coarse.inp";
+  GrowthModelSettings level_b;
+  level_b.fidelity = "equilibrium";
+  const GrowthModel mismatched(model->response(), level_b, real, MaterialParameters{}, growth, solver);
+  GrowthFitOptions o = quick_options();
+  o.global_evaluations = 3, o.local_evaluations = 0, o.profile_points = 0;
+  try
+    {
+      fit_growth(mismatched, synthetic_targets(2e-5, 1e-5), o, nullptr);
+      FAIL();
+    }
+  catch (const SolverFailure &e)
+    {
+      EXPECT_EQ(std::string(e.what()), "growth fit: every evaluation failed; the first: grown equilibrium: the growth "
+                                       "increment has 14040 quadrature-point values for 13824 (another mesh or degree)");
+    }
+}
