@@ -28,6 +28,17 @@ namespace jointcal
 
   std::string csv_where(const std::string &file, std::size_t line) { return file + ":" + std::to_string(line) + ": "; }
 
+  std::vector<std::string> open_csv(std::ifstream &in, const std::string &file, std::string &text, std::size_t &line_no)
+  {
+    in.open(file);
+    if (!in)
+      throw InputError(file + ": cannot open the file");
+    line_no = 0;
+    if (!next_csv_line(in, text, line_no))
+      throw InputError(file + ": empty file (no header row)");
+    return split_csv_line(text);
+  }
+
   bool next_csv_line(std::istream &in, std::string &text, std::size_t &line_no)
   {
     while (std::getline(in, text))

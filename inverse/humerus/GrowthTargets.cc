@@ -113,14 +113,10 @@ namespace jointcal
   GrowthTargets read_growth_targets(const std::string &file, const std::string &unit)
   {
     check_unit(unit);
-    std::ifstream in(file);
-    if (!in)
-      throw InputError(file + ": cannot open the targets file");
+    std::ifstream in;
     std::string text;
     std::size_t line = 0;
-    if (!next_csv_line(in, text, line))
-      throw InputError(file + ": the targets file is empty");
-    const std::vector<std::string> header = split_csv_line(text);
+    const std::vector<std::string> header = open_csv(in, file, text, line);
     const bool summary = std::find(header.begin(), header.end(), "metric") != header.end();
     if (!summary)
       return read_table(file, unit);

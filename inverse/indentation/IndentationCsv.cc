@@ -39,15 +39,10 @@ namespace jointcal
 
   std::vector<IndentationCurve> read_indentation_csv(const std::string &file, const CurveMetadata &defaults)
   {
-    std::ifstream in(file);
-    if (!in)
-      throw InputError(file + ": cannot open the file");
-
+    std::ifstream in;
     std::string text;
     std::size_t line_no = 0;
-    if (!next_csv_line(in, text, line_no))
-      throw InputError(file + ":" + std::to_string(line_no) + ": no header row");
-    const std::vector<std::string> header = split_csv_line(text);
+    const std::vector<std::string> header = open_csv(in, file, text, line_no);
     const std::size_t header_line = line_no;
     for (const auto &h : header)
       if (h.find_first_not_of("0123456789.+-eE ") == std::string::npos)

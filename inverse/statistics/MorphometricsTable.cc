@@ -47,14 +47,10 @@ namespace jointcal
 
   MorphometricsTable read_morphometrics_csv(const std::string &file)
   {
-    std::ifstream in(file);
-    if (!in)
-      throw InputError(file + ": cannot open the file");
+    std::ifstream in;
     std::string text;
     std::size_t line_no = 0;
-    if (!next_csv_line(in, text, line_no))
-      throw InputError(file + ": empty file (no header row)");
-    const std::vector<std::string> header = split_csv_line(text);
+    const std::vector<std::string> header = open_csv(in, file, text, line_no);
     const std::size_t header_line = line_no;
     auto column = [&](const std::string &name) {
       const auto found = std::find(header.begin(), header.end(), name);
