@@ -32,7 +32,7 @@ namespace jointcal
     };
 
     constexpr double drained_step_s = 1e7; // ≫ the drainage time L²/c ≈ 530 s (MODEL.md)
-    constexpr double smallest_fraction = 1.0 / 1024;
+    constexpr double smallest_fraction = 1.0 / 64; // a shape beyond this is reported, not chased further
   } // namespace
 
   GrownEquilibriumResult grown_equilibrium(const HumerusCycleParameters &p, const MaterialParameters &m,

@@ -1,6 +1,7 @@
 #include "forward/morphometrics/SurfaceInput.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/Hdf5Probe.h"
 
 #include <deal.II/base/hdf5.h>
 #include <deal.II/lac/full_matrix.h>
@@ -145,6 +146,8 @@ namespace jointcal
     std::ifstream probe(file);
     if (!probe)
       throw InputError(file + ": cannot open the point-cloud file");
+    if (!hdf5_has_object(file, dataset))
+      throw InputError(file + ": no readable dataset '" + dataset + "' of shape (points, 3)");
     dealii::FullMatrix<double> xyz;
     try
       {

@@ -7,7 +7,7 @@
 #include "inverse/humerus/ResponseCycles.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
-#include <deal.II/base/hdf5.h>
+#include "forward/output/Hdf5Probe.h"
 
 #include <cmath>
 #include <fstream>
@@ -23,22 +23,12 @@ namespace jointcal
       std::ifstream probe(file);
       if (!probe)
         throw InputError("option --permeability-from: cannot open " + file);
-      try
-        {
-          dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
-          const double K0 = h5.open_group("estimates").open_group("K0").get_attribute<double>("value");
-          if (!(K0 > 0) || !std::isfinite(K0))
-            throw InputError(file + ": /estimates/K0 is not a positive permeability");
-          return K0;
-        }
-      catch (const InputError &)
-        {
-          throw;
-        }
-      catch (const std::exception &)
-        {
-          throw InputError(file + ": not a permeability-fit result (no /estimates/K0 value)");
-        }
+      const std::optional<double> K0 = read_hdf5_attribute(file, "/estimates/K0", "value");
+      if (!K0)
+        throw InputError(file + ": not a permeability-fit result (no /estimates/K0 value)");
+      if (!(*K0 > 0) || !std::isfinite(*K0))
+        throw InputError(file + ": /estimates/K0 is not a positive permeability");
+      return *K0;
     }
 
     void log10_range(const std::vector<double> &range, const char *option, double &lower, double &upper)

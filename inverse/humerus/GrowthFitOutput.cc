@@ -1,6 +1,7 @@
 #include "inverse/humerus/GrowthFitOutput.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/Hdf5Probe.h"
 #include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
@@ -45,6 +46,8 @@ namespace jointcal
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (file.empty())
       return {nan, nan};
+    if (!hdf5_has_object(file, "/DMSO_HeatmapMean") || !hdf5_has_object(file, "/GSK_HeatmapMean"))
+      throw InputError(file + ": no readable datasets DMSO_HeatmapMean and GSK_HeatmapMean (heatmap_means.h5 layout)");
     MapDifference d;
     try
       {

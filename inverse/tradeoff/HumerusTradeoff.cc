@@ -1,6 +1,7 @@
 #include "inverse/tradeoff/HumerusTradeoff.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/Hdf5Probe.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/ResponseCycles.h"
 
@@ -63,16 +64,11 @@ namespace jointcal
     // (k_b, k_m) of a `jointcal fit-growth` result file.
     std::pair<double, double> rates_from(const std::string &file)
     {
-      try
-        {
-          dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
-          auto e = h5.open_group("estimates");
-          return {e.get_attribute<double>("kb_per_s"), e.get_attribute<double>("km_per_kPa_s")};
-        }
-      catch (const std::exception &)
-        {
-          throw InputError(file + ": not a fit-growth result (no /estimates kb_per_s and km_per_kPa_s)");
-        }
+      const auto kb = read_hdf5_attribute(file, "/estimates", "kb_per_s"),
+                 km = read_hdf5_attribute(file, "/estimates", "km_per_kPa_s");
+      if (!kb || !km)
+        throw InputError(file + ": not a fit-growth result (no /estimates kb_per_s and km_per_kPa_s)");
+      return {*kb, *km};
     }
 
     int run_humerus_tradeoff(HumerusTradeoffSettings s)

@@ -21,6 +21,7 @@ using namespace jointcal;
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // each result line as it comes, also into a file
   HumerusCycleParameters scene;
   if (argc > 1)
     scene.mesh = argv[1]; // '' for the idealised humerus
