@@ -282,36 +282,36 @@ namespace jointcal
         if (o.progress)
           std::printf("chi2 map: %u x %u points\n", o.map_points, o.map_points);
       }
+    // log10 k_b (i = 0) or log10 k_m (i = 1) of an evaluation, and the best one with parameter i at `held`.
+    const auto coordinate = [](const GrowthEvaluation &e, int i) { return i == 0 ? e.log10_kb : e.log10_km; };
+    const auto best_held = [&](int i, double held) {
+      const GrowthEvaluation *best = nullptr;
+      for (const auto &e : r.evaluations)
+        if (e.error.empty() && coordinate(e, i) == held && (!best || e.chi2 < best->chi2))
+          best = &e;
+      return best;
+    };
     for (int p = 0; p < 2 && o.profile_points > 0; ++p)
       {
         const int other = 1 - p;
         auto &profile = p == 0 ? r.profile_kb : r.profile_km;
         for (const double held : grid(lower[p], upper[p], o.profile_points))
           {
-            const GrowthEvaluation &b = r.evaluations[best_index()];
-            std::vector<double> y{other == 0 ? b.log10_kb : b.log10_km};
-            double start_chi2 = std::numeric_limits<double>::max();
-            for (std::size_t k = 0; k < r.evaluations.size(); ++k) // the best point seen with this value held
-              {
-                const GrowthEvaluation &e = r.evaluations[k];
-                if (e.error.empty() && (p == 0 ? e.log10_kb : e.log10_km) == held && e.chi2 < start_chi2)
-                  start_chi2 = e.chi2, y[0] = other == 0 ? e.log10_kb : e.log10_km;
-              }
+            const GrowthEvaluation *start = best_held(p, held);
+            std::vector<double> y{coordinate(start ? *start : r.evaluations[best_index()], other)};
             nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
             cobyla.set_lower_bounds(lower[other]), cobyla.set_upper_bounds(upper[other]);
             cobyla.set_initial_step(0.05 * (upper[other] - lower[other]));
             cobyla.set_maxeval(25);
             Stage stage{&evaluate, p == 0 ? "profile k_b" : "profile k_m", p, held};
             run_stage(cobyla, y, stage, 10 * o.tolerance_decades);
-            ProfilePoint point{held, std::numeric_limits<double>::max(), y[0]};
-            for (const auto &e : r.evaluations)
-              if (e.error.empty() && (p == 0 ? e.log10_kb : e.log10_km) == held && e.chi2 < point.chi2)
-                point.chi2 = e.chi2, point.log10_other = p == 0 ? e.log10_km : e.log10_kb;
-            profile.push_back(point);
+            const GrowthEvaluation *best = best_held(p, held);
+            profile.push_back(best ? ProfilePoint{held, best->chi2, coordinate(*best, other)}
+                                   : ProfilePoint{held, std::numeric_limits<double>::max(), y[0]});
           }
         // The best point belongs to both profiles: it brackets a minimum narrower than the grid.
         const GrowthEvaluation &b = r.evaluations[best_index()];
-        profile.push_back({p == 0 ? b.log10_kb : b.log10_km, b.chi2, p == 0 ? b.log10_km : b.log10_kb});
+        profile.push_back({coordinate(b, p), b.chi2, coordinate(b, other)});
         std::sort(profile.begin(), profile.end(),
                   [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
         if (o.progress)

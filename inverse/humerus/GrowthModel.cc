@@ -24,7 +24,6 @@ namespace jointcal
 
   ShapePrediction shape_metrics(const SurfaceSample &surface, const GrowthModelSettings &s)
   {
-    dealii::Timer timer;
     std::vector<dealii::Point<3>> points = sampled_shape(surface, s.lattice);
     rotate_half_turn_about_z(points); // FE frame → the aligned frame of the metrics
     ShapePrediction p;
@@ -37,7 +36,6 @@ namespace jointcal
         const Feature &f = m.feature(name.substr(0, name.rfind('_')));
         p.metrics[k] = f.found ? (volume ? f.region.volume : f.region.area) : 0.0;
       }
-    p.seconds = timer.wall_time();
     return p;
   }
 

@@ -41,7 +41,7 @@ namespace jointcal
   {
     MetricValues metrics{};      // a feature not found counts as area and volume 0
     SurfaceMap map;
-    double seconds = 0;
+    double seconds = 0;          // to make and measure the shape (GrowthModel::shape)
   };
 
   struct GroupPrediction
