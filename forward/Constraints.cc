@@ -3,10 +3,16 @@
 #include "forward/Scene.h"
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/component_mask.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <array>
+#include <cmath>
 #include <limits>
+#include <map>
+#include <stdexcept>
 
 namespace jointcal
 {
@@ -26,6 +32,78 @@ namespace jointcal
   void drain(const DoFHandler<dim> &dof, const types::boundary_id boundary, AffineConstraints<double> &c)
   {
     constrain_component(dof, boundary, dof.get_fe().n_components() - 1, 0.0, c);
+  }
+
+  void remove_mean_in_plane_motion(const DoFHandler<3> &dof, const types::boundary_id boundary,
+                                   AffineConstraints<double> &c)
+  {
+    // The three constraint rows, by dof: ∫ φ_i dA for u_x (row 0) and u_y (row 1) dofs, and the
+    // moment about z, ∫ x φ_i dA for u_y and −∫ y φ_i dA for u_x dofs (row 2).
+    const FiniteElement<3> &fe = dof.get_fe();
+    FEFaceValues<3> fv(fe, QGauss<2>(fe.degree + 1), update_values | update_quadrature_points | update_JxW_values);
+    std::vector<types::global_dof_index> local(fe.n_dofs_per_cell());
+    std::map<types::global_dof_index, Tensor<1, 3>> rows;
+    std::map<types::global_dof_index, unsigned int> component;
+    for (const auto &cell : dof.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == boundary)
+          {
+            fv.reinit(cell, f);
+            cell->get_dof_indices(local);
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              {
+                const unsigned int d = fe.system_to_component_index(i).first;
+                if ((d != ux && d != uy) || !fe.has_support_on_face(i, f))
+                  continue;
+                Tensor<1, 3> &row = rows[local[i]];
+                component[local[i]] = d;
+                for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+                  {
+                    const double w = fv.shape_value(i, q) * fv.JxW(q);
+                    const Point<3> &x = fv.quadrature_point(q);
+                    row[d] += w;
+                    row[2] += d == ux ? -x[1] * w : x[0] * w;
+                  }
+              }
+          }
+    if (rows.empty())
+      throw std::logic_error("remove_mean_in_plane_motion: the boundary part has no faces");
+
+    // Pivots: the u_x and the u_y dof of largest weight, and the u_y dof that best separates the
+    // moment from the u_y mean (the largest 2 × 2 minor); then u_pivots = −C_pivots⁻¹ C_others u_others.
+    types::global_dof_index a = 0, b = 0, r = 0;
+    double wa = 0, wb = 0, minor = 0;
+    for (const auto &[i, row] : rows)
+      {
+        if (component[i] == ux && row[0] > wa)
+          wa = row[0], a = i;
+        if (component[i] == uy && row[1] > wb)
+          wb = row[1], b = i;
+      }
+    for (const auto &[i, row] : rows)
+      if (component[i] == uy && i != b && std::abs(rows[b][1] * row[2] - row[1] * rows[b][2]) > minor)
+        minor = std::abs(rows[b][1] * row[2] - row[1] * rows[b][2]), r = i;
+    if (!(wa > 0 && wb > 0 && minor > 0))
+      throw std::logic_error("remove_mean_in_plane_motion: the boundary part cannot fix the in-plane motions");
+    const types::global_dof_index pivots[3] = {a, b, r};
+    Tensor<2, 3> C;
+    for (unsigned int k = 0; k < 3; ++k)
+      for (unsigned int row = 0; row < 3; ++row)
+        C[row][k] = rows[pivots[k]][row];
+    const Tensor<2, 3> C_inverse = invert(C);
+    for (const auto p : pivots)
+      {
+        if (c.is_constrained(p))
+          throw std::logic_error("remove_mean_in_plane_motion: a pivot dof is already constrained");
+        c.add_line(p);
+      }
+    for (const auto &[i, row] : rows)
+      if (i != a && i != b && i != r)
+        {
+          const Tensor<1, 3> e = -(C_inverse * row);
+          for (unsigned int k = 0; k < 3; ++k)
+            c.add_entry(pivots[k], i, e[k]);
+        }
   }
 
   template <int dim>

@@ -14,6 +14,12 @@ namespace jointcal
   template <int dim>
   void drain(const dealii::DoFHandler<dim> &dof, dealii::types::boundary_id boundary,
              dealii::AffineConstraints<double> &c);
+  // The in-plane rigid motions of one boundary part removed on average (MODEL.md scene 1):
+  // ∫ u_x dA = ∫ u_y dA = 0 and ∫ (x u_y − y u_x) dA = 0 over the part, with the face quadrature
+  // weights, as three dense constraint lines. Statically determinate: the part's net lateral load
+  // is carried as a uniform traction, not by single vertices. 3-D only.
+  void remove_mean_in_plane_motion(const dealii::DoFHandler<3> &dof, dealii::types::boundary_id boundary,
+                                   dealii::AffineConstraints<double> &c);
   // The dof of one field component at the mesh vertex nearest to a point.
   template <int dim>
   dealii::types::global_dof_index vertex_dof(const dealii::DoFHandler<dim> &dof, const dealii::Point<dim> &near,

@@ -8,8 +8,13 @@ add_library(jointcal_inverse
   statistics/GroupStatistics.cc
   statistics/StatsCommand.cc
   indentation/IndentationCurve.cc
-  indentation/IndentationCsv.cc
+  indentation/IndentationReader.cc
+  indentation/CurveColumns.cc
+  indentation/ContactPoint.cc
+  indentation/CurveMetadataFile.cc
+  indentation/PermeabilityProblem.cc
   indentation/PermeabilityFit.cc
+  indentation/ContactPointEffect.cc
   indentation/SyntheticCurve.cc
   indentation/FeResidual.cc
   indentation/PermeabilityFitOutput.cc
@@ -20,6 +25,7 @@ add_library(jointcal_inverse
   humerus/ForwardHumerusCommand.cc
   humerus/GrowthTargets.cc
   humerus/HumerusConfiguration.cc
+  humerus/HumerusSceneOptions.cc
   humerus/ResponseCycles.cc
   humerus/GrowthModel.cc
   humerus/GrowthObjective.cc

@@ -14,17 +14,19 @@ namespace jointcal
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
   }
 
-  std::vector<std::string> split_csv_line(const std::string &line)
+  std::vector<std::string> split_cells(const std::string &line, const char delimiter)
   {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     std::string cell;
-    while (std::getline(ss, cell, ','))
+    while (std::getline(ss, cell, delimiter))
       cells.push_back(csv_trim(cell));
-    if (!line.empty() && line.back() == ',')
+    if (!line.empty() && line.back() == delimiter)
       cells.emplace_back();
     return cells;
   }
+
+  std::vector<std::string> split_csv_line(const std::string &line) { return split_cells(line, ','); }
 
   std::string csv_where(const std::string &file, std::size_t line) { return file + ":" + std::to_string(line) + ": "; }
 

@@ -10,7 +10,9 @@
 namespace jointcal
 {
   std::string csv_trim(const std::string &s);                       // without surrounding blanks and quotes
-  std::vector<std::string> split_csv_line(const std::string &line); // cells trimmed of blanks and quotes
+  // Cells of a delimited line, trimmed of blanks and quotes.
+  std::vector<std::string> split_cells(const std::string &line, char delimiter);
+  std::vector<std::string> split_csv_line(const std::string &line); // split_cells(line, ',')
   std::string csv_where(const std::string &file, std::size_t line); // "FILE:LINE: "
   // The next line that is neither blank nor a '#' comment; line_no counts every line read. False at the end.
   bool next_csv_line(std::istream &in, std::string &text, std::size_t &line_no);

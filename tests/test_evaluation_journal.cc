@@ -100,7 +100,7 @@ TEST(EvaluationJournal, AResumedFeFitRepeatsNoSolve)
   IndentationCurve c = synthetic_curve("gel", s, 25.0, [&](double t) {
     return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
   });
-  find_ramp_and_hold(c, {}, 10);
+  prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
   m.initial_permeability = 3e-3;
 
   PermeabilityFitOptions o;

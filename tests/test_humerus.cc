@@ -1,8 +1,9 @@
 // The humerus scene on the paper's coarse 17-dpa mesh: the Abaqus reader (and its message for the
 // malformed published fine mesh), the boundary parts and supports of MODEL.md, and, as an exact
-// solution, unloaded biological growth: with statically determinate supports it is stress-free,
-// a uniform dilation about the fixed bottom vertex plus the small rigid rotation the anti-rotation
-// support allows.
+// solution, unloaded biological growth: with statically determinate supports it is stress-free, a
+// uniform dilation about the bottom face's centroid (averaged supports) or about the fixed bottom
+// vertex plus the small rigid rotation the anti-rotation vertex allows (pinned supports). Under
+// the cycle's load the averaged supports spread the patches' lateral reaction over the bottom face.
 #include "forward/ParameterFile.h"
 #include "forward/geometry/AbaqusMesh.h"
 #include "forward/humerus/GrownEquilibrium.h"
@@ -10,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/tria.h>
 
 using namespace jointcal;
@@ -25,17 +29,43 @@ namespace
     return p;
   }
 
-  // Largest distance of a surface's displacement from the stress-free growth x = X0 + ϑ R_z(ω)(X − X0)
-  // (the angle ω from u_x = 0 at the anti-rotation vertex), and the largest exact displacement.
+  // The area centroid of the bottom face (Gauss quadrature on its bilinear faces).
+  dealii::Point<3> bottom_centroid(const dealii::Triangulation<3> &tria)
+  {
+    const dealii::FE_Q<3> fe(1);
+    dealii::FEFaceValues<3> fv(fe, dealii::QGauss<2>(3), dealii::update_quadrature_points | dealii::update_JxW_values);
+    dealii::Point<3> moment;
+    double area = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == humerus_boundary::bottom)
+          {
+            fv.reinit(cell, f);
+            for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+              moment += fv.JxW(q) * fv.quadrature_point(q), area += fv.JxW(q);
+          }
+    return moment / area;
+  }
+
+  // Largest distance of a surface's displacement from the stress-free growth x = X0 + ϑ R_z(ω)(X − X0),
+  // and the largest exact displacement. Averaged supports: X0 the bottom centroid, ω = 0 (the mean
+  // in-plane motion and rotation of the bottom vanish); pinned: X0 the fixed vertex, ω from u_x = 0
+  // at the anti-rotation vertex.
   std::pair<double, double> distance_from_dilation(const HumerusCycleParameters &p, const SurfaceSample &surface,
                                                    const double growth)
   {
     dealii::Triangulation<3> tria;
     const HumerusCycleScene scene(p);
     scene.make_mesh(tria);
-    const auto [X0, A] = scene.support_vertices(tria);
-    const double ax = A[0] - X0[0], ay = A[1] - X0[1], alpha = std::atan2(ay, ax);
-    const double omega = std::acos(ax / ((1 + growth) * std::hypot(ax, ay))) - alpha;
+    dealii::Point<3> X0 = bottom_centroid(tria);
+    double omega = 0;
+    if (p.supports == HumerusSupports::pinned)
+      {
+        const auto [centre, A] = scene.support_vertices(tria);
+        X0 = centre;
+        const double ax = A[0] - X0[0], ay = A[1] - X0[1], alpha = std::atan2(ay, ax);
+        omega = std::acos(ax / ((1 + growth) * std::hypot(ax, ay))) - alpha;
+      }
     const double c = (1 + growth) * std::cos(omega), sn = (1 + growth) * std::sin(omega);
     double worst = 0, largest = 0;
     for (std::size_t i = 0; i < surface.points.size(); ++i)
@@ -93,27 +123,75 @@ TEST(Humerus, MalformedPublishedFineMeshStopsAtItsLine)
 
 TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
 {
-  HumerusCycleParameters p = coarse_mesh();
-  p.q_max_kPa = p.q_min_kPa = 0;
-  p.load_end_s = 0.05; // 5 steps, 4 of them growing, then one no-load step
-  MaterialParameters m;
-  GrowthParameters g;
-  g.law = "constant";
-  g.biological_rate = 1e-2; // ϑ − 1 = 4 × 0.01 s × 1e-2 /s = 4e-4
-  SolverParameters s;
-  s.adaptive_time_step = false;
-  s.reuse_factorisation = true;
-  const HumerusCycleResult r = run_humerus_cycle(p, m, g, s);
-  const double growth = 4e-4;
-  for (const double theta : r.theta)
-    EXPECT_NEAR(theta - 1, growth, 1e-15);
-  const auto [worst, largest] = distance_from_dilation(p, r.surface, growth);
-  // Newton stops at 1e-10 of the residual scale: measured 1.0e-9 of the largest displacement.
-  EXPECT_LT(worst, 1e-8 * largest) << "largest displacement " << largest << " um";
-  // Stress-free: no pore pressure (a support that constrained the dilation would give p of order
-  // λ(ϑ − 1) = 40 kPa).
-  for (const auto &history : r.tracked_pressure)
-    EXPECT_LT(std::abs(history.back()), 1e-6 * m.lame_lambda * growth);
+  for (const HumerusSupports supports : {HumerusSupports::averaged, HumerusSupports::pinned})
+    {
+      HumerusCycleParameters p = coarse_mesh();
+      p.supports = supports;
+      p.q_max_kPa = p.q_min_kPa = 0;
+      p.load_end_s = 0.05; // 5 steps, 4 of them growing, then one no-load step
+      MaterialParameters m;
+      GrowthParameters g;
+      g.law = "constant";
+      g.biological_rate = 1e-2; // ϑ − 1 = 4 × 0.01 s × 1e-2 /s = 4e-4
+      SolverParameters s;
+      s.adaptive_time_step = false;
+      s.reuse_factorisation = true;
+      s.residual_tolerance = 1e-13; // the exactness checked here is that of Newton's stopping rule
+      const HumerusCycleResult r = run_humerus_cycle(p, m, g, s);
+      const double growth = 4e-4;
+      for (const double theta : r.theta)
+        EXPECT_NEAR(theta - 1, growth, 1e-15);
+      const auto [worst, largest] = distance_from_dilation(p, r.surface, growth);
+      std::printf("%s: distance from the dilation %.2g of the largest displacement\n", to_string(supports).c_str(),
+                  worst / largest);
+      // Newton stops at 1e-13 of the residual scale (the λ-sized terms): measured 1.4e-13 (averaged)
+      // and 1.8e-13 (pinned) of the largest displacement; at the default 1e-10, 3e-7 and 1e-9.
+      EXPECT_LT(worst, 1e-11 * largest) << to_string(supports) << ": largest displacement " << largest << " um";
+      // Stress-free: no pore pressure (a support that constrained the dilation would give p of order
+      // λ(ϑ − 1) = 40 kPa).
+      for (const auto &history : r.tracked_pressure)
+        EXPECT_LT(std::abs(history.back()), 1e-6 * m.lame_lambda * growth) << to_string(supports);
+    }
+}
+
+// The cycle's load on both supports, at a coarse time step (Δt = 0.05 s, 21 steps). Pinned, the
+// patches' net lateral load goes through the bottom vertex on the axis: the stimulus ∫⟨p⟩dt at the
+// quadrature points of the cells around it is singular, several times the largest cell mean of
+// the mesh (MODEL.md: 29 against 5.4 kPa·s at Δt = 0.01 s). Averaged, the reaction is a uniform
+// traction on the bottom face, and no bottom-cell point exceeds that largest cell mean by much.
+TEST(Humerus, AveragedSupportsSpreadTheLateralReaction)
+{
+  double ratio[2] = {0, 0};
+  for (const HumerusSupports supports : {HumerusSupports::averaged, HumerusSupports::pinned})
+    {
+      HumerusCycleParameters p = coarse_mesh();
+      p.supports = supports;
+      p.time_step_s = 0.05;
+      GrowthParameters g;
+      g.law = "pressure";
+      SolverParameters s;
+      s.adaptive_time_step = false;
+      s.reuse_factorisation = true;
+      s.time_step = p.time_step_s;
+      const HumerusCycleResult r = run_humerus_cycle(p, MaterialParameters{}, g, s);
+      dealii::Triangulation<3> tria;
+      HumerusCycleScene(p).make_mesh(tria);
+      const unsigned int n = unsigned(r.stimulus_integral.size() / tria.n_active_cells());
+      double bottom_largest = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && face->boundary_id() == humerus_boundary::bottom)
+            for (unsigned int q = 0; q < n; ++q)
+              bottom_largest = std::max(bottom_largest, r.stimulus_integral[cell->active_cell_index() * n + q]);
+      const StimulusPeak peak = stimulus_peak(r, n);
+      ratio[supports == HumerusSupports::pinned] = bottom_largest / peak.cell_mean;
+      std::printf("%s: largest integral of <p> dt %.3g kPa s at (%.0f, %.0f, %.0f) um, in the bottom cells %.3g, largest "
+                  "cell mean %.3g kPa s\n",
+                  to_string(supports).c_str(), peak.point_value, peak.point[0], peak.point[1], peak.point[2],
+                  bottom_largest, peak.cell_mean);
+    }
+  EXPECT_LT(ratio[0], 1.5);
+  EXPECT_GT(ratio[1], 3.0);
 }
 
 // Fidelity level (b) with a uniform growth increment: the grown equilibrium is the same stress-free
@@ -124,11 +202,13 @@ TEST(Humerus, GrownEquilibriumOfUniformGrowthIsTheExactFiniteDilation)
   GrowthParameters g;
   SolverParameters s;
   s.reuse_factorisation = true;
+  s.residual_tolerance = 1e-13;
   const std::vector<double> increment(512 * 27, 1e-4); // Δϑ per cycle at each of 27 points of 512 cells
   const GrownEquilibriumResult r = grown_equilibrium(p, MaterialParameters{}, g, s, increment, 1000);
   EXPECT_NEAR(r.max_theta, 1.1, 1e-12);
   EXPECT_EQ(r.halvings, 0u);
   const auto [worst, largest] = distance_from_dilation(p, r.surface, 0.1);
+  std::printf("distance from the finite dilation %.2g of the largest displacement\n", worst / largest);
   EXPECT_GT(largest, 100.0); // um: ϑ − 1 = 0.1 over ≈ 1270 um
-  EXPECT_LT(worst, 1e-8 * largest) << "largest displacement " << largest << " um";
+  EXPECT_LT(worst, 1e-9 * largest) << "largest displacement " << largest << " um"; // measured 2.3e-11
 }

@@ -2,7 +2,7 @@
 // recovery inside the interval, honest coverage of the interval over noise draws, the weak
 // identification of K0 at the paper's parameters, and the rank deficiency of peak-normalised curves.
 #include "forward/indentation/SphericalIndentation.h"
-#include "inverse/indentation/IndentationCsv.h"
+#include "inverse/indentation/IndentationReader.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
@@ -26,7 +26,7 @@ namespace
     IndentationCurve c = synthetic_curve("c" + std::to_string(seed), s, 25.0, [&](double t) {
       return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
     });
-    find_ramp_and_hold(c, {}, 10);
+    prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
     return c;
   }
 
@@ -155,9 +155,9 @@ namespace
 {
   PermeabilityFitResult fit_bundled(const std::string &file, const MaterialParameters &m)
   {
-    auto curves = read_indentation_csv(std::string(JOINTCAL_SOURCE_DIR) + "/data/indentation/" + file);
+    auto curves = read_indentation_curves(std::string(JOINTCAL_SOURCE_DIR) + "/data/indentation/" + file);
     for (auto &c : curves)
-      find_ramp_and_hold(c, {}, 10);
+      prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
     PermeabilityFitOptions o;
     o.profile_points = 21;
     return fit_permeability(curves, m, o);

@@ -86,6 +86,26 @@ namespace jointcal
       out << u[0] << ' ' << u[1] << ' ' << u[2] << '\n';
   }
 
+  StimulusPeak stimulus_peak(const HumerusCycleResult &r, const unsigned int n)
+  {
+    StimulusPeak peak;
+    for (std::size_t cell = 0; cell * n < r.stimulus_integral.size(); ++cell)
+      {
+        double mean = 0;
+        Point<3> centre;
+        for (std::size_t k = cell * n; k < (cell + 1) * n; ++k)
+          {
+            mean += r.stimulus_integral[k] / n;
+            centre += r.quadrature_points[k] / n;
+            if (r.stimulus_integral[k] > peak.point_value)
+              peak.point_value = r.stimulus_integral[k], peak.point = r.quadrature_points[k];
+          }
+        if (mean > peak.cell_mean)
+          peak.cell_mean = mean, peak.cell_centre = centre;
+      }
+    return peak;
+  }
+
   HumerusCycleResult run_humerus_cycle(const HumerusCycleParameters &p, const MaterialParameters &m,
                                        const GrowthParameters &g, const SolverParameters &sp,
                                        const std::function<void(const BiphasicSolver<3> &)> &at_end)
@@ -166,6 +186,14 @@ namespace jointcal
       {
         r.theta.push_back(h.theta);
         r.stimulus_integral.push_back(h.stimulus_integral);
+      }
+    FEValues<3> fv(solver.fe(), solver.quadrature(), update_quadrature_points);
+    r.quadrature_points.resize(r.theta.size());
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
+      {
+        fv.reinit(cell);
+        for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+          r.quadrature_points[cell->active_cell_index() * fv.n_quadrature_points + q] = fv.quadrature_point(q);
       }
     if (at_end)
       at_end(solver);

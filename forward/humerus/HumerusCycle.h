@@ -34,6 +34,7 @@ namespace jointcal
     std::vector<dealii::Tensor<1, 3>> vertex_displacement; // at the end of the cycle, per vertex [µm]
     std::vector<double> solution;                     // every dof at the end of the cycle (u [µm], p [kPa])
     std::vector<double> theta, stimulus_integral;     // per quadrature point (cell-major) [-], [kPa·s]
+    std::vector<dealii::Point<3>> quadrature_points;  // their reference positions [µm]
     std::vector<dealii::Point<3>> tracked_points;     // cap centre, distal tip, start of each patch on the surface
     std::vector<double> times;                        // every step [s]
     std::vector<std::vector<double>> tracked_pressure; // [point][step] [kPa]
@@ -49,6 +50,14 @@ namespace jointcal
   HumerusCycleResult run_humerus_cycle(const HumerusCycleParameters &scene, const MaterialParameters &material,
                                        const GrowthParameters &growth, const SolverParameters &solver,
                                        const std::function<void(const BiphasicSolver<3> &)> &at_end = {});
+
+  // Where the growth stimulus peaks: its largest quadrature-point value and largest cell mean.
+  struct StimulusPeak
+  {
+    double point_value = 0, cell_mean = 0;            // [kPa·s]
+    dealii::Point<3> point, cell_centre;              // reference positions [µm]
+  };
+  StimulusPeak stimulus_peak(const HumerusCycleResult &r, unsigned int points_per_cell);
 
   SurfaceSample sample_surface(const BiphasicSolver<3> &solver);
   // The four quadrilaterals of each face's lattice (indices into SurfaceSample::points).

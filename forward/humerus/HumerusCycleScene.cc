@@ -12,6 +12,17 @@ namespace jointcal
 {
   using namespace dealii;
 
+  HumerusSupports parse_humerus_supports(const std::string &name)
+  {
+    if (name == "averaged")
+      return HumerusSupports::averaged;
+    if (name == "pinned")
+      return HumerusSupports::pinned;
+    throw InputError("option --supports: unknown supports '" + name + "' (known: averaged, pinned)");
+  }
+
+  std::string to_string(const HumerusSupports s) { return s == HumerusSupports::averaged ? "averaged" : "pinned"; }
+
   void HumerusCycleParameters::validate() const
   {
     require_positive("Humerus/Grid scale", grid_scale);
@@ -93,10 +104,15 @@ namespace jointcal
   void HumerusCycleScene::constrain(const DoFHandler<3> &dof, double, AffineConstraints<double> &c) const
   {
     constrain_component(dof, humerus_boundary::bottom, uz, 0.0, c);
-    const auto [centre, anti_rotation] = support_vertices(dof.get_triangulation());
-    for (const unsigned int d : {ux, uy})
-      c.add_line(vertex_dof(dof, centre, d));
-    c.add_line(vertex_dof(dof, anti_rotation, ux));
+    if (p_.supports == HumerusSupports::averaged)
+      remove_mean_in_plane_motion(dof, humerus_boundary::bottom, c);
+    else
+      {
+        const auto [centre, anti_rotation] = support_vertices(dof.get_triangulation());
+        for (const unsigned int d : {ux, uy})
+          c.add_line(vertex_dof(dof, centre, d));
+        c.add_line(vertex_dof(dof, anti_rotation, ux));
+      }
     if (p_.drainage != "bottom")
       {
         drain(dof, humerus_boundary::shaft, c);

@@ -3,6 +3,12 @@
 // side and ulna side) sweep along great circles of the head and press with an intensity that
 // doubles at peak flexion; statically determinate supports at the flat proximal cut let the
 // shaft grow outwards freely; drained shaft and head over an undrained bottom (or a variant).
+//
+// Supports (MODEL.md scene 1): u_z = 0 on the bottom face and, by default, the in-plane rigid
+// motions removed on average over it (`averaged`: the patches' net lateral load is a uniform
+// traction on the face). `pinned` is the earlier rule: u_x = u_y = 0 at the bottom vertex on the
+// axis and u_x = 0 at one more, which puts that load through one vertex (a singular pore pressure
+// in the undrained bottom, kept to show the difference).
 
 #include "forward/Scene.h"
 
@@ -25,6 +31,14 @@ namespace jointcal
     double angular_radius;                     // ρ [rad]
   };
 
+  enum class HumerusSupports
+  {
+    averaged,
+    pinned
+  };
+  HumerusSupports parse_humerus_supports(const std::string &name); // throws InputError naming the option
+  std::string to_string(HumerusSupports s);
+
   struct HumerusCycleParameters
   {
     std::string mesh;                 // Abaqus .inp in µm; empty: the idealised humerus (in final µm)
@@ -37,7 +51,8 @@ namespace jointcal
     double q_max_kPa = -10, q_min_kPa = -20; // q(t) between them; q_min at peak flexion
     ContactPatch radius_patch{60, 100, 195, 190, 0.4};
     ContactPatch ulna_patch{45, 55, 95, 120, 0.1};
-    double support_offset_um = 20;    // the anti-rotation vertex is at least this far (unscaled) from the axis
+    HumerusSupports supports = HumerusSupports::averaged;
+    double support_offset_um = 20;    // pinned: the anti-rotation vertex is at least this far (unscaled) from the axis
     std::vector<dealii::Point<3>> vertices; // non-empty: the mesh's vertices moved here (a grown shape) [µm]
 
     void validate() const;            // throws InputError naming the parameter
@@ -62,8 +77,8 @@ namespace jointcal
     // q(t) [kPa], and the patch centre (unit vector) at time t.
     double intensity(double t) const;
     dealii::Tensor<1, 3> patch_centre(const ContactPatch &patch, double t) const;
-    // The two support vertices of MODEL.md (reference positions, µm): the bottom vertex nearest the
-    // axis (u_x = u_y = 0) and the one that stops the rotation about z (u_x = 0).
+    // The two vertices of the `pinned` supports (reference positions, µm): the bottom vertex nearest
+    // the axis (u_x = u_y = 0) and the one that stops the rotation about z (u_x = 0).
     std::pair<dealii::Point<3>, dealii::Point<3>> support_vertices(const dealii::Triangulation<3> &tria) const;
 
   private:

@@ -4,6 +4,7 @@
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/GrowthFitOutput.h"
 #include "inverse/humerus/HumerusConfiguration.h"
+#include "inverse/humerus/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
@@ -48,7 +49,7 @@ namespace jointcal
       return {{"fit", "growth"},
               {"mesh", p.mesh.empty() ? std::string("(idealised)") : file_hash(p.mesh)},
               {"scene", {p.grid_scale, p.drainage, p.cycles, p.load_end_s, p.time_step_s, p.unload_steps, p.q_max_kPa,
-                         p.q_min_kPa, p.support_offset_um}},
+                         p.q_min_kPa, to_string(p.supports), p.support_offset_um}},
               {"material", {m.shear_modulus, m.lame_lambda, m.initial_solid_fraction, m.initial_permeability,
                             m.fluid_viscosity, m.permeability_exponent}},
               {"growth", {c.growth.law, c.growth.consistent_volume, s.reference_kb, s.reference_km}},
@@ -133,11 +134,7 @@ namespace jointcal
                                              "configs/growth-targets.csv)")->check(CLI::ExistingFile);
     cmd->add_option("--se-unit", s->se_unit, "sampling unit of the standard errors: limb (default) | animal");
     cmd->add_option("--objective", s->fit.objective, "absolute (default) | treatment-effect");
-    cmd->add_option("--mesh", s->scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus), e.g. "
-                                             "../shared/data/humerus/humerus_mesh_17dpa_coarse.inp")->check(CLI::ExistingFile);
-    cmd->add_option("--grid-scale", s->scene.grid_scale, "mesh coordinates x this (default 2.5)");
-    cmd->add_option("--drainage", s->scene.drainage, "faces with p = 0: 'shaft and head' (default) | everywhere | bottom");
-    cmd->add_option("--time-step", s->scene.time_step_s, "time step of the cycles [s] (default 0.01)");
+    add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
     cmd->add_option("--permeability-from", s->permeability_from, "K0 from a fit-permeability result file (HDF5)");
     cmd->add_option("--fidelity", s->model.fidelity, "extrapolated (level a, default) | equilibrium (level b); "

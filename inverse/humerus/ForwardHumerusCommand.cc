@@ -1,5 +1,6 @@
 #include "inverse/humerus/ForwardHumerusCommand.h"
 #include "inverse/humerus/HumerusConfiguration.h"
+#include "inverse/humerus/HumerusSceneOptions.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
@@ -40,6 +41,7 @@ namespace jointcal
       in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
       in.set_attribute("grid_scale", s.scene.grid_scale);
       in.set_attribute("drainage", s.scene.drainage);
+      in.set_attribute("supports", to_string(s.scene.supports));
       in.set_attribute("growth_law", g.law);
       in.set_attribute("biological_rate_per_s", g.biological_rate);
       in.set_attribute("mechanical_rate_per_kPa_s", g.mechanical_rate);
@@ -58,6 +60,7 @@ namespace jointcal
       auto growth = h5.create_group("growth");
       growth.write_dataset("theta", r.theta);
       growth.write_dataset("stimulus_integral_kPa_s", r.stimulus_integral);
+      growth.write_dataset("quadrature_points_um", flatten(r.quadrature_points));
       auto tracked = h5.create_group("tracked");
       tracked.set_attribute("points", std::string("cap centre, distal tip, start of the radius patch, start of the ulna patch"));
       tracked.write_dataset("reference_um", flatten(r.tracked_points));
@@ -87,9 +90,9 @@ namespace jointcal
       g.validate();
       sp.time_step = s.scene.time_step_s;
       sp.verbose = s.verbose;
-      std::fprintf(stderr, "humerus cycle on %s: k_b = %g 1/s, k_m = %g 1/(kPa s), drainage: %s\n",
+      std::fprintf(stderr, "humerus cycle on %s: k_b = %g 1/s, k_m = %g 1/(kPa s), drainage: %s, supports: %s\n",
                    s.scene.mesh.empty() ? "the idealised humerus" : s.scene.mesh.c_str(), g.biological_rate,
-                   g.mechanical_rate, s.scene.drainage.c_str());
+                   g.mechanical_rate, s.scene.drainage.c_str(), to_string(s.scene.supports).c_str());
       const HumerusCycleResult r = run_humerus_cycle(s.scene, m, g, sp, [&](const BiphasicSolver<3> &solver) {
         if (!s.vtu.empty())
           write_vtu(solver, s.vtu);
@@ -99,10 +102,14 @@ namespace jointcal
       std::printf("largest displacement: %.4g um during loading, %.4g um at the end of the cycle; cap centre "
                   "|u| = %.4g um after the first step\n",
                   r.max_load_displacement_um, r.max_displacement_um, r.tracked_displacement[0].front());
-      double theta_max = 0, stimulus_max = 0;
-      for (std::size_t q = 0; q < r.theta.size(); ++q)
-        theta_max = std::max(theta_max, r.theta[q] - 1), stimulus_max = std::max(stimulus_max, r.stimulus_integral[q]);
-      std::printf("growth: max (theta - 1) = %.4g, max integral of <p> dt = %.4g kPa s\n", theta_max, stimulus_max);
+      double theta_max = 0;
+      for (const double theta : r.theta)
+        theta_max = std::max(theta_max, theta - 1);
+      const StimulusPeak peak = stimulus_peak(r, r.cells > 0 ? unsigned(r.theta.size() / r.cells) : 1);
+      std::printf("growth: max (theta - 1) = %.4g; integral of <p> dt: largest %.4g kPa s at (%.1f, %.1f, %.1f) um, "
+                  "largest cell mean %.4g kPa s at (%.1f, %.1f, %.1f) um\n",
+                  theta_max, peak.point_value, peak.point[0], peak.point[1], peak.point[2], peak.cell_mean,
+                  peak.cell_centre[0], peak.cell_centre[1], peak.cell_centre[2]);
       write_result(s.output, s, g, r);
       std::printf("wrote %s", s.output.c_str());
       if (!s.vtu.empty())
@@ -121,11 +128,7 @@ namespace jointcal
   {
     auto s = std::make_shared<ForwardHumerusSettings>();
     auto *cmd = forward.add_subcommand("humerus", "one flexion-extension growth cycle of the humerus (MODEL.md scene 1)");
-    cmd->add_option("--mesh", s->scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus), e.g. "
-                                             "../shared/data/humerus/humerus_mesh_17dpa_coarse.inp")
-      ->check(CLI::ExistingFile);
-    cmd->add_option("--grid-scale", s->scene.grid_scale, "mesh coordinates x this (default 2.5)");
-    cmd->add_option("--drainage", s->scene.drainage, "faces with p = 0: 'shaft and head' (default) | everywhere | bottom");
+    add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth, time stepping, Newton")
       ->check(CLI::ExistingFile);
     cmd->add_option("--kb", s->kb, "biological growth rate k_b [1/s] (default 2e-5)");

@@ -1,11 +1,13 @@
 #include "inverse/indentation/FitPermeabilityCommand.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/indentation/IndentationCsv.h"
+#include "inverse/indentation/CurveMetadataFile.h"
+#include "inverse/indentation/IndentationReader.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -60,13 +62,17 @@ namespace jointcal
     defaults.sample_thickness_um = s.thickness;
     for (const auto &f : s.files)
       {
-        auto c = read_indentation_csv(f, defaults);
+        auto c = read_indentation_curves(f, defaults);
         curves.insert(curves.end(), c.begin(), c.end());
       }
     if (!s.metadata.empty())
       read_curve_metadata(s.metadata, curves);
     for (auto &c : curves)
-      find_ramp_and_hold(c, s.corrections, s.min_hold);
+      {
+        prepare_curve(c, s.corrections, s.min_hold);
+        if (!s.quiet)
+          print_curve_preparation(c, stderr);
+      }
 
     FitInputs inputs{s.files, "", command_line};
     const MaterialParameters start = material_from(s.config, inputs.configuration);
@@ -91,7 +97,9 @@ namespace jointcal
     auto s = std::make_shared<FitPermeabilitySettings>();
     auto *cmd = app.add_subcommand("fit-permeability", "Ceres fit of the permeability K0 (and on request mu, lambda) "
                                                        "to indentation force-relaxation curves");
-    cmd->add_option("CURVES", s->files, "CSV files (time_s, depth_um, force_uN[, curve]; data/README.md), fitted jointly")
+    cmd->add_option("CURVES", s->files, "curve files, fitted jointly: CSV (time_s, depth_um, force_uN[, curve]), any "
+                                        "delimited text naming its columns' units, or a TriboScan text export "
+                                        "(data/README.md)")
       ->required()->check(CLI::ExistingFile);
     cmd->add_option("--config", s->config, "parameter file (.prm): start values and the fluid viscosity")->check(CLI::ExistingFile);
     cmd->add_option("--model", s->options.model, "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
@@ -103,8 +111,18 @@ namespace jointcal
       ->check(CLI::ExistingFile);
     cmd->add_option("--radius", s->radius, "indenter radius [um] (default 25)")->check(CLI::PositiveNumber);
     cmd->add_option("--thickness", s->thickness, "sample thickness [um] (default: not stated, half-space)");
-    cmd->add_flag("--baseline-offset", s->corrections.baseline_offset, "subtract the mean force before contact");
-    cmd->add_flag("--contact-point", s->corrections.contact_point, "move depth 0 to where the force starts to rise");
+    const std::map<std::string, ContactPointMethod> contact = {{"detect", ContactPointMethod::detect},
+                                                               {"depth", ContactPointMethod::depth}};
+    cmd->add_option("--contact-point", s->corrections.contact_point,
+                    "detect (default: from the force's departure from the approach baseline and the Hertzian onset) | "
+                    "depth (the recorded depth's zero); a contact_point_um in --metadata overrides both")
+      ->transform(CLI::CheckedTransformer(contact));
+    const std::map<std::string, BaselineMethod> baseline = {{"approach", BaselineMethod::approach},
+                                                            {"none", BaselineMethod::none}};
+    cmd->add_option("--baseline", s->corrections.baseline,
+                    "approach (default: subtract the approach's force baseline at contact) | none; a "
+                    "baseline_force_uN in --metadata overrides both")
+      ->transform(CLI::CheckedTransformer(baseline));
     cmd->add_option("--min-hold", s->min_hold, "fewest hold samples a curve must have (default 10)");
     cmd->add_option("--profile-points", s->options.profile_points,
                     "points of the profile over log10 K0 (0: none; default 101, fe 11)");

@@ -1,6 +1,7 @@
 #pragma once
 // `jointcal forward indentation`: one ramp-hold indentation curve at given parameters, sampled
-// with instrument-like noise and written as CSV (the generator of the bundled data).
+// like an instrument (approach, unloading, noise, baseline drift, depth offset) and written as the
+// project CSV or a TriboScan text export (the generator of the bundled data).
 
 #include "forward/MaterialParameters.h"
 #include "forward/indentation/IndentationModel.h"
@@ -14,13 +15,14 @@ namespace jointcal
 {
   struct ForwardIndentationSettings
   {
-    std::string model = "closed-form", csv, name = "A";
+    std::string model = "closed-form", csv, name = "A", format = "csv"; // csv | triboscan
     MaterialParameters material;
     Sampling sampling;
     double radius = 25;
+    double baseline_uN = 0, drift_uN_per_s = 0; // into sampling [nN]
     IndentationFeOptions fe;
   };
 
-  int run_forward_indentation(const ForwardIndentationSettings &s, const std::string &command_line);
+  int run_forward_indentation(ForwardIndentationSettings s, const std::string &command_line);
   void add_forward_indentation_command(CLI::App &forward, int &status);
 } // namespace jointcal

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace jointcal
@@ -12,97 +13,195 @@ namespace jointcal
   {
     std::string at(const IndentationCurve &c, std::size_t i)
     {
-      return c.source + ":" + std::to_string(c.line[std::min(i, c.line.size() - 1)]) + ": curve '" + c.name + "': ";
+      const std::size_t line = c.line.empty() ? 0 : c.line[std::min(i, c.line.size() - 1)];
+      return c.source + ":" + std::to_string(line) + ": curve '" + c.name + "': ";
     }
 
     double median(std::vector<double> v)
     {
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-      return v[v.size() / 2];
+      const auto mid = v.begin() + v.size() / 2;
+      std::nth_element(v.begin(), mid, v.end());
+      return *mid;
     }
 
-    // Moves depth 0 to the last sample before the force leaves its initial baseline
-    // (5 robust standard deviations of the first tenth of the samples, for 3 samples in a row).
-    void locate_contact_point(IndentationCurve &c)
+    template <typename... Values>
+    std::string format(const char *f, Values... values)
     {
-      const std::size_t n0 = std::max<std::size_t>(5, c.time_s.size() / 10);
-      std::vector<double> start(c.force_nN.begin(), c.force_nN.begin() + std::min(n0, c.force_nN.size()));
-      const double base = median(start);
-      for (double &f : start)
-        f = std::abs(f - base);
-      const double sigma = 1.4826 * median(start);
-      for (std::size_t i = 1; i + 3 < c.time_s.size(); ++i)
-        if (c.force_nN[i] - base > 5 * sigma && c.force_nN[i + 1] - base > 5 * sigma && c.force_nN[i + 2] - base > 5 * sigma)
-          {
-            const double zero = c.depth_um[i - 1];
-            for (double &d : c.depth_um)
-              d -= zero;
-            return;
-          }
-      throw InputError(at(c, 0) + "contact-point correction found no rise of the force above its baseline");
+      char text[400];
+      std::snprintf(text, sizeof text, f, values...);
+      return text;
     }
+
+    Segment segment(const IndentationCurve &c, std::size_t begin, std::size_t end)
+    {
+      Segment s{begin, end, 0, 0};
+      if (end > begin)
+        s.start_s = c.time_s[begin], s.end_s = c.time_s[end - 1];
+      return s;
+    }
+
+    // The unloading: where the depth, after reaching its hold, falls below the hold level for good.
+    // The hold level is the median depth of the plateau; a sample belongs to the hold while it stays
+    // within 5 robust SDs of the depth noise (at least 0.1 % of the depth range) of that level.
+    // Returns the first sample of the unloading (the size when there is none).
+    std::size_t unloading_start(const IndentationCurve &c, std::size_t &plateau)
+    {
+      const std::vector<double> &d = c.depth_um;
+      const std::size_t n = d.size();
+      const double d_max = *std::max_element(d.begin(), d.end()), range = d_max - *std::min_element(d.begin(), d.end());
+      if (!(range > 0))
+        throw InputError(at(c, n - 1) + "the depth never changes: no ramp");
+      plateau = std::find_if(d.begin(), d.end(), [&](double x) { return x >= d_max - 0.01 * range; }) - d.begin();
+      std::size_t exit = plateau;
+      while (exit < n && d[exit] >= d_max - 0.05 * range)
+        ++exit;
+      if (exit == n)
+        return n;
+      const double level = median(std::vector<double>(d.begin() + plateau, d.begin() + exit));
+      std::vector<double> deviation;
+      for (std::size_t i = plateau; i < exit; ++i)
+        deviation.push_back(std::abs(d[i] - level));
+      const double tolerance = std::max(5 * 1.4826 * median(deviation), 1e-3 * range);
+      std::size_t last = exit;
+      while (last > plateau + 1 && d[last - 1] < level - tolerance)
+        --last;
+      return last;
+    }
+
+    void cut_from(IndentationCurve &c, std::size_t from)
+    {
+      for (auto *v : {&c.time_s, &c.depth_um, &c.force_nN})
+        v->resize(from);
+      c.line.resize(from);
+    }
+
+    // Contact index, ramp end, and the idealised history (a linear ramp fitted to the ramp samples,
+    // then the hold depth), from the corrected depth.
+    void derive_ramp_history(IndentationCurve &c, const std::size_t min_hold_samples)
+    {
+      const std::size_t n = c.time_s.size();
+      c.contact = std::find_if(c.depth_um.begin(), c.depth_um.end(), [](double d) { return d > 0; }) - c.depth_um.begin();
+      if (c.contact == n)
+        throw InputError(at(c, n - 1) + "the depth never exceeds the contact point: no contact");
+      // The ramp ends at the first sample within 1 % of the largest depth; the hold follows.
+      const double h_max = *std::max_element(c.depth_um.begin(), c.depth_um.end());
+      c.peak = std::find_if(c.depth_um.begin(), c.depth_um.end(), [&](double d) { return d >= 0.99 * h_max; }) -
+               c.depth_um.begin();
+      if (c.peak + 1 >= n)
+        throw InputError(at(c, n - 1) + "no hold: the depth rises until the last sample");
+      if (c.peak <= c.contact)
+        throw InputError(at(c, c.peak) + "no ramp: the depth jumps to its maximum at the first contact sample");
+      if (c.hold_samples() < min_hold_samples)
+        throw InputError(at(c, n - 1) + std::to_string(c.hold_samples()) + " hold samples; the fit needs at least " +
+                         std::to_string(min_hold_samples));
+      double hold = 0;
+      for (std::size_t i = c.peak; i < n; ++i)
+        hold += c.depth_um[i];
+      c.peak_depth_um = hold / (n - c.peak);
+      double st = 0, sd = 0, stt = 0, std_ = 0;
+      const double m = double(c.peak - c.contact + 1);
+      for (std::size_t i = c.contact; i <= c.peak; ++i)
+        st += c.time_s[i], sd += c.depth_um[i], stt += c.time_s[i] * c.time_s[i], std_ += c.time_s[i] * c.depth_um[i];
+      const double denominator = m * stt - st * st;
+      c.ramp_rate_um_per_s = denominator > 0 ? (m * std_ - st * sd) / denominator : 0;
+      if (!(c.ramp_rate_um_per_s > 0))
+        throw InputError(at(c, c.peak) + "the ramp's depth does not increase with time");
+      c.contact_time_s = std::min(st / m - sd / m / c.ramp_rate_um_per_s, c.time_s[c.contact]);
+      c.peak_time_s = c.contact_time_s + c.peak_depth_um / c.ramp_rate_um_per_s;
+      // The peak sample: the one nearest the end of the idealised ramp.
+      while (c.peak + 2 < n && std::abs(c.time_s[c.peak + 1] - c.peak_time_s) < std::abs(c.time_s[c.peak] - c.peak_time_s))
+        ++c.peak;
+      c.peak_force_nN = c.force_nN[c.peak];
+      if (!(c.peak_force_nN > 0))
+        throw InputError(at(c, c.peak) + "the force at the end of the ramp is not positive");
+      c.prepared.segments.approach = segment(c, 0, c.contact);
+      c.prepared.segments.ramp = segment(c, c.contact, c.peak + 1);
+      c.prepared.segments.hold = segment(c, c.peak + 1, n);
+    }
+
+    constexpr std::size_t min_hold_for_moved_contact = 1;
   } // namespace
 
-  void find_ramp_and_hold(IndentationCurve &c, const CurveCorrections &corrections, const std::size_t min_hold_samples)
+  void prepare_curve(IndentationCurve &c, const CurveCorrections &corrections, const std::size_t min_hold_samples)
   {
+    if (c.time_s.size() < 3)
+      throw InputError(at(c, c.time_s.size()) + std::to_string(c.time_s.size()) + " samples: no ramp and hold");
+    CurvePreparation &p = c.prepared;
+    // 1. The unloading and anything after it is cut.
+    std::size_t plateau = 0;
+    const std::size_t unload = unloading_start(c, plateau);
+    p.segments.unloading = segment(c, unload, c.time_s.size());
+    if (unload < c.time_s.size())
+      {
+        p.notes.push_back(format("unloading from t = %.4g s (%zu samples to t = %.4g s) cut", c.time_s[unload],
+                                 c.time_s.size() - unload, c.time_s.back()));
+        cut_from(c, unload);
+      }
+
+    // 2. Contact point and baseline force: the metadata's, else detected or the depth's zero.
+    const std::string where = at(c, 0);
+    if (c.metadata.contact_point_um)
+      {
+        p.contact_shift_um = *c.metadata.contact_point_um;
+        p.notes.push_back(format("contact point from the metadata: recorded depth %.4g um", p.contact_shift_um));
+      }
+    else if (corrections.contact_point == ContactPointMethod::detect)
+      {
+        const ContactPointEstimate e = detect_contact_point(c.time_s, c.depth_um, c.force_nN, plateau + 1, where);
+        p.contact_estimate = e;
+        p.contact_shift_um = e.depth_um;
+        p.notes.push_back(format("contact point detected at recorded depth %.4g +- %.2g um (95 %%; Hertzian onset, "
+                                 "force departs from the baseline at %.4g um)",
+                                 e.depth_um, e.uncertainty_um, e.departure_depth_um));
+        if (e.approach_samples == 0)
+          p.notes.push_back("no approach before contact: the baseline is the force as recorded");
+      }
+    if (c.metadata.baseline_force_nN)
+      p.baseline_nN = *c.metadata.baseline_force_nN;
+    else if (corrections.baseline == BaselineMethod::approach)
+      {
+        if (p.contact_estimate)
+          {
+            p.baseline_nN = p.contact_estimate->baseline_nN;
+            if (p.contact_estimate->approach_samples > 0)
+              {
+                const ContactPointEstimate &e = *p.contact_estimate;
+                p.notes.push_back(format("baseline %.4g uN at contact subtracted (approach: %zu samples, noise SD %.3g "
+                                         "uN, drift %.2g +- %.2g uN/s, not corrected)",
+                                         1e-3 * p.baseline_nN, e.approach_samples, 1e-3 * e.noise_nN,
+                                         1e-3 * e.baseline_slope_nN_per_s, 1e-3 * e.baseline_slope_uncertainty_nN_per_s));
+              }
+          }
+        else
+          {
+            double sum = 0;
+            std::size_t before = 0;
+            for (std::size_t i = 0; i < c.time_s.size() && c.depth_um[i] - p.contact_shift_um <= 0; ++i)
+              sum += c.force_nN[i], ++before;
+            if (before >= 2)
+              {
+                p.baseline_nN = sum / before;
+                p.notes.push_back(format("baseline %.4g uN (mean of the %zu samples before contact) subtracted",
+                                         1e-3 * p.baseline_nN, before));
+              }
+          }
+      }
     for (double &d : c.depth_um)
-      d -= c.metadata.contact_point_um;
+      d -= p.contact_shift_um;
     for (double &f : c.force_nN)
-      f -= c.metadata.baseline_force_nN;
-    if (corrections.contact_point)
-      locate_contact_point(c);
+      f -= p.baseline_nN;
 
-    const std::size_t n = c.time_s.size();
-    c.contact = std::find_if(c.depth_um.begin(), c.depth_um.end(), [](double d) { return d > 0; }) - c.depth_um.begin();
-    if (c.contact == n)
-      throw InputError(at(c, n - 1) + "the depth never exceeds the contact point: no contact");
+    // 3. The ramp-hold history the models see.
+    derive_ramp_history(c, min_hold_samples);
+  }
 
-    if (corrections.baseline_offset)
-      {
-        if (c.contact < 2)
-          throw InputError(at(c, 0) + "baseline-offset correction needs at least 2 samples before contact");
-        const double base = std::accumulate(c.force_nN.begin(), c.force_nN.begin() + c.contact, 0.0) / c.contact;
-        for (double &f : c.force_nN)
-          f -= base;
-      }
-
-    // The ramp ends at the first sample within 1 % of the largest depth; the hold follows.
-    const double h_max = *std::max_element(c.depth_um.begin(), c.depth_um.end());
-    c.peak = std::find_if(c.depth_um.begin(), c.depth_um.end(), [&](double d) { return d >= 0.99 * h_max; }) - c.depth_um.begin();
-    if (c.peak + 1 >= n)
-      throw InputError(at(c, n - 1) + "no hold: the depth rises until the last sample");
-    if (c.peak <= c.contact)
-      throw InputError(at(c, c.peak) + "no ramp: the depth jumps to its maximum at the first contact sample");
-    if (c.hold_samples() < min_hold_samples)
-      throw InputError(at(c, n - 1) + std::to_string(c.hold_samples()) + " hold samples; the fit needs at least " +
-                       std::to_string(min_hold_samples));
-    for (std::size_t i = c.peak; i < n; ++i)
-      if (c.depth_um[i] < 0.95 * h_max)
-        throw InputError(at(c, i) + "the depth leaves the hold (" + std::to_string(c.depth_um[i]) + " um of " +
-                         std::to_string(h_max) + " um): trim the unloading part");
-
-    // Idealised history for the models: a linear ramp fitted to the ramp samples, then the hold depth.
-    double hold = 0;
-    for (std::size_t i = c.peak; i < n; ++i)
-      hold += c.depth_um[i];
-    c.peak_depth_um = hold / (n - c.peak);
-    double st = 0, sd = 0, stt = 0, std_ = 0;
-    const double m = double(c.peak - c.contact + 1);
-    for (std::size_t i = c.contact; i <= c.peak; ++i)
-      {
-        st += c.time_s[i], sd += c.depth_um[i], stt += c.time_s[i] * c.time_s[i], std_ += c.time_s[i] * c.depth_um[i];
-      }
-    const double denominator = m * stt - st * st;
-    c.ramp_rate_um_per_s = denominator > 0 ? (m * std_ - st * sd) / denominator : 0;
-    if (!(c.ramp_rate_um_per_s > 0))
-      throw InputError(at(c, c.peak) + "the ramp's depth does not increase with time");
-    c.contact_time_s = std::min(st / m - sd / m / c.ramp_rate_um_per_s, c.time_s[c.contact]);
-    c.peak_time_s = c.contact_time_s + c.peak_depth_um / c.ramp_rate_um_per_s;
-    // The peak sample: the one nearest the end of the idealised ramp.
-    while (c.peak + 2 < n && std::abs(c.time_s[c.peak + 1] - c.peak_time_s) < std::abs(c.time_s[c.peak] - c.peak_time_s))
-      ++c.peak;
-    c.peak_force_nN = c.force_nN[c.peak];
-    if (!(c.peak_force_nN > 0))
-      throw InputError(at(c, c.peak) + "the force at the end of the ramp is not positive");
+  IndentationCurve with_contact_moved(const IndentationCurve &curve, const double delta_um)
+  {
+    IndentationCurve c = curve;
+    for (double &d : c.depth_um)
+      d -= delta_um;
+    c.prepared.contact_shift_um += delta_um;
+    derive_ramp_history(c, min_hold_for_moved_contact);
+    return c;
   }
 } // namespace jointcal

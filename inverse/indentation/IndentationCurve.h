@@ -1,8 +1,13 @@
 #pragma once
-// A measured indentation force-relaxation curve in internal units (s, µm, nN), its metadata and
-// the ramp and hold found from its depth signal.
+// A measured indentation force-relaxation curve in internal units (s, µm, nN), its metadata, and
+// its preparation for the fit: the segments of the depth signal (approach, loading ramp, hold,
+// unloading; the unloading and what follows it cut), the contact point and baseline force, and the
+// idealised ramp-hold history the models see.
+
+#include "inverse/indentation/ContactPoint.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,38 +17,78 @@ namespace jointcal
   {
     double indenter_radius_um = 25.0;
     double sample_thickness_um = 0.0; // 0: not stated (the closed-form model assumes a half-space)
-    // Instrument values when known; subtracted from the depth and force signals.
-    double contact_point_um = 0.0;
-    double baseline_force_nN = 0.0;
+    // Instrument values when known (they replace the detection): the recorded depth at contact and
+    // the force reading at zero load.
+    std::optional<double> contact_point_um, baseline_force_nN;
   };
 
-  // Corrections applied on request when the instrument's values are not known.
+  // How the contact point and the baseline force are found when the metadata do not give them.
+  enum class ContactPointMethod
+  {
+    detect, // from the force: baseline of the approach, departure for good, Hertzian onset (ContactPoint.h)
+    depth   // the recorded depth's own zero
+  };
+  enum class BaselineMethod
+  {
+    approach, // the approach's baseline at contact (detect), or the mean force before depth 0 (depth)
+    none      // the force as recorded
+  };
+
   struct CurveCorrections
   {
-    bool baseline_offset = false; // subtract the mean force of the samples before contact
-    bool contact_point = false;   // move depth 0 to where the force starts to rise
+    ContactPointMethod contact_point = ContactPointMethod::detect;
+    BaselineMethod baseline = BaselineMethod::approach;
+  };
+
+  // A run of samples [begin, end) of one kind, with its start and end times [s].
+  struct Segment
+  {
+    std::size_t begin = 0, end = 0;
+    double start_s = 0, end_s = 0;
+    std::size_t samples() const { return end - begin; }
+  };
+
+  struct CurveSegments
+  {
+    Segment approach, ramp, hold, unloading; // unloading: as recorded, before the cut
+    bool unloading_found() const { return unloading.samples() > 0; }
+  };
+
+  // What prepare_curve() found and did to a curve, for the report.
+  struct CurvePreparation
+  {
+    CurveSegments segments;
+    std::optional<ContactPointEstimate> contact_estimate; // when detected from the force
+    double contact_shift_um = 0;  // subtracted from the recorded depth (the contact point)
+    double baseline_nN = 0;       // subtracted from the recorded force
+    std::vector<std::string> notes;
   };
 
   struct IndentationCurve
   {
     std::string name;   // the `curve` column's value, or the file name
     std::string source; // the file it came from
+    std::string format; // CSV, tab-separated text, TriboScan text export, synthetic, ...
     std::vector<double> time_s, depth_um, force_nN;
     std::vector<std::size_t> line; // source line of each sample
     CurveMetadata metadata;
 
-    // Found by find_ramp_and_hold():
+    // Found by prepare_curve():
+    CurvePreparation prepared;
     std::size_t contact = 0; // first sample in contact (depth > 0)
-    std::size_t peak = 0;    // end of the ramp: first sample at the hold depth
+    std::size_t peak = 0;    // end of the ramp: the sample nearest the idealised ramp's end
     double contact_time_s = 0, peak_time_s = 0, peak_depth_um = 0, ramp_rate_um_per_s = 0;
     double peak_force_nN = 0;  // the measured force at the end of the ramp
     std::size_t hold_samples() const { return time_s.size() - peak - 1; }
     std::size_t fitted_samples() const { return time_s.size() - contact; }
   };
 
-  // Applies the metadata and the requested corrections, then locates contact, ramp end and hold.
-  // Throws InputError "FILE:LINE: ..." for a curve without contact or without a hold of at least
-  // min_hold_samples samples.
-  void find_ramp_and_hold(IndentationCurve &curve, const CurveCorrections &corrections,
-                          std::size_t min_hold_samples);
+  // Finds the segments and cuts the unloading, applies the metadata or finds the contact point and
+  // baseline, then derives the ramp-hold history. Throws InputError "FILE:LINE: curve 'C': ..." for
+  // a curve without contact, ramp or a hold of at least min_hold_samples samples.
+  void prepare_curve(IndentationCurve &curve, const CurveCorrections &corrections, std::size_t min_hold_samples);
+
+  // The same prepared curve with its contact point moved deeper by delta [µm] (the ramp-hold
+  // history derived again): for the effect of the contact point's uncertainty on a fit.
+  IndentationCurve with_contact_moved(const IndentationCurve &curve, double delta_um);
 } // namespace jointcal

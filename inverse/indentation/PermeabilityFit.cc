@@ -2,12 +2,13 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
-#include "inverse/indentation/ClosedFormResidual.h"
-#include "inverse/indentation/FeResidual.h"
+#include "inverse/indentation/ContactPointEffect.h"
+#include "inverse/indentation/PermeabilityProblem.h"
 
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,15 +19,44 @@ namespace jointcal
 {
   namespace
   {
-    const char *const parameter_names[3] = {"K0", "mu", "lambda"};
+    const char *const *const parameter_names = permeability_parameter_names;
     const char *const parameter_units[3] = {"um^2", "kPa", "kPa"};
     constexpr double water_viscosity = 8.9e-7; // [kPa·s] at 25 °C
     const double ln10 = std::log(10.0);
 
-    // Whether parameter k (K0, μ, λ) is fitted.
-    bool is_free(const PermeabilityFitOptions &o, unsigned int k)
+    // A refitted point of the profile: the blocks and the residual sum of squares.
+    struct ProfileState
     {
-      return std::find(o.free.begin(), o.free.end(), parameter_names[k]) != o.free.end();
+      std::array<double, 3> theta{};
+      std::vector<double> scales;
+      double rss = 0;
+    };
+
+    ProfileState state_of(const PermeabilityProblem &p, double rss) { return {{{p.theta[0], p.theta[1], p.theta[2]}}, p.scales, rss}; }
+
+    // Whether the profile (x increasing) falls from its minimum outwards nowhere by more than
+    // `tolerance`; else where it rises and falls again (a second minimum).
+    std::string profile_shape(const std::vector<double> &x, const std::vector<double> &y, const double tolerance)
+    {
+      const std::size_t m = std::min_element(y.begin(), y.end()) - y.begin();
+      auto check = [&](long step) -> std::string {
+        double highest = y[m];
+        for (long j = long(m) + step; j >= 0 && j < long(y.size()); j += step)
+          {
+            if (y[j] < highest - tolerance)
+              {
+                char text[200];
+                std::snprintf(text, sizeof text,
+                              "not unimodal: it falls again by %.3g (%.2g residual variances) at log10 K0 = %.3f",
+                              highest - y[j], (highest - y[j]) / (2 * tolerance), x[j]);
+                return text;
+              }
+            highest = std::max(highest, y[j]);
+          }
+        return "";
+      };
+      const std::string right = check(1), left = check(-1);
+      return !right.empty() ? right : !left.empty() ? left : "unimodal";
     }
 
     // Point i of n evenly spaced over [lo, hi] (the start scan and the profile grid).
@@ -42,143 +72,10 @@ namespace jointcal
       return 1 - end / peak;
     }
 
-    // The least-squares problem: one residual block per fitted sample, so that a robust loss acts
-    // on each residual.
-    struct FitProblem
-    {
-      double theta[3];               // log10 K0, μ, λ
-      std::vector<double> scales;    // per-curve peak factors
-      std::vector<double *> free;    // the blocks that vary, in reporting order
-      std::vector<std::string> free_names;
-      ceres::Problem problem;
-      UnitInterval rule;
-      std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
-      std::vector<std::unique_ptr<FeCurveCache>> caches; // FE: one per curve
-
-      FitProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
-                 const PermeabilityFitOptions &o)
-        : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
-        , scales(curves.size(), 1.0), rule(o.quadrature_points)
-      {
-        const bool fe = o.model == "fe";
-        if (fe && !o.journal.empty())
-          journal = std::make_unique<EvaluationJournal>(o.journal, fe_journal_inputs(curves, m, o.fe), o.resume);
-        for (std::size_t c = 0; c < curves.size(); ++c)
-          {
-            if (fe)
-              caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, journal.get(), c));
-            for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
-            {
-              ceres::CostFunction *cost =
-                fe ? static_cast<ceres::CostFunction *>(
-                       new FeSampleResidual(curves[c], i, *caches.back(), o.absolute_force, o.fd_step_log10))
-                   : new ceres::AutoDiffCostFunction<ClosedFormResidual, 1, 1, 1, 1, 1>(
-                       new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule));
-              ceres::LossFunction *loss = nullptr;
-              if (o.loss == "huber")
-                loss = new ceres::HuberLoss(o.loss_scale);
-              else if (o.loss == "cauchy")
-                loss = new ceres::CauchyLoss(o.loss_scale);
-              problem.AddResidualBlock(cost, loss, &theta[0], &theta[1], &theta[2], &scales[c]);
-            }
-          }
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            problem.SetParameterLowerBound(&theta[k], 0, o.log10_bounds[k][0]);
-            problem.SetParameterUpperBound(&theta[k], 0, o.log10_bounds[k][1]);
-            if (!is_free(o, k))
-              problem.SetParameterBlockConstant(&theta[k]);
-            else
-              {
-                free.push_back(&theta[k]);
-                free_names.push_back(std::string("log10_") + parameter_names[k]);
-              }
-          }
-        for (std::size_t c = 0; c < curves.size(); ++c)
-          if (o.absolute_force)
-            problem.SetParameterBlockConstant(&scales[c]);
-          else
-            {
-              problem.SetParameterLowerBound(&scales[c], 0, 0.5);
-              problem.SetParameterUpperBound(&scales[c], 0, 2.0);
-              free.push_back(&scales[c]);
-              free_names.push_back("peak_factor[" + curves[c].name + "]");
-            }
-      }
-
-      ceres::Solver::Summary solve(const PermeabilityFitOptions &o, ceres::IterationCallback *callback = nullptr)
-      {
-        ceres::Solver::Options options;
-        options.linear_solver_type = ceres::DENSE_QR;
-        options.max_num_iterations = int(o.max_iterations);
-        // FE: forward-difference Jacobians make the last iterations converge only linearly, in steps
-        // far below any interval. Stop at steps under 1e-4 of |x| (≈ 3e-4 decades, 0.07 % of K0) or
-        // relative cost changes under 1e-6, so that FE solves are not spent on them.
-        const bool fe = !caches.empty();
-        options.function_tolerance = fe ? 1e-6 : 1e-12;
-        options.gradient_tolerance = fe ? 1e-10 : 1e-14;
-        options.parameter_tolerance = fe ? 1e-4 : 1e-10;
-        options.num_threads = 2;
-        options.logging_type = ceres::SILENT;
-        if (callback)
-          {
-            options.callbacks.push_back(callback);
-            options.update_state_every_iteration = true;
-          }
-        ceres::Solver::Summary summary;
-        if (problem.NumParameterBlocks() > 0 && !free.empty())
-          ceres::Solve(options, &problem, &summary);
-        return summary;
-      }
-
-      // The residual sum of squares with log10 K0 held at a value and the other free blocks refitted
-      // from the given start (for the start scan and the profile).
-      double rss_at_log10_K0(double value, const double start[3], const std::vector<double> &start_scales,
-                             const PermeabilityFitOptions &o)
-      {
-        std::copy(start, start + 3, theta);
-        theta[0] = value;
-        scales = start_scales;
-        const bool was_free = !problem.IsParameterBlockConstant(&theta[0]);
-        problem.SetParameterBlockConstant(&theta[0]);
-        std::vector<double *> others;
-        for (double *b : free)
-          if (b != &theta[0])
-            others.push_back(b);
-        std::swap(free, others);
-        solve(o);
-        Eigen::VectorXd r;
-        evaluate(r, nullptr);
-        std::swap(free, others);
-        if (was_free)
-          problem.SetParameterBlockVariable(&theta[0]);
-        return r.squaredNorm();
-      }
-
-      // Residuals (without the robust loss) and their Jacobian with respect to the free blocks.
-      void evaluate(Eigen::VectorXd &r, Eigen::MatrixXd *J)
-      {
-        ceres::Problem::EvaluateOptions e;
-        e.apply_loss_function = false;
-        e.parameter_blocks = free;
-        std::vector<double> residuals;
-        ceres::CRSMatrix crs;
-        problem.Evaluate(e, nullptr, &residuals, nullptr, J ? &crs : nullptr);
-        r = Eigen::Map<Eigen::VectorXd>(residuals.data(), Eigen::Index(residuals.size()));
-        if (J)
-          {
-            *J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-            for (int row = 0; row < crs.num_rows; ++row)
-              for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k)
-                (*J)(row, crs.cols[k]) = crs.values[k];
-          }
-      }
-    };
-
     class Progress : public ceres::IterationCallback
     {
     public:
-      Progress(const FitProblem &p, bool print, std::vector<IterationRecord> &log) : p_(p), print_(print), log_(log) {}
+      Progress(const PermeabilityProblem &p, bool print, std::vector<IterationRecord> &log) : p_(p), print_(print), log_(log) {}
       ceres::CallbackReturnType operator()(const ceres::IterationSummary &s) override
       {
         log_.push_back({unsigned(s.iteration), s.cost, s.cumulative_time_in_seconds, {p_.theta[0], p_.theta[1], p_.theta[2]}});
@@ -189,7 +86,7 @@ namespace jointcal
       }
 
     private:
-      const FitProblem &p_;
+      const PermeabilityProblem &p_;
       bool print_;
       std::vector<IterationRecord> &log_;
     };
@@ -265,7 +162,7 @@ namespace jointcal
       }
     const auto clock = std::chrono::steady_clock::now();
     PermeabilityFitResult result;
-    FitProblem p(curves, start, o);
+    PermeabilityProblem p(curves, start, o);
 
     // Start from the best point of a coarse scan over log10 K0: the objective is not convex in it.
     const bool K0_free = is_free(o, 0);
@@ -323,48 +220,75 @@ namespace jointcal
     std::vector<std::pair<double, double>> pieces;
     if (K0_free && o.profile_points > 0)
       {
-        const double best[3] = {p.theta[0], p.theta[1], p.theta[2]};
-        const std::vector<double> best_scales = p.scales;
+        const ProfileState best = state_of(p, s.rss);
+        // Smooth by construction: the grid is swept outwards from the optimum, each point refitted
+        // from its neighbour's optimum and from the global one, the better kept (the inner refit
+        // has other minima when mu or lambda is free; with only peak factors it is convex).
+        const bool two_starts = is_free(o, 1) || is_free(o, 2);
+        auto profile_at = [&](double v, const ProfileState &neighbour) {
+          ProfileState a = state_of(p, p.rss_at_log10_K0(v, neighbour.theta.data(), neighbour.scales, o));
+          if (two_starts)
+            {
+              const ProfileState b = state_of(p, p.rss_at_log10_K0(v, best.theta.data(), best.scales, o));
+              if (b.rss < a.rss)
+                a = b;
+            }
+          return a;
+        };
         const double lo = o.log10_bounds[0][0], hi = o.log10_bounds[0][1];
-        auto rss = [&](double v) { return p.rss_at_log10_K0(v, best, best_scales, o); };
+        std::vector<ProfileState> grid(o.profile_points);
+        std::vector<double> x(o.profile_points);
+        unsigned int nearest = 0;
         for (unsigned int i = 0; i < o.profile_points; ++i)
           {
-            const double v = grid_point(lo, hi, o.profile_points, i);
-            result.profile_log10_K0.push_back(v);
-            result.profile_rss.push_back(rss(v));
+            x[i] = grid_point(lo, hi, o.profile_points, i);
+            if (std::abs(x[i] - best.theta[0]) < std::abs(x[nearest] - best.theta[0]))
+              nearest = i;
           }
+        for (unsigned int i = nearest; i < o.profile_points; ++i)
+          grid[i] = profile_at(x[i], i == nearest ? best : grid[i - 1]);
+        for (unsigned int i = nearest; i-- > 0;)
+          grid[i] = profile_at(x[i], grid[i + 1]);
         // The optimum joins the grid, so that a valley narrower than the grid spacing is not missed.
-        std::vector<std::pair<double, double>> points;
-        for (std::size_t i = 0; i < result.profile_rss.size(); ++i)
-          points.emplace_back(result.profile_log10_K0[i], result.profile_rss[i]);
-        points.emplace_back(best[0], s.rss);
-        std::sort(points.begin(), points.end());
-        std::vector<double> x, y;
-        for (const auto &[a, b] : points)
-          x.push_back(a), y.push_back(b);
+        std::vector<std::pair<double, std::size_t>> order;
+        for (std::size_t i = 0; i < grid.size(); ++i)
+          {
+            result.profile_log10_K0.push_back(x[i]);
+            result.profile_rss.push_back(grid[i].rss);
+            order.emplace_back(x[i], i);
+          }
+        grid.push_back(best);
+        order.emplace_back(best.theta[0], grid.size() - 1);
+        std::sort(order.begin(), order.end());
+        std::vector<double> xs, y;
+        for (const auto &[v, k] : order)
+          xs.push_back(v), y.push_back(grid[k].rss);
         const double t = result.profile_threshold =
           std::min(s.rss, *std::min_element(y.begin(), y.end())) + s.residual_variance * chi_squared_95(1);
-        auto crossing = [&](double inside, double outside) {
-          for (unsigned int i = 0; i < 30 && std::abs(outside - inside) > 1e-4; ++i)
+        auto crossing = [&](std::size_t inside, double outside) {
+          const ProfileState &start = grid[order[inside].second];
+          double in = xs[inside];
+          for (unsigned int i = 0; i < 30 && std::abs(outside - in) > 1e-4; ++i)
             {
-              const double mid = 0.5 * (inside + outside);
-              (rss(mid) > t ? outside : inside) = mid;
+              const double mid = 0.5 * (in + outside);
+              (profile_at(mid, start).rss > t ? outside : in) = mid;
             }
-          return 0.5 * (inside + outside);
+          return 0.5 * (in + outside);
         };
-        for (std::size_t i = 0; i < x.size(); ++i)
+        for (std::size_t i = 0; i < xs.size(); ++i)
           if (y[i] <= t && (i == 0 || y[i - 1] > t))
             {
               std::size_t j = i;
-              while (j + 1 < x.size() && y[j + 1] <= t)
+              while (j + 1 < xs.size() && y[j + 1] <= t)
                 ++j;
-              pieces.emplace_back(i == 0 ? x[0] : crossing(x[i], x[i - 1]), j + 1 == x.size() ? x.back() : crossing(x[j], x[j + 1]));
+              pieces.emplace_back(i == 0 ? xs[0] : crossing(i, xs[i - 1]), j + 1 == xs.size() ? xs.back() : crossing(j, xs[j + 1]));
             }
-        profile_low = std::min(pieces.front().first, best[0]);
-        profile_high = std::max(pieces.back().second, best[0]);
+        profile_low = std::min(pieces.front().first, best.theta[0]);
+        profile_high = std::max(pieces.back().second, best.theta[0]);
         open_low = profile_low <= lo, open_high = profile_high >= hi;
-        std::copy(best, best + 3, p.theta);
-        p.scales = best_scales;
+        result.profile_shape = profile_shape(xs, y, 0.5 * s.residual_variance);
+        std::copy(best.theta.begin(), best.theta.end(), p.theta);
+        p.scales = best.scales;
       }
     result.profile_set = pieces;
 
@@ -435,7 +359,7 @@ namespace jointcal
     for (std::size_t c = 0; c < curves.size(); ++c)
       {
         const IndentationCurve &curve = curves[c];
-        CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve)};
+        CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), curve.source, curve.format, curve.prepared, {}};
         for (std::size_t i = curve.contact; i < curve.time_s.size(); ++i, ++row)
           {
             const double data = curve.force_nN[i] / curve.peak_force_nN;
@@ -446,6 +370,24 @@ namespace jointcal
               result.max_sensitivity = std::max(result.max_sensitivity, std::abs(J(Eigen::Index(row), 0)));
           }
         result.curves.push_back(f);
+      }
+
+    // What the detected contact points add to the uncertainty.
+    const std::vector<std::vector<double>> effect = contact_point_effect(curves, p, r, J, m, o);
+    for (std::size_t c = 0; c < curves.size(); ++c)
+      {
+        result.curves[c].contact_effect_log10 = effect[c];
+        for (std::size_t k = 0; k < effect[c].size(); ++k)
+          if (std::abs(effect[c][k]) > s.half_width(Eigen::Index(k)))
+            {
+              char w[400];
+              std::snprintf(w, sizeof w,
+                            "curve %s: the contact point's 95 %% uncertainty (+-%.2g um) moves %s by %.2g decades, more "
+                            "than its statistical 95 %% half-width (%.2g decades), which covers the force noise only",
+                            curves[c].name.c_str(), curves[c].prepared.contact_estimate->uncertainty_um,
+                            p.free_names[k].c_str(), std::abs(effect[c][k]), s.half_width(Eigen::Index(k)));
+              result.warnings.push_back(w);
+            }
       }
 
     // What the user must know.
@@ -503,6 +445,9 @@ namespace jointcal
                           100 * result.max_sensitivity, 100 * std::sqrt(s.residual_variance));
             result.warnings.push_back(w);
           }
+        if (!result.profile_shape.empty() && result.profile_shape != "unimodal")
+          result.warnings.push_back("the profile of log10 K0 is " + result.profile_shape +
+                                    ": the data admit K0 values apart from the optimum's valley");
         if (k.at_bound)
           result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
         // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).

@@ -25,6 +25,36 @@ namespace jointcal
     return text;
   }
 
+  namespace
+  {
+    const char *const segment_names[4] = {"approach", "ramp", "hold", "unloading"};
+    const Segment &segment(const CurveSegments &s, unsigned int k)
+    {
+      return k == 0 ? s.approach : k == 1 ? s.ramp : k == 2 ? s.hold : s.unloading;
+    }
+
+    // How the contact point was set: detected (with its estimate), or given.
+    std::string contact_method(const CurvePreparation &p)
+    {
+      return p.contact_estimate ? "detected" : p.contact_shift_um != 0 ? "metadata" : "recorded depth zero";
+    }
+  } // namespace
+
+  void print_curve_preparation(const IndentationCurve &c, std::FILE *out)
+  {
+    std::fprintf(out, "curve %s (%s, %s):", c.name.c_str(), c.source.c_str(), c.format.c_str());
+    for (unsigned int k = 0; k < 4; ++k)
+      {
+        const Segment &s = segment(c.prepared.segments, k);
+        if (s.samples() > 0)
+          std::fprintf(out, "%s %s %.4g-%.4g s (%zu samples%s)", k == 0 ? "" : ",", segment_names[k], s.start_s, s.end_s,
+                       s.samples(), k == 3 ? ", cut" : "");
+      }
+    std::fprintf(out, "\n");
+    for (const auto &n : c.prepared.notes)
+      std::fprintf(out, "  %s\n", n.c_str());
+  }
+
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out)
   {
     std::fprintf(out, "permeability fit (%s model, %s force, %zu curve%s, %u samples): %s after %zu iterations, %.2f s\n",
@@ -44,8 +74,20 @@ namespace jointcal
     std::fprintf(out, "  RMS residual %.3g %% of the peak force; residual SD %.3g %%\n", 100 * r.rms_residual,
                  100 * std::sqrt(r.statistics.residual_variance));
     for (const auto &c : r.curves)
-      std::fprintf(out, "  curve %s: measured hold relaxation %.3g %% of the peak, fitted peak factor %.4f\n",
-                   c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor);
+      {
+        std::fprintf(out, "  curve %s: measured hold relaxation %.3g %% of the peak, fitted peak factor %.4f\n",
+                     c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor);
+        if (c.prepared.contact_estimate && !c.contact_effect_log10.empty())
+          {
+            std::fprintf(out, "    contact point +-%.2g um (95 %%) moves", c.prepared.contact_estimate->uncertainty_um);
+            for (std::size_t k = 0; k < c.contact_effect_log10.size(); ++k)
+              std::fprintf(out, "%s %s by %.2g", k == 0 ? "" : ",", r.statistics.names[k].c_str(),
+                           std::abs(c.contact_effect_log10[k]));
+            std::fprintf(out, " decades\n");
+          }
+      }
+    if (!r.profile_shape.empty())
+      std::fprintf(out, "  profile of log10 K0: %s\n", r.profile_shape.c_str());
     const FitStatistics &s = r.statistics;
     if (s.names.size() > 1)
       {
@@ -155,6 +197,27 @@ namespace jointcal
         auto g = curves.create_group(std::to_string(c));
         g.set_attribute("name", r.curves[c].name);
         g.set_attribute("hold_relaxation", r.curves[c].hold_relaxation);
+        const CurveFit &f = r.curves[c];
+        g.set_attribute("source", f.source);
+        g.set_attribute("format", f.format);
+        for (unsigned int k = 0; k < 4; ++k)
+          {
+            const Segment &s = segment(f.prepared.segments, k);
+            g.set_attribute(std::string(segment_names[k]) + "_start_s", s.start_s);
+            g.set_attribute(std::string(segment_names[k]) + "_end_s", s.end_s);
+            g.set_attribute(std::string(segment_names[k]) + "_samples", unsigned(s.samples()));
+          }
+        g.set_attribute("contact_point_method", contact_method(f.prepared));
+        g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
+        if (f.prepared.contact_estimate)
+          g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
+        g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
+        std::string notes;
+        for (const auto &n : f.prepared.notes)
+          notes += n + "\n";
+        g.set_attribute("notes", notes);
+        if (!f.contact_effect_log10.empty())
+          g.write_dataset("contact_effect_log10", f.contact_effect_log10);
         g.write_dataset("time_s", r.curves[c].time_s);
         g.write_dataset("data", r.curves[c].data);
         g.write_dataset("model", r.curves[c].model);
@@ -169,6 +232,7 @@ namespace jointcal
         for (const auto &[a, b] : r.profile_set)
           pieces.push_back(a), pieces.push_back(b);
         p.write_dataset("confidence_set", pieces);
+        p.set_attribute("shape", r.profile_shape);
       }
   }
 
@@ -190,6 +254,26 @@ namespace jointcal
             j["estimates"][e.name]["upper95_with_model_accuracy"] = finite_or_null(e.upper_with_model);
           }
       }
+    for (const auto &f : r.curves)
+      {
+        nlohmann::json curve = {{"name", f.name}, {"source", f.source}, {"format", f.format},
+                                {"baseline_uN", 1e-3 * f.prepared.baseline_nN}, {"notes", f.prepared.notes},
+                                {"hold_relaxation", f.hold_relaxation}, {"peak_factor", f.peak_factor}};
+        for (unsigned int k = 0; k < 4; ++k)
+          {
+            const Segment &s = segment(f.prepared.segments, k);
+            curve["segments"][segment_names[k]] = {{"start_s", s.start_s}, {"end_s", s.end_s}, {"samples", s.samples()}};
+          }
+        curve["contact_point"] = {{"method", contact_method(f.prepared)},
+                                  {"recorded_depth_um", f.prepared.contact_shift_um}};
+        if (f.prepared.contact_estimate)
+          curve["contact_point"]["uncertainty95_um"] = finite_or_null(f.prepared.contact_estimate->uncertainty_um);
+        for (std::size_t k = 0; k < f.contact_effect_log10.size(); ++k)
+          curve["contact_point"]["effect_log10"][r.statistics.names[k]] = f.contact_effect_log10[k];
+        j["curves"].push_back(curve);
+      }
+    if (!r.profile_shape.empty())
+      j["profile_log10_K0_shape"] = r.profile_shape;
     j["warnings"] = r.warnings;
     return j;
   }

@@ -21,6 +21,8 @@ namespace jointcal
 
   std::string file_hash(const std::string &file); // FNV-1a 64-bit, hex
 
+  // The segments, contact point, baseline and notes of a prepared curve.
+  void print_curve_preparation(const IndentationCurve &c, std::FILE *out);
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out);
   void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
                                      const PermeabilityFitResult &r);

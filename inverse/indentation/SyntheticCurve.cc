@@ -9,30 +9,62 @@
 
 namespace jointcal
 {
+  void Sampling::validate() const
+  {
+    require_positive("option --rate-hz", rate_hz);
+    require_nonnegative("option --approach [s]", approach_s);
+    require_positive("option --ramp-rate [um/s]", ramp_rate_um_per_s);
+    require_positive("option --depth [um]", hold_depth_um);
+    require_positive("option --hold [s]", hold_s);
+    require_nonnegative("option --unload [s]", unload_s);
+    require_nonnegative("option --noise", noise);
+    require_nonnegative("option --depth-noise [um]", depth_noise_um);
+    if (!(approach_start_depth_um <= 0))
+      throw InputError("option --approach-from [um]: must be 0 or negative (a depth before contact)");
+    for (const double v : {baseline_nN, drift_nN_per_s, depth_offset_um})
+      if (!std::isfinite(v))
+        throw InputError("options --baseline, --drift, --depth-offset: must be finite");
+  }
+
   IndentationCurve synthetic_curve(const std::string &name, const Sampling &s, const double radius,
                                    const std::function<double(double)> &model)
   {
+    s.validate();
     IndentationCurve c;
     c.name = name;
     c.source = "synthetic";
+    c.format = "synthetic";
     c.metadata.indenter_radius_um = radius;
-    const double ramp_end = s.approach_s + s.hold_depth_um / s.ramp_rate_um_per_s, end = ramp_end + s.hold_s;
+    const double ramp_end = s.approach_s + s.hold_depth_um / s.ramp_rate_um_per_s, hold_end = ramp_end + s.hold_s;
+    const double end = hold_end + s.unload_s;
     const std::size_t n = std::size_t(std::floor(end * s.rate_hz + 1e-9)) + 1;
+    // The true depth: the approach (from approach_start_depth_um to 0), the ramp, the hold, the unloading.
+    auto depth = [&](double t) {
+      if (t < s.approach_s)
+        return s.approach_s > 0 ? s.approach_start_depth_um * (1 - t / s.approach_s) : 0.0;
+      if (t <= hold_end)
+        return std::min((t - s.approach_s) * s.ramp_rate_um_per_s, s.hold_depth_um);
+      return std::max(0.0, s.hold_depth_um - (t - hold_end) * s.ramp_rate_um_per_s);
+    };
+    const double end_of_hold_force = model(hold_end);
     std::vector<double> force(n);
     double peak = 0;
     for (std::size_t i = 0; i < n; ++i)
       {
         const double t = i / s.rate_hz;
         c.time_s.push_back(t);
-        c.depth_um.push_back(std::clamp((t - s.approach_s) * s.ramp_rate_um_per_s, 0.0, s.hold_depth_um));
-        force[i] = model(t);
+        c.depth_um.push_back(depth(t));
+        force[i] = t <= hold_end ? model(t) : end_of_hold_force * std::pow(depth(t) / s.hold_depth_um, 1.5);
         peak = std::max(peak, force[i]);
         c.line.push_back(i + 2);
       }
     std::mt19937_64 random(s.seed);
-    std::normal_distribution<double> noise(0.0, s.noise * peak);
+    std::normal_distribution<double> force_noise(0.0, s.noise * peak), depth_noise(0.0, s.depth_noise_um);
     for (std::size_t i = 0; i < n; ++i)
-      c.force_nN.push_back(force[i] + noise(random));
+      {
+        c.force_nN.push_back(force[i] + s.baseline_nN + s.drift_nN_per_s * c.time_s[i] + force_noise(random));
+        c.depth_um[i] += s.depth_offset_um + (s.depth_noise_um > 0 ? depth_noise(random) : 0.0);
+      }
     return c;
   }
 
@@ -49,5 +81,17 @@ namespace jointcal
     for (const auto &c : curves)
       for (std::size_t i = 0; i < c.time_s.size(); ++i)
         out << c.time_s[i] << ',' << c.depth_um[i] << ',' << 1e-3 * c.force_nN[i] << ',' << c.name << '\n';
+  }
+
+  void write_triboscan_export(const std::string &file, const IndentationCurve &c)
+  {
+    std::ofstream out(file, std::ios::binary);
+    if (!out)
+      throw InputError(file + ": cannot write the file");
+    out << "12/15/2026 10:00:00 AM\r\n\r\nNumber of Points = " << c.time_s.size() << "\r\n"
+        << "Depth (nm)\tLoad (\xB5N)\tTime (s)\r\n";
+    out.precision(8);
+    for (std::size_t i = 0; i < c.time_s.size(); ++i)
+      out << "\r\n" << 1e3 * c.depth_um[i] << '\t' << 1e-3 * c.force_nN[i] << '\t' << c.time_s[i] << "\r\n";
   }
 } // namespace jointcal

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/output/Hdf5Probe.h"
 #include "inverse/RunOutputs.h"
+#include "inverse/humerus/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
 
 #include <deal.II/base/hdf5.h>
@@ -112,6 +113,7 @@ namespace jointcal
         HDF5::File h5(s.output, HDF5::File::FileAccessMode::create);
         auto in = h5.create_group("inputs");
         in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
+        in.set_attribute("supports", to_string(s.scene.supports));
         in.set_attribute("kb_per_s", kb), in.set_attribute("km_per_kPa_s", km);
         in.set_attribute("horizon_cycles", s.model.horizon_cycles), in.set_attribute("epochs", s.model.epochs);
         in.set_attribute("response_seconds", t.response_seconds);
@@ -152,10 +154,7 @@ namespace jointcal
     cmd->add_option("--fit", s->fit, "take (k_b, k_m) from a fit-growth result file")->check(CLI::ExistingFile);
     cmd->add_option("--kb", s->kb, "k_b [1/s] (default: the fit's or the configuration's, 2e-5)");
     cmd->add_option("--km", s->km, "k_m [1/(kPa s)] (default: the fit's or the configuration's, 1e-5)");
-    cmd->add_option("--mesh", s->scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus)")
-      ->check(CLI::ExistingFile);
-    cmd->add_option("--grid-scale", s->scene.grid_scale, "mesh coordinates x this (default 2.5)");
-    cmd->add_option("--time-step", s->scene.time_step_s, "time step of the cycles [s] (default 0.01)");
+    add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
     cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] (default 3600)");
     cmd->add_option("--epochs", s->model.epochs, "epochs E of level c (default 4)");

@@ -4,7 +4,7 @@
 // Second table (argument `fe`, about half an hour): the bundled FE-generated gel curve
 // (data/indentation/gel.csv, truth K0 = 1e-3 µm²) fitted by every model, with the fit's defaults.
 #include "forward/indentation/SphericalIndentation.h"
-#include "inverse/indentation/IndentationCsv.h"
+#include "inverse/indentation/IndentationReader.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
@@ -26,7 +26,7 @@ namespace
     IndentationCurve c = synthetic_curve("A", s, 25.0, [&](double t) {
       return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
     });
-    find_ramp_and_hold(c, {}, 10);
+    prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
     return c;
   }
 
@@ -61,9 +61,9 @@ namespace
   // One fit of the bundled gel curve, from K0 = 1e-2 µm², with the command's defaults for the model.
   void run_on_bundled_gel(const char *label, const MaterialParameters &gel, PermeabilityFitOptions o)
   {
-    std::vector<IndentationCurve> curves = read_indentation_csv(JOINTCAL_SOURCE_DIR "/data/indentation/gel.csv", {});
+    std::vector<IndentationCurve> curves = read_indentation_curves(JOINTCAL_SOURCE_DIR "/data/indentation/gel.csv", {});
     for (auto &c : curves)
-      find_ramp_and_hold(c, {}, 10);
+      prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
     MaterialParameters start = gel;
     start.initial_permeability = 1e-2;
     if (o.model == "fe")

@@ -1,0 +1,12 @@
+#pragma once
+// The command-line options of the humerus scene that every humerus command shares: mesh, grid
+// scale, drainage, supports and time step.
+
+#include "forward/humerus/HumerusCycleScene.h"
+
+#include <CLI/CLI.hpp>
+
+namespace jointcal
+{
+  void add_humerus_scene_options(CLI::App &cmd, HumerusCycleParameters &scene);
+} // namespace jointcal

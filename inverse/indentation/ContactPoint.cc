@@ -1,0 +1,193 @@
+#include "inverse/indentation/ContactPoint.h"
+
+#include "forward/ParameterFile.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace jointcal
+{
+  namespace
+  {
+    double median(std::vector<double> v)
+    {
+      const auto mid = v.begin() + v.size() / 2;
+      std::nth_element(v.begin(), mid, v.end());
+      return *mid;
+    }
+
+    // The approach's baseline: its mean level, its drift (the slope of a line fitted to it; a
+    // diagnostic, since a slope from a short approach is mostly noise and would tilt the onset) and
+    // the robust SD of the force about that line.
+    struct Baseline
+    {
+      double level = 0, slope = 0, slope_sd = 0, noise = 0;
+      std::size_t samples = 0;
+      double operator()(double) const { return level; }
+    };
+
+    constexpr std::size_t min_approach_samples = 10;
+
+    Baseline fit_baseline(const std::vector<double> &t, const std::vector<double> &F, std::size_t n)
+    {
+      Baseline line;
+      if (n < min_approach_samples)
+        return line;
+      double st = 0, sf = 0, stt = 0, stf = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        st += t[i], sf += F[i], stt += t[i] * t[i], stf += t[i] * F[i];
+      const double denominator = n * stt - st * st;
+      line.slope = denominator > 0 ? (n * stf - st * sf) / denominator : 0;
+      line.level = sf / n;
+      std::vector<double> deviation(n);
+      for (std::size_t i = 0; i < n; ++i)
+        deviation[i] = std::abs(F[i] - line.level - line.slope * (t[i] - st / n));
+      line.noise = 1.4826 * median(deviation);
+      line.slope_sd = denominator > 0 ? line.noise * std::sqrt(n / denominator) : INFINITY;
+      line.samples = n;
+      return line;
+    }
+
+    // The first sample after which the force stays above the baseline by more than `level` until
+    // the end of the ramp (0 when it is above at every sample).
+    std::size_t departure(const std::vector<double> &t, const std::vector<double> &F, std::size_t n,
+                          const Baseline &base, double level)
+    {
+      for (std::size_t i = n; i-- > 0;)
+        if (F[i] - base(t[i]) <= level)
+          return i + 1;
+      return 0;
+    }
+
+    // Least-squares fit of y = b + A ⟨d − d0⟩^{3/2} on samples [lo, hi] (b: what the approach's
+    // baseline misses there): for each d0 the best (b, A) is linear, so the fit is a search over d0
+    // (a grid, then golden sections around its best point). The covariance of (b, A, d0) gives the
+    // uncertainty of d0 with that of the baseline included.
+    struct Onset
+    {
+      double d0 = 0, b = 0, A = 0, rss = 0, sd_d0 = 0;
+    };
+
+    Onset fit_onset(const std::vector<double> &d, const std::vector<double> &y, std::size_t lo, std::size_t hi)
+    {
+      const double m = double(hi - lo + 1);
+      auto solve = [&](double d0) {
+        double sg = 0, sgg = 0, sy = 0, sgy = 0;
+        for (std::size_t i = lo; i <= hi; ++i)
+          {
+            const double g = std::pow(std::max(0.0, d[i] - d0), 1.5);
+            sg += g, sgg += g * g, sy += y[i], sgy += g * y[i];
+          }
+        const double det = m * sgg - sg * sg;
+        Onset o{d0, 0, 0, 0, 0};
+        if (det > 0)
+          o.A = (m * sgy - sg * sy) / det, o.b = (sy - o.A * sg) / m;
+        else
+          o.b = sy / m;
+        for (std::size_t i = lo; i <= hi; ++i)
+          o.rss += std::pow(y[i] - o.b - o.A * std::pow(std::max(0.0, d[i] - d0), 1.5), 2);
+        return o;
+      };
+      double a = *std::min_element(d.begin() + lo, d.begin() + hi + 1);
+      double b = *std::max_element(d.begin() + lo, d.begin() + hi + 1);
+      const unsigned int grid = 200;
+      Onset best = solve(a);
+      for (unsigned int k = 1; k < grid; ++k)
+        {
+          const Onset o = solve(a + (b - a) * k / grid);
+          if (o.rss < best.rss)
+            best = o;
+        }
+      const double h = (b - a) / grid;
+      a = best.d0 - h, b = best.d0 + h;
+      const double g = (std::sqrt(5.0) - 1) / 2;
+      double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = solve(x1).rss, f2 = solve(x2).rss;
+      for (unsigned int k = 0; k < 60; ++k)
+        if (f1 < f2)
+          b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = solve(x1).rss;
+        else
+          a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = solve(x2).rss;
+      best = solve(0.5 * (a + b));
+      // Covariance s² (JᵀJ)⁻¹ with J = [∂/∂b, ∂/∂A, ∂/∂d0] of the model.
+      Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+      for (std::size_t i = lo; i <= hi; ++i)
+        {
+          const double x = std::max(0.0, d[i] - best.d0);
+          const Eigen::Vector3d row(1.0, std::pow(x, 1.5), -1.5 * best.A * std::sqrt(x));
+          JtJ += row * row.transpose();
+        }
+      const double s2 = m > 3 ? best.rss / (m - 3) : 0;
+      const Eigen::FullPivLU<Eigen::Matrix3d> lu(JtJ);
+      best.sd_d0 = lu.isInvertible() ? std::sqrt(s2 * lu.inverse()(2, 2)) : INFINITY;
+      return best;
+    }
+  } // namespace
+
+  ContactPointEstimate detect_contact_point(const std::vector<double> &t, const std::vector<double> &d,
+                                            const std::vector<double> &F, const std::size_t n, const std::string &at)
+  {
+    if (n < 4)
+      throw InputError(at + "contact point: the ramp has " + std::to_string(n) + " samples");
+    // A first estimate from the Hertzian shape alone: F ∝ (d − d0)^{3/2} puts the depths at 10 %
+    // and 40 % of the force rise in the ratio (d10 − d0)/(d40 − d0) = (1/4)^{2/3}.
+    Baseline base;
+    base.level = median(std::vector<double>(F.begin(), F.begin() + std::max<std::size_t>(3, n / 20)));
+    auto rise = [&]() { return F[n - 1] - base(t[n - 1]); };
+    if (!(rise() > 0))
+      throw InputError(at + "contact point: the force does not rise along the ramp");
+    const double r = std::pow(0.25, 2.0 / 3.0);
+    double d0 = (d[departure(t, F, n, base, 0.1 * rise())] - r * d[departure(t, F, n, base, 0.4 * rise())]) / (1 - r);
+
+    // Baseline of the approach before that estimate, then the onset fit; repeated, since each
+    // depends on the other's contact point.
+    ContactPointEstimate e;
+    double local_offset = 0;
+    for (unsigned int pass = 0; pass < 3; ++pass)
+      {
+        const std::size_t top = std::min(n - 1, departure(t, F, n, base, 0.3 * rise()));
+        const double window = std::max(d[top] - d0, 1e-9);
+        std::size_t approach = 0;
+        while (approach < n && d[approach] < d0 - 0.1 * window)
+          ++approach;
+        const Baseline fitted = fit_baseline(t, F, approach);
+        if (fitted.samples > 0)
+          base = fitted;
+        else if (pass == 0)
+          base = Baseline{}; // no approach: the force as recorded
+        if (!(rise() > 0))
+          throw InputError(at + "contact point: the force does not rise above the approach baseline");
+        std::vector<double> y(n);
+        for (std::size_t i = 0; i < n; ++i)
+          y[i] = F[i] - base(t[i]);
+        const std::size_t hi = std::min(n - 1, departure(t, F, n, base, 0.3 * rise()));
+        std::size_t lo = 0;
+        while (lo < hi && d[lo] < d0 - window)
+          ++lo;
+        if (hi < lo + 3)
+          throw InputError(at + "contact point: too few samples (" + std::to_string(hi - lo + 1) +
+                           ") in the onset of the ramp to fit the Hertzian onset");
+        const Onset onset = fit_onset(d, y, lo, hi);
+        d0 = onset.d0;
+        local_offset = onset.b;
+        e.depth_um = onset.d0;
+        e.uncertainty_um = 1.96 * onset.sd_d0;
+        e.onset_coefficient = onset.A;
+        e.onset_rms_nN = std::sqrt(onset.rss / double(hi - lo + 1));
+        e.onset_samples = hi - lo + 1;
+        e.approach_samples = base.samples;
+        e.noise_nN = base.noise;
+        e.baseline_slope_nN_per_s = base.slope;
+        e.baseline_slope_uncertainty_nN_per_s = 1.96 * base.slope_sd;
+      }
+    // The baseline at contact (the time the depth passes d0) and the departure for good.
+    std::size_t c = 0;
+    while (c + 1 < n && d[c + 1] <= d0)
+      ++c;
+    e.baseline_nN = base(t[c]) + local_offset;
+    const double level = base.noise > 0 ? 3 * base.noise : 0.01 * rise();
+    e.departure_depth_um = d[std::min(n - 1, departure(t, F, n, base, level))];
+    return e;
+  }
+} // namespace jointcal

@@ -1,0 +1,15 @@
+#pragma once
+// Per-curve metadata from a JSON sidecar (data/README.md): top-level keys apply to every curve,
+// entries of "curves": {"NAME": {...}} to one. Keys: indenter_radius_um, sample_thickness_um,
+// contact_point_um, baseline_force_uN.
+
+#include "inverse/indentation/IndentationCurve.h"
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  // Overrides the curves' metadata from FILE; throws InputError naming the file and key.
+  void read_curve_metadata(const std::string &file, std::vector<IndentationCurve> &curves);
+} // namespace jointcal

@@ -1,0 +1,132 @@
+#include "inverse/indentation/PermeabilityProblem.h"
+
+#include "inverse/indentation/ClosedFormResidual.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jointcal
+{
+  const char *const permeability_parameter_names[3] = {"K0", "mu", "lambda"};
+
+  bool is_free(const PermeabilityFitOptions &o, const unsigned int k)
+  {
+    return std::find(o.free.begin(), o.free.end(), permeability_parameter_names[k]) != o.free.end();
+  }
+
+  PermeabilityProblem::PermeabilityProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
+                                           const PermeabilityFitOptions &o)
+    : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
+    , scales(curves.size(), 1.0), rule(o.quadrature_points)
+  {
+    const bool fe = o.model == "fe";
+    if (fe && !o.journal.empty())
+      journal = std::make_unique<EvaluationJournal>(o.journal, fe_journal_inputs(curves, m, o.fe), o.resume);
+    for (std::size_t c = 0; c < curves.size(); ++c)
+      {
+        if (fe)
+          caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, journal.get(), c));
+        for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
+          {
+            ceres::CostFunction *cost =
+              fe ? static_cast<ceres::CostFunction *>(
+                     new FeSampleResidual(curves[c], i, *caches.back(), o.absolute_force, o.fd_step_log10))
+                 : new ceres::AutoDiffCostFunction<ClosedFormResidual, 1, 1, 1, 1, 1>(
+                     new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule));
+            ceres::LossFunction *loss = nullptr;
+            if (o.loss == "huber")
+              loss = new ceres::HuberLoss(o.loss_scale);
+            else if (o.loss == "cauchy")
+              loss = new ceres::CauchyLoss(o.loss_scale);
+            problem.AddResidualBlock(cost, loss, &theta[0], &theta[1], &theta[2], &scales[c]);
+          }
+      }
+    for (unsigned int k = 0; k < 3; ++k)
+      {
+        problem.SetParameterLowerBound(&theta[k], 0, o.log10_bounds[k][0]);
+        problem.SetParameterUpperBound(&theta[k], 0, o.log10_bounds[k][1]);
+        if (!is_free(o, k))
+          problem.SetParameterBlockConstant(&theta[k]);
+        else
+          {
+            free.push_back(&theta[k]);
+            free_names.push_back(std::string("log10_") + permeability_parameter_names[k]);
+          }
+      }
+    for (std::size_t c = 0; c < curves.size(); ++c)
+      if (o.absolute_force)
+        problem.SetParameterBlockConstant(&scales[c]);
+      else
+        {
+          problem.SetParameterLowerBound(&scales[c], 0, 0.5);
+          problem.SetParameterUpperBound(&scales[c], 0, 2.0);
+          free.push_back(&scales[c]);
+          free_names.push_back("peak_factor[" + curves[c].name + "]");
+        }
+  }
+
+  ceres::Solver::Summary PermeabilityProblem::solve(const PermeabilityFitOptions &o, ceres::IterationCallback *callback)
+  {
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = int(o.max_iterations);
+    // FE: forward-difference Jacobians make the last iterations converge only linearly, in steps
+    // far below any interval. Stop at steps under 1e-4 of |x| (≈ 3e-4 decades, 0.07 % of K0) or
+    // relative cost changes under 1e-6, so that FE solves are not spent on them.
+    const bool fe = !caches.empty();
+    options.function_tolerance = fe ? 1e-6 : 1e-12;
+    options.gradient_tolerance = fe ? 1e-10 : 1e-14;
+    options.parameter_tolerance = fe ? 1e-4 : 1e-10;
+    options.num_threads = 2;
+    options.logging_type = ceres::SILENT;
+    if (callback)
+      {
+        options.callbacks.push_back(callback);
+        options.update_state_every_iteration = true;
+      }
+    ceres::Solver::Summary summary;
+    if (problem.NumParameterBlocks() > 0 && !free.empty())
+      ceres::Solve(options, &problem, &summary);
+    return summary;
+  }
+
+  double PermeabilityProblem::rss_at_log10_K0(const double value, const double start[3],
+                                              const std::vector<double> &start_scales, const PermeabilityFitOptions &o)
+  {
+    std::copy(start, start + 3, theta);
+    theta[0] = value;
+    scales = start_scales;
+    const bool was_free = !problem.IsParameterBlockConstant(&theta[0]);
+    problem.SetParameterBlockConstant(&theta[0]);
+    std::vector<double *> others;
+    for (double *b : free)
+      if (b != &theta[0])
+        others.push_back(b);
+    std::swap(free, others);
+    solve(o);
+    Eigen::VectorXd r;
+    evaluate(r, nullptr);
+    std::swap(free, others);
+    if (was_free)
+      problem.SetParameterBlockVariable(&theta[0]);
+    return r.squaredNorm();
+  }
+
+  void PermeabilityProblem::evaluate(Eigen::VectorXd &r, Eigen::MatrixXd *J)
+  {
+    ceres::Problem::EvaluateOptions e;
+    e.apply_loss_function = false;
+    e.parameter_blocks = free;
+    std::vector<double> residuals;
+    ceres::CRSMatrix crs;
+    problem.Evaluate(e, nullptr, &residuals, nullptr, J ? &crs : nullptr);
+    r = Eigen::Map<Eigen::VectorXd>(residuals.data(), Eigen::Index(residuals.size()));
+    if (J)
+      {
+        *J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+        for (int row = 0; row < crs.num_rows; ++row)
+          for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k)
+            (*J)(row, crs.cols[k]) = crs.values[k];
+      }
+  }
+} // namespace jointcal

@@ -1,0 +1,48 @@
+#pragma once
+// The least-squares problem of the permeability fit: one Ceres residual block per fitted sample
+// (so that a robust loss acts on each residual), over log10 K0, log10 μ, log10 λ and one peak
+// factor per curve, with the model of the options (closed form, or the FE model with its cache).
+
+#include "inverse/EvaluationJournal.h"
+#include "inverse/indentation/FeResidual.h"
+#include "inverse/indentation/PermeabilityFit.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  extern const char *const permeability_parameter_names[3]; // K0, mu, lambda
+  bool is_free(const PermeabilityFitOptions &o, unsigned int k);
+
+  struct PermeabilityProblem
+  {
+    double theta[3];               // log10 K0, μ, λ
+    std::vector<double> scales;    // per-curve peak factors
+    std::vector<double *> free;    // the blocks that vary, in reporting order: parameters, then peak factors
+    std::vector<std::string> free_names;
+    ceres::Problem problem;
+    UnitInterval rule;
+    std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
+    std::vector<std::unique_ptr<FeCurveCache>> caches; // FE: one per curve
+
+    // The curves must outlive the problem.
+    PermeabilityProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
+                        const PermeabilityFitOptions &o);
+
+    ceres::Solver::Summary solve(const PermeabilityFitOptions &o, ceres::IterationCallback *callback = nullptr);
+
+    // The residual sum of squares with log10 K0 held at a value and the other free blocks refitted
+    // from the given start; the refitted blocks are left in theta and scales.
+    double rss_at_log10_K0(double value, const double start[3], const std::vector<double> &start_scales,
+                           const PermeabilityFitOptions &o);
+
+    // Residuals (without the robust loss) and their Jacobian with respect to the free blocks.
+    void evaluate(Eigen::VectorXd &r, Eigen::MatrixXd *J);
+  };
+} // namespace jointcal

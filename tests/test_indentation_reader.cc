@@ -1,0 +1,303 @@
+// Reading indentation curves as instruments write them (the project CSV, delimited text naming its
+// units, the TriboScan text export), the segments of a curve (approach, ramp, hold, unloading cut),
+// the contact point found from the force, and a one-line "file:line: what" message for every kind
+// of bad input.
+#include "forward/MaterialParameters.h"
+#include "forward/ParameterFile.h"
+#include "forward/indentation/SphericalIndentation.h"
+#include "inverse/indentation/CurveMetadataFile.h"
+#include "inverse/indentation/IndentationReader.h"
+#include "inverse/indentation/SyntheticCurve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace jointcal;
+
+namespace
+{
+  std::string write(const std::string &name, const std::string &text)
+  {
+    const std::string path = testing::TempDir() + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  const CurveCorrections depth_zero{ContactPointMethod::depth, BaselineMethod::none};
+
+  // A ramp to 1 µm over 4 samples, then a hold of `hold` samples.
+  std::string ramp_hold(unsigned int hold, const std::string &curve = "")
+  {
+    std::string text;
+    const double depth[] = {0, 0.25, 0.5, 0.75, 1.0};
+    for (unsigned int i = 0; i < 5 + hold; ++i)
+      text += std::to_string(i) + "," + std::to_string(i < 5 ? depth[i] : 1.0) + "," +
+              std::to_string(i < 5 ? 0.2 * i : 0.8 - 0.01 * (i - 4)) + (curve.empty() ? "" : "," + curve) + "\n";
+    return text;
+  }
+
+  std::string error_of(const std::string &name, const std::string &text, std::size_t min_hold = 3)
+  {
+    try
+      {
+        auto curves = read_indentation_curves(write(name, text));
+        for (auto &c : curves)
+          prepare_curve(c, depth_zero, min_hold);
+      }
+    catch (const InputError &e)
+      {
+        return e.what();
+      }
+    return "no error";
+  }
+
+  // A curve like the TriboScan export of a real sphere indentation: R = 239 µm, 60 Hz, a 2 s
+  // approach from −0.44 µm, a 20 s ramp to 4.4 µm, a 60 s hold, a 10 s unloading; a gel-like
+  // tissue relaxing by about a fifth over the hold (closed form); force noise 0.3 % of the peak,
+  // depth noise 1 nm, a baseline of 2 µN drifting by 5 nN/s, and the depth's zero 0.15 µm before
+  // the true contact (the recorded depth reads 0.15 µm there).
+  Sampling instrument_sampling(unsigned int seed)
+  {
+    Sampling s;
+    s.rate_hz = 60;
+    s.approach_s = 2;
+    s.approach_start_depth_um = -0.44;
+    s.ramp_rate_um_per_s = 0.22;
+    s.hold_depth_um = 4.4;
+    s.hold_s = 60;
+    s.unload_s = 10;
+    s.noise = 0.003;
+    s.depth_noise_um = 0.001;
+    s.baseline_nN = 2000;
+    s.drift_nN_per_s = 5;
+    s.depth_offset_um = 0.15;
+    s.seed = seed;
+    return s;
+  }
+
+  MaterialParameters instrument_material()
+  {
+    MaterialParameters m;
+    m.shear_modulus = 270, m.lame_lambda = 270, m.initial_permeability = 1e-2, m.fluid_viscosity = 0.89;
+    return m;
+  }
+
+  IndentationCurve instrument_curve(unsigned int seed)
+  {
+    const Sampling s = instrument_sampling(seed);
+    const MaterialParameters m = instrument_material();
+    const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 239.0};
+    const UnitInterval rule(24);
+    return synthetic_curve("export", s, 239.0, [&](double t) {
+      return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
+    });
+  }
+} // namespace
+
+TEST(IndentationReader, ConvertsUnitsAndSplitsCurves)
+{
+  const std::string file = write("units.csv", "# a comment\ntime_ms,depth_nm,force_mN,curve\n"
+                                              "0,0,0,A\n1000,500,0.002,A\n0,0,0,B\n500,250,0.001,B\n");
+  const auto curves = read_indentation_curves(file);
+  ASSERT_EQ(curves.size(), 2u);
+  EXPECT_EQ(curves[0].name, "A");
+  EXPECT_EQ(curves[0].format, "CSV");
+  EXPECT_DOUBLE_EQ(curves[0].time_s[1], 1.0);
+  EXPECT_DOUBLE_EQ(curves[0].depth_um[1], 0.5);
+  EXPECT_DOUBLE_EQ(curves[0].force_nN[1], 2000.0);
+  EXPECT_EQ(curves[1].line[1], 6u);
+}
+
+// Headers as `name (unit)` and `name [unit]`, tab and semicolon delimiters, a preamble, blank
+// lines, other columns, µ in UTF-8 (micro sign and Greek mu), Latin-1 and as u, decimal commas.
+TEST(IndentationReader, ReadsDelimitedTextNamingItsUnits)
+{
+  const std::string rows = "0\t-80\t0.5\t1\n\n1\t500\t2\t2\n";
+  for (const std::string micro : {"\xC2\xB5", "\xCE\xBC", "\xB5", "u"})
+    {
+      const auto c = read_indentation_curves(write("tab.txt", "Instrument X export\nSample: gel 3\n\n"
+                                                              "Time (s)\tDepth (nm)\tLoad (" + micro + "N)\tPiezo (nm)\n" + rows));
+      ASSERT_EQ(c.size(), 1u);
+      EXPECT_EQ(c[0].format, "tab-separated text");
+      EXPECT_DOUBLE_EQ(c[0].depth_um[0], -0.08);
+      EXPECT_DOUBLE_EQ(c[0].force_nN[1], 2000.0) << micro;
+      EXPECT_EQ(c[0].line[1], 7u);
+    }
+  const auto c = read_indentation_curves(write("semi.csv", "time [ms];indentation [\xC2\xB5m];force [mN]\n0;0;0\n1000;0,5;0,002\n"));
+  EXPECT_EQ(c[0].format, "semicolon-separated text");
+  EXPECT_DOUBLE_EQ(c[0].time_s[1], 1.0);
+  EXPECT_DOUBLE_EQ(c[0].depth_um[1], 0.5);
+  EXPECT_DOUBLE_EQ(c[0].force_nN[1], 2000.0);
+}
+
+// The export as the instrument writes it (CRLF, blank lines between rows, a Latin-1 µ) reads back
+// to the written precision; a truncated export is refused at its declaration line.
+TEST(IndentationReader, RecognisesTheTriboScanExport)
+{
+  const IndentationCurve written = instrument_curve(1);
+  const std::string file = testing::TempDir() + "export.txt";
+  write_triboscan_export(file, written);
+  const auto read = read_indentation_curves(file);
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_EQ(read[0].format, "TriboScan text export");
+  ASSERT_EQ(read[0].time_s.size(), written.time_s.size());
+  for (std::size_t i = 0; i < written.time_s.size(); i += 97)
+    {
+      EXPECT_NEAR(read[0].depth_um[i], written.depth_um[i], 1e-7 * 4.4);
+      EXPECT_NEAR(read[0].force_nN[i], written.force_nN[i], 1e-7 * std::abs(written.force_nN[i]) + 1e-9);
+      EXPECT_NEAR(read[0].time_s[i], written.time_s[i], 1e-7 * written.time_s[i]);
+    }
+  EXPECT_EQ(read[0].line.front(), 6u); // date, blank, declaration, header, blank, first row
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.erase(text.rfind("\r\n\r\n") + 2);
+  EXPECT_EQ(error_of("truncated.txt", text), testing::TempDir() + "truncated.txt:3: the export declares " +
+                                                 std::to_string(written.time_s.size()) + " points, the file holds " +
+                                                 std::to_string(written.time_s.size() - 1) +
+                                                 " rows (a truncated or edited export?)");
+}
+
+TEST(IndentationReader, FindsRampPeakAndHold)
+{
+  auto curves = read_indentation_curves(write("rh.csv", "time_s,depth_um,force_uN\n" + ramp_hold(20)));
+  prepare_curve(curves[0], depth_zero, 10);
+  const IndentationCurve &c = curves[0];
+  EXPECT_EQ(c.contact, 1u);
+  EXPECT_EQ(c.peak, 4u);
+  EXPECT_EQ(c.hold_samples(), 20u);
+  EXPECT_NEAR(c.ramp_rate_um_per_s, 0.25, 1e-12);
+  EXPECT_NEAR(c.contact_time_s, 0.0, 1e-12);
+  EXPECT_NEAR(c.peak_time_s, 4.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.peak_force_nN, 800.0);
+}
+
+// Approach (negative depth), ramp, hold and unloading are found; the unloading is cut with a note.
+TEST(IndentationReader, SegmentsTheCurveAndCutsTheUnloading)
+{
+  IndentationCurve c = instrument_curve(2);
+  const std::size_t recorded = c.time_s.size();
+  prepare_curve(c, {}, 10);
+  const CurveSegments &s = c.prepared.segments;
+  const double sample = 1 / 60.0;
+  // True contact at 2 s, ramp end at 22 s, hold end at 82 s, unloading to 92 s.
+  EXPECT_NEAR(s.approach.end_s, 2.0, 2 * sample);
+  EXPECT_NEAR(s.ramp.start_s, 2.0, 2 * sample);
+  EXPECT_NEAR(s.ramp.end_s, 22.0, 2 * sample);
+  EXPECT_NEAR(s.hold.end_s, 82.0, 2 * sample); // the depth leaves the hold within 5 depth-noise SDs
+  EXPECT_NEAR(s.unloading.start_s, 82.0, 2 * sample);
+  EXPECT_EQ(s.unloading.end, recorded);
+  EXPECT_EQ(c.time_s.size(), s.unloading.begin);
+  EXPECT_NEAR(double(s.unloading.samples()), 600.0, 2.0);
+  ASSERT_FALSE(c.prepared.notes.empty());
+  EXPECT_EQ(c.prepared.notes.front().rfind("unloading from t = 82", 0), 0u) << c.prepared.notes.front();
+}
+
+// The contact point of instrument-like curves (known: recorded depth 0.15 µm) is recovered within
+// its reported 95 % uncertainty in most noise draws, and that uncertainty is small against the
+// depth; the baseline at contact is the true offset plus its drift to then, within its noise.
+TEST(IndentationReader, DetectsTheContactPointFromTheForce)
+{
+  const unsigned int draws = 40;
+  unsigned int covered = 0;
+  double noise_sum = 0;
+  for (unsigned int seed = 1; seed <= draws; ++seed)
+    {
+      IndentationCurve c = instrument_curve(seed);
+      prepare_curve(c, {}, 10);
+      ASSERT_TRUE(c.prepared.contact_estimate);
+      const ContactPointEstimate &e = *c.prepared.contact_estimate;
+      EXPECT_LT(e.uncertainty_um, 0.01) << seed; // below 0.25 % of the 4.4 µm depth
+      EXPECT_NEAR(e.depth_um, 0.15, 2 * e.uncertainty_um) << seed;
+      covered += std::abs(e.depth_um - 0.15) <= e.uncertainty_um;
+      // Force noise SD: 0.3 % of the noise-free peak (≈ the measured one).
+      const double sd = 0.003 * c.peak_force_nN;
+      noise_sum += e.noise_nN / sd;
+      // Baseline 2000 nN + 5 nN/s × 2 s at contact, to within 4 SDs of a mean of the approach.
+      EXPECT_NEAR(e.baseline_nN, 2010.0, 4 * sd / std::sqrt(double(e.approach_samples))) << seed;
+      EXPECT_NEAR(c.contact_time_s, 2.0, 3 * e.uncertainty_um / 0.22) << seed;
+    }
+  // 95 % intervals: at least 34 of 40 (the binomial 1 % quantile) contain the truth.
+  EXPECT_GE(covered, 34u);
+  EXPECT_NEAR(noise_sum / draws, 1.0, 0.1);
+}
+
+TEST(IndentationReader, BadInputNamesFileAndLine)
+{
+  const std::string dir = testing::TempDir();
+  EXPECT_EQ(error_of("h.csv", "0,0,0\n1,1,1\n"), dir + "h.csv:1: missing header row (first row is '0,0,0')");
+  EXPECT_EQ(error_of("c.csv", "time_s,force_uN\n0,0\n"), dir + "c.csv:1: missing column 'depth_<unit>'");
+  EXPECT_EQ(error_of("u.csv", "time_h,depth_um,force_uN\n"),
+            dir + "u.csv:1: unknown unit 'h' in column 'time_h' (known: s, ms)");
+  EXPECT_EQ(error_of("ub.txt", "Time (min)\tDepth (nm)\tLoad (\xB5N)\n"),
+            dir + "ub.txt:1: unknown unit 'min' in column 'Time (min)' (known: s, ms)");
+  EXPECT_EQ(error_of("s.csv", "time,depth_um,force_uN\n"),
+            dir + "s.csv:1: column 'time' has no unit (e.g. time_s or time (s))");
+  EXPECT_EQ(error_of("two.csv", "time_s,depth_um,force_uN,load_nN\n"),
+            dir + "two.csv:1: two force columns ('force_uN' and 'load_nN')");
+  EXPECT_EQ(error_of("none.txt", "an export\nwith no header\n"),
+            dir + "none.txt: no header row naming the time, depth and force columns with their units (e.g. "
+                  "'time_s,depth_um,force_uN' or 'Time (s)', 'Depth (nm)', 'Load (uN)')");
+  EXPECT_EQ(error_of("n.csv", "time_s,depth_um,force_uN\n0,0,0\n1,0.5,abc\n"),
+            dir + "n.csv:3: column 'force_uN': 'abc' is not a number");
+  EXPECT_EQ(error_of("nan.csv", "time_s,depth_um,force_uN\n0,0,0\n1,nan,1\n"),
+            dir + "nan.csv:3: column 'depth_um': 'nan' is not finite");
+  EXPECT_EQ(error_of("inf.csv", "time_s,depth_um,force_uN\n0,0,inf\n"),
+            dir + "inf.csv:2: column 'force_uN': 'inf' is not finite");
+  EXPECT_EQ(error_of("t.csv", "time_s,depth_um,force_uN,curve\n0,0,0,A\n1,1,1,A\n1,1,1,A\n"),
+            dir + "t.csv:4: time 1 does not increase in curve 'A'");
+  EXPECT_EQ(error_of("w.csv", "time_s,depth_um,force_uN\n0,0\n"), dir + "w.csv:2: 2 cells, the header has 3");
+  EXPECT_EQ(error_of("w.txt", "Time (s)\tDepth (nm)\tLoad (uN)\n\n0\t1\n"), dir + "w.txt:3: 2 cells, the header has 3");
+  EXPECT_EQ(error_of("few.csv", "time_s,depth_um,force_uN\n" + ramp_hold(2), 3),
+            dir + "few.csv:8: curve '" + dir + "few.csv': 2 hold samples; the fit needs at least 3");
+  EXPECT_EQ(error_of("nohold.csv", "time_s,depth_um,force_uN,curve\n0,0,0,X\n1,0.5,1,X\n2,1,2,X\n"),
+            dir + "nohold.csv:4: curve 'X': no hold: the depth rises until the last sample");
+  EXPECT_EQ(error_of("flat.csv", "time_s,depth_um,force_uN,curve\n0,0,0,X\n1,0,0,X\n2,0,0,X\n"),
+            dir + "flat.csv:4: curve 'X': the depth never changes: no ramp");
+  EXPECT_EQ(error_of("empty.csv", "time_s,depth_um,force_uN\n"), dir + "empty.csv:1: no data rows after the header");
+  EXPECT_EQ(error_of("blank.csv", ""), dir + "blank.csv: empty file (no header row)");
+  EXPECT_EQ(error_of("utf16.txt", std::string("\xFF\xFE" "T\0i\0", 6)),
+            dir + "utf16.txt: UTF-16 text; export or save the file as UTF-8 or Latin-1 text");
+  EXPECT_EQ(error_of("missing/none.csv", ""), dir + "missing/none.csv: cannot open the file");
+  // The detected contact point needs a force that rises along the ramp.
+  auto curves = read_indentation_curves(write("norise.csv", "time_s,depth_um,force_uN,curve\n0,0,1,X\n1,0.25,1,X\n"
+                                                            "2,0.5,1,X\n3,0.75,0.5,X\n4,1,0.5,X\n5,1,0.5,X\n6,1,0.5,X\n"));
+  try
+    {
+      prepare_curve(curves[0], {}, 2);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), dir + "norise.csv:2: curve 'X': contact point: the force does not rise along the ramp");
+    }
+}
+
+TEST(IndentationReader, MetadataSidecar)
+{
+  auto curves = read_indentation_curves(write("m.csv", "time_s,depth_um,force_uN,curve\n" + ramp_hold(3, "A") + ramp_hold(3, "B")));
+  read_curve_metadata(write("m.json", R"({"indenter_radius_um": 50, "curves": {"B": {"sample_thickness_um": 800,
+                                         "contact_point_um": 0.2, "baseline_force_uN": 0.1}}})"), curves);
+  EXPECT_DOUBLE_EQ(curves[0].metadata.indenter_radius_um, 50);
+  EXPECT_DOUBLE_EQ(curves[1].metadata.sample_thickness_um, 800);
+  EXPECT_DOUBLE_EQ(curves[0].metadata.sample_thickness_um, 0);
+  EXPECT_FALSE(curves[0].metadata.contact_point_um);
+  // A given contact point and baseline replace the detection.
+  prepare_curve(curves[1], {}, 3);
+  EXPECT_FALSE(curves[1].prepared.contact_estimate);
+  EXPECT_DOUBLE_EQ(curves[1].prepared.contact_shift_um, 0.2);
+  EXPECT_DOUBLE_EQ(curves[1].prepared.baseline_nN, 100.0);
+  EXPECT_EQ(curves[1].contact, 1u); // recorded depth 0.25: the first beyond 0.2
+  EXPECT_NEAR(curves[1].depth_um[1], 0.05, 1e-12);
+  try
+    {
+      read_curve_metadata(write("bad.json", R"({"radius": 50})"), curves);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), testing::TempDir() + "bad.json: unknown key 'radius' (known: indenter_radius_um, "
+                                                            "sample_thickness_um, contact_point_um, baseline_force_uN)");
+    }
+}
