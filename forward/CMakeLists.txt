@@ -15,6 +15,7 @@ add_library(jointcal_forward
   humerus/GrownEquilibrium.cc
   humerus/GrowthEpochs.cc
   morphometrics/SurfaceMap.cc
+  morphometrics/MapRegions.cc
   morphometrics/EpicondyleMetrics.cc
   morphometrics/SurfaceInput.cc
   verification/ExactSolutions.cc

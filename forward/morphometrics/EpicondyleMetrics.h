@@ -1,12 +1,13 @@
 #pragma once
-// MORPHOMETRICS.md steps 8–10: the regions of a surface map above +0.2 (epicondyles) and below
-// −0.2 (concavities), selected by side, with their area and volume in map units (R², R³).
+// MORPHOMETRICS.md step 9: the epicondyles and concavities of a surface map, chosen by side among
+// the regions of steps 8 and 10 (MapRegions.h).
 //
-// The map is interpolated linearly on triangles (each square of four neighbouring bins split
-// along its diagonal), periodically in azimuth: a region is a connected part of {h > 0.2} (or
-// {h < −0.2}) of that interpolant, its area the area enclosed by its contour, and its volume
-// ∫∫ (h − level) dA over it. Squares with an empty bin are outside every region.
+// Candidates are the regions of the feature's sign with an area of at least 0.05 R² that do not
+// touch the proximal edge of the map; each feature is the candidate of largest area whose centroid
+// lies in the feature's azimuth range: lateral epicondyle (0°, 180°), medial (−180°, 0°), anterior
+// concavity (−90°, 90°), posterior concavity the rest (it crosses the seam θ = ±π).
 
+#include "forward/morphometrics/MapRegions.h"
 #include "forward/morphometrics/SurfaceMap.h"
 
 #include <string>
@@ -14,13 +15,6 @@
 
 namespace jointcal
 {
-  struct MapRegion
-  {
-    double level = 0;              // +0.2 or −0.2
-    double area = 0, volume = 0;   // [R²], [R³] (volume < 0 for concavities)
-    double centroid_azimuth_deg = 0, centroid_height = 0;
-  };
-
   struct Feature
   {
     std::string name;              // lateral_epicondyle, medial_epicondyle, anterior_concavity, posterior_concavity
@@ -28,14 +22,22 @@ namespace jointcal
     MapRegion region;
   };
 
+  // A region of the map and what step 9 made of it.
+  struct RegionChoice
+  {
+    MapRegion region;
+    bool candidate = false;        // area ≥ 0.05 R² and not touching the proximal edge
+    std::string chosen_as;         // the feature it was chosen as; empty when none
+  };
+
   struct EpicondyleMetrics
   {
     std::vector<Feature> features; // in the order of `name`s above
-    std::vector<MapRegion> regions; // every region found, both levels
+    std::vector<RegionChoice> regions; // every region found: +0.2 then −0.2, each by decreasing area
     const Feature &feature(const std::string &name) const;
   };
 
-  // Regions of a map, values at (SurfaceMap::azimuth(i), SurfaceMap::height(j)).
-  std::vector<MapRegion> map_regions(const std::vector<double> &h, double level);
+  constexpr double minimum_candidate_area = 0.05; // [R²], step 9
+
   EpicondyleMetrics epicondyle_metrics(const SurfaceMap &map, double level = 0.2);
 } // namespace jointcal

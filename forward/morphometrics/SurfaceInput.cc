@@ -3,8 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/output/Hdf5Probe.h"
 
-#include <deal.II/base/hdf5.h>
-#include <deal.II/lac/full_matrix.h>
+#include <hdf5.h>
 
 #include <array>
 #include <cmath>
@@ -62,6 +61,55 @@ namespace jointcal
       std::istringstream line_stream_;
       std::size_t line_ = 0;
     };
+
+    struct Hdf5Matrix
+    {
+      std::size_t rows = 0, columns = 0;
+      std::vector<double> values; // row-major
+    };
+
+    // A 2-D dataset of numbers; throws InputError "FILE: no readable dataset 'PATH' (WHAT)" when
+    // the file is not HDF5 or PATH is no such dataset. Read with the C library, errors not printed:
+    // deal.II's HDF5 classes check only in Debug builds, and abort the run when an exception passes
+    // one of them.
+    Hdf5Matrix read_hdf5_matrix(const std::string &file, const std::string &path, const std::string &what)
+    {
+      if (!std::ifstream(file))
+        throw InputError(file + ": cannot open the file");
+      const std::string unreadable = file + ": no readable dataset '" + path + "' (" + what + ")";
+      if (!hdf5_has_object(file, path))
+        throw InputError(unreadable);
+      H5E_auto2_t handler = nullptr;
+      void *handler_data = nullptr;
+      H5Eget_auto2(H5E_DEFAULT, &handler, &handler_data);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      Hdf5Matrix m;
+      bool read = false;
+      const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      const hid_t d = f < 0 ? -1 : H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+      const hid_t space = d < 0 ? -1 : H5Dget_space(d);
+      const int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims(space);
+      hsize_t shape[2] = {0, 0};
+      if (rank == 2 && H5Sget_simple_extent_dims(space, shape, nullptr) == 2)
+        {
+          m.rows = shape[0], m.columns = shape[1];
+          m.values.resize(m.rows * m.columns);
+          read = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.values.data()) >= 0;
+        }
+      if (space >= 0)
+        H5Sclose(space);
+      if (d >= 0)
+        H5Dclose(d);
+      if (f >= 0)
+        H5Fclose(f);
+      H5Eset_auto2(H5E_DEFAULT, handler, handler_data);
+      if (rank >= 0 && rank != 2)
+        throw InputError(file + ": dataset '" + path + "' has " + std::to_string(rank) + " dimensions, 2 expected (" +
+                         what + ")");
+      if (!read)
+        throw InputError(unreadable);
+      return m;
+    }
   } // namespace
 
   std::vector<Point<3>> read_vtk_surface(const std::string &file, const double displacement_scale,
@@ -143,28 +191,28 @@ namespace jointcal
 
   std::vector<Point<3>> read_point_cloud(const std::string &file, const std::string &dataset)
   {
-    std::ifstream probe(file);
-    if (!probe)
-      throw InputError(file + ": cannot open the point-cloud file");
-    if (!hdf5_has_object(file, dataset))
-      throw InputError(file + ": no readable dataset '" + dataset + "' of shape (points, 3)");
-    dealii::FullMatrix<double> xyz;
-    try
-      {
-        dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
-        xyz = h5.open_dataset(dataset).read<dealii::FullMatrix<double>>();
-      }
-    catch (const std::exception &)
-      {
-        throw InputError(file + ": no readable dataset '" + dataset + "' of shape (points, 3)");
-      }
-    if (xyz.n() != 3)
-      throw InputError(file + ": dataset '" + dataset + "' has " + std::to_string(xyz.n()) + " columns, 3 expected");
+    const Hdf5Matrix xyz = read_hdf5_matrix(file, dataset, "a point cloud of shape (points, 3)");
+    if (xyz.columns != 3)
+      throw InputError(file + ": dataset '" + dataset + "' has " + std::to_string(xyz.columns) + " columns, 3 expected");
     std::vector<Point<3>> p;
-    for (unsigned int k = 0; k < xyz.m(); ++k)
-      if (std::isfinite(xyz(k, 0)) && std::isfinite(xyz(k, 1)) && std::isfinite(xyz(k, 2)))
-        p.emplace_back(xyz(k, 0), xyz(k, 1), xyz(k, 2));
+    for (std::size_t k = 0; k < xyz.rows; ++k)
+      {
+        const double *x = &xyz.values[3 * k];
+        if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+          p.emplace_back(x[0], x[1], x[2]);
+      }
     return p;
+  }
+
+  SurfaceMap read_surface_map(const std::string &file, const std::string &dataset)
+  {
+    const Hdf5Matrix h = read_hdf5_matrix(file, dataset, "a map of 209 x 152 bins");
+    if (h.rows != SurfaceMap::n_azimuth || h.columns != SurfaceMap::n_height)
+      throw InputError(file + ": dataset '" + dataset + "' is " + std::to_string(h.rows) + " x " +
+                       std::to_string(h.columns) + ", a map is 209 x 152 (azimuth x proximo-distal bins)");
+    SurfaceMap map;
+    map.h = h.values; // the same layout: [i * 152 + j]
+    return map;
   }
 
   void rotate_half_turn_about_z(std::vector<Point<3>> &points)

@@ -1,7 +1,10 @@
 #pragma once
 // Surfaces for the shape metrics: a legacy-VTK quadrilateral surface (the published layout, with
 // an optional `displacement` point field), sampled on an n × n bilinear lattice per quadrilateral
-// (MORPHOMETRICS.md step 1), or a point cloud from an HDF5 dataset of shape (points, 3).
+// (MORPHOMETRICS.md step 1), or a point cloud from an HDF5 dataset of shape (points, 3); and an
+// existing map (MORPHOMETRICS.md "Inputs").
+
+#include "forward/morphometrics/SurfaceMap.h"
 
 #include <deal.II/base/point.h>
 
@@ -19,7 +22,11 @@ namespace jointcal
   // Points X + displacement_scale · u; throws InputError "FILE:LINE: ..." for malformed files.
   std::vector<dealii::Point<3>> read_vtk_surface(const std::string &file, double displacement_scale,
                                                  unsigned int lattice = 11);
+  // Throw InputError "FILE: ..." naming the dataset when it is missing, unreadable or of another shape.
   std::vector<dealii::Point<3>> read_point_cloud(const std::string &file, const std::string &dataset);
+  // A 209 × 152 dataset in the layout of ../shared/data/maps/heatmap_means.h5 (NaN = empty bin),
+  // taken as it is (steps 8–10 only: no filling); no frame (radius 0).
+  SurfaceMap read_surface_map(const std::string &file, const std::string &dataset);
   // The paper's FE frame → the aligned frame of the metrics: 180° about z.
   void rotate_half_turn_about_z(std::vector<dealii::Point<3>> &points);
 } // namespace jointcal

@@ -96,23 +96,72 @@ namespace jointcal
       solve(problem);
     }
 
-    // Linear interpolation over the empty bins of a periodic row (rows with no value stay empty).
-    void fill_row(std::vector<double> &h, unsigned int j)
+    // Linear interpolation of a line of bins over its empty ones, between the nearest data on both
+    // sides (around the line when it is periodic), with the number of bins between those data: the
+    // gap it bridges (infinite where a side has none).
+    struct LineInterpolant
+    {
+      std::vector<double> value, gap;
+    };
+    LineInterpolant interpolate_line(const std::vector<double> &line, const bool periodic)
+    {
+      const std::size_t n = line.size();
+      LineInterpolant f{line, std::vector<double>(n, std::numeric_limits<double>::infinity())};
+      std::vector<std::size_t> data;
+      for (std::size_t k = 0; k < n; ++k)
+        if (!std::isnan(line[k]))
+          data.push_back(k);
+      if (data.empty())
+        return f;
+      if (periodic)
+        data.push_back(data.front() + n); // the first datum again, one turn on
+      for (std::size_t d = 0; d + 1 < data.size(); ++d)
+        {
+          const std::size_t a = data[d], b = data[d + 1];
+          for (std::size_t k = a + 1; k < b; ++k)
+            {
+              f.value[k % n] = line[a] + (line[b % n] - line[a]) * double(k - a) / double(b - a);
+              f.gap[k % n] = double(b - a);
+            }
+        }
+      return f;
+    }
+
+    // One pass of step 7 over the bins empty now; returns how many it filled.
+    unsigned int fill_bracketed_bins(std::vector<double> &h)
     {
       const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
-      std::vector<unsigned int> filled;
-      for (unsigned int i = 0; i < n; ++i)
-        if (!std::isnan(h[i * m + j]))
-          filled.push_back(i);
-      if (filled.empty() || filled.size() == n)
-        return;
-      for (std::size_t k = 0; k < filled.size(); ++k)
+      std::vector<LineInterpolant> rows, columns;
+      for (unsigned int j = 0; j < m; ++j)
         {
-          const unsigned int a = filled[k], b = filled[(k + 1) % filled.size()];
-          const unsigned int gap = (b + n - a) % n == 0 ? n : (b + n - a) % n; // bins from a to b
-          for (unsigned int g = 1; g < gap; ++g)
-            h[((a + g) % n) * m + j] = h[a * m + j] + (h[b * m + j] - h[a * m + j]) * g / gap;
+          std::vector<double> row(n);
+          for (unsigned int i = 0; i < n; ++i)
+            row[i] = h[i * m + j];
+          rows.push_back(interpolate_line(row, true));
         }
+      for (unsigned int i = 0; i < n; ++i)
+        columns.push_back(interpolate_line(std::vector<double>(h.begin() + i * m, h.begin() + (i + 1) * m), false));
+      // Step 7 leaves open how the two directions combine where both have data on both sides; here
+      // the one whose data are nearer (the shorter gap) fills the bin, and both equally near give
+      // their mean. A row that holds data only in part is then filled from the rows above and below,
+      // not across a feature from the far-off ends of its gap: after the cylinder refit, the row just
+      // under the cap base of the control mean surface is empty from −98° to −35°, and filled along
+      // it, it cut the medial epicondyle in two with a band of h ≈ 0.12.
+      unsigned int filled = 0;
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < m; ++j)
+          if (std::isnan(h[i * m + j]))
+            {
+              const double row_gap = rows[j].gap[i], column_gap = columns[i].gap[j];
+              if (row_gap < column_gap)
+                h[i * m + j] = rows[j].value[i];
+              else if (column_gap < row_gap)
+                h[i * m + j] = columns[i].value[j];
+              else if (std::isfinite(row_gap))
+                h[i * m + j] = 0.5 * (rows[j].value[i] + columns[i].value[j]);
+              filled += !std::isnan(h[i * m + j]);
+            }
+      return filled;
     }
 
     // Steps 3–4: the shaft cylinder, started from the median radial distance about the centroid
@@ -190,7 +239,7 @@ namespace jointcal
     map.frame = o.frame.radius > 0 ? o.frame : fit_bullet(points, z_max, o, map.tilt_deg);
     const double R = map.frame.radius, axis[2] = {map.frame.axis_x, map.frame.axis_y};
 
-    // Steps 5–7: signed normalised distance, unwrapped, binned (mean per bin), rows filled.
+    // Steps 5–7: signed normalised distance, unwrapped, binned (mean per bin), empty bins filled.
     const double s = SurfaceMap::bin_width(), H = o.shaft_height;
     const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
     std::vector<double> sum(n * m, 0.0);
@@ -222,8 +271,15 @@ namespace jointcal
     for (unsigned int k = 0; k < n * m; ++k)
       if (count[k] > 0)
         map.h[k] = sum[k] / count[k];
-    for (unsigned int j = 0; j < m; ++j)
-      fill_row(map.h, j);
+    fill_empty_bins(map.h);
     return map;
+  }
+
+  void fill_empty_bins(std::vector<double> &h)
+  {
+    // Repeated until it fills nothing more, so that where an empty row crosses an empty column the
+    // bin is filled too, from the bins filled around it.
+    while (fill_bracketed_bins(h) > 0)
+      ;
   }
 } // namespace jointcal

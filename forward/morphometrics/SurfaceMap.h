@@ -22,6 +22,12 @@ namespace jointcal
     double radius = 0, axis_x = 0, axis_y = 0, cap_centre_z = 0;
   };
 
+  // The frame of the map itself, in which Y = z on the shaft: axis z through the origin, radius 1,
+  // the cap centred at z = H. The mean surfaces of ../shared/data/maps/mean_surfaces.h5 were built
+  // in it from the published maps; step 4 would put their cap centre elsewhere (z = 2.970 and
+  // 2.985: h at the pole is not 0), so a given frame takes the cap centre from H, not from step 4.
+  inline BulletFrame map_frame(double shaft_height) { return {1.0, 0.0, 0.0, shaft_height}; }
+
   struct SurfaceMapOptions
   {
     double trim_fraction = 0.02;  // of the z-extent, cut at the proximal end (FE 0.02, segmented 0.2)
@@ -47,4 +53,7 @@ namespace jointcal
 
   // Steps 2–7 on a point cloud (duplicates are removed first).
   SurfaceMap surface_map(std::vector<dealii::Point<3>> points, const SurfaceMapOptions &options);
+  // Step 7: fills every empty bin of h[i * 152 + j] that has data on both sides in azimuth
+  // (periodic) or along the proximo-distal direction, by linear interpolation between them.
+  void fill_empty_bins(std::vector<double> &h);
 } // namespace jointcal

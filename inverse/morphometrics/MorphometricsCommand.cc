@@ -10,22 +10,103 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 namespace jointcal
 {
   namespace
   {
-    void write_map(const std::string &file, const MorphometricsSettings &s, const SurfaceMap &map,
-                   const EpicondyleMetrics &m)
+    // Steps 2–7 as the frame asks: the given frame is the map's own (no cylinder refit), and its
+    // map begins at Y = 0, so it trims nothing unless --trim says otherwise.
+    SurfaceMapOptions map_options(const MorphometricsSettings &s)
+    {
+      SurfaceMapOptions o = s.map;
+      if (s.frame == "given")
+        o.frame = map_frame(o.shaft_height), o.trim_fraction = 0;
+      if (!std::isnan(s.trim_fraction))
+        o.trim_fraction = s.trim_fraction;
+      return o;
+    }
+
+    // The map of the input: an existing one (steps 8–10 only), or that of the surface or point cloud.
+    SurfaceMap input_map(const MorphometricsSettings &s, std::size_t &points_read)
+    {
+      if (!s.map_dataset.empty())
+        return read_surface_map(s.surface, s.map_dataset);
+      std::vector<dealii::Point<3>> points = s.dataset.empty() ? read_vtk_surface(s.surface, s.displacement_scale)
+                                                               : read_point_cloud(s.surface, s.dataset);
+      points_read = points.size();
+      if (s.frame == "fe")
+        rotate_half_turn_about_z(points);
+      return surface_map(points, map_options(s));
+    }
+
+    // What step 9 made of a region, in words.
+    std::string role(const RegionChoice &c)
+    {
+      if (!c.chosen_as.empty())
+        return c.chosen_as;
+      if (c.candidate)
+        return "candidate, not the largest on its side";
+      return c.region.touches_proximal_edge ? "no candidate: touches the proximal edge" : "no candidate: area < 0.05";
+    }
+
+    // The index in m.features of the feature a region was chosen as, −1 for none.
+    int feature_index(const EpicondyleMetrics &m, const RegionChoice &c)
+    {
+      for (std::size_t k = 0; k < m.features.size(); ++k)
+        if (m.features[k].name == c.chosen_as)
+          return int(k);
+      return -1;
+    }
+
+    void print_metrics(const MorphometricsSettings &s, const SurfaceMap &map, const EpicondyleMetrics &m,
+                       std::size_t points_read)
+    {
+      if (!s.map_dataset.empty())
+        std::printf("%s: map '%s' (209 x 152 bins), steps 8-10 only\n", s.surface.c_str(), s.map_dataset.c_str());
+      else if (s.frame == "given")
+        std::printf("%s: %zu points read, %u on the map; given frame (no refit): radius %.4g, axis (%.3g, %.3g), "
+                    "cap centre z = %.4g\n",
+                    s.surface.c_str(), points_read, map.points_used, map.frame.radius, map.frame.axis_x,
+                    map.frame.axis_y, map.frame.cap_centre_z);
+      else
+        std::printf("%s: %zu points read, %u on the map; fitted diameter %.4g (input units), axis (%.3g, %.3g), "
+                    "tilt of a free axis %.2f deg, cap centre z = %.4g\n",
+                    s.surface.c_str(), points_read, map.points_used, 2 * map.frame.radius, map.frame.axis_x,
+                    map.frame.axis_y, map.tilt_deg, map.frame.cap_centre_z);
+      std::printf("%-20s %6s %10s %10s %10s %9s\n", "feature", "level", "area [R2]", "volume[R3]", "azimuth", "height");
+      for (const auto &f : m.features)
+        if (f.found)
+          std::printf("%-20s %+6.1f %10.4f %10.4f %9.1f° %9.3f\n", f.name.c_str(), f.region.level, f.region.area,
+                      f.region.volume, f.region.centroid_azimuth_deg, f.region.centroid_height);
+        else
+          std::printf("%-20s %+6.1f %10s %10s   (absent: counts as area 0, volume 0)\n", f.name.c_str(), f.region.level,
+                      "0", "0");
+      std::printf("%zu regions beyond +-0.2 (candidates: area >= %.2f R2, not touching the proximal edge; each "
+                  "feature the largest on its side):\n",
+                  m.regions.size(), minimum_candidate_area);
+      std::printf("  %6s %10s %9s %10s %10s  %s\n", "level", "azimuth", "height", "area [R2]", "volume[R3]", "chosen as");
+      for (const auto &c : m.regions)
+        std::printf("  %+6.1f %9.1f° %9.3f %10.4f %10.4f  %s\n", c.region.level, c.region.centroid_azimuth_deg,
+                    c.region.centroid_height, c.region.area, c.region.volume, role(c).c_str());
+    }
+
+    void write_result(const std::string &file, const MorphometricsSettings &s, const SurfaceMap &map,
+                      const EpicondyleMetrics &m)
     {
       using namespace dealii;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const bool framed = map.frame.radius > 0; // not with --map
       HDF5::File h5(file, HDF5::File::FileAccessMode::create);
       auto in = h5.create_group("inputs");
       in.set_attribute("surface", s.surface);
-      in.set_attribute("frame", s.frame);
+      in.set_attribute("frame", s.map_dataset.empty() ? s.frame : std::string("(a given map)"));
+      in.set_attribute("dataset", s.dataset);
+      in.set_attribute("map", s.map_dataset);
       in.set_attribute("displacement_scale", s.displacement_scale);
-      in.set_attribute("trim_fraction", s.map.trim_fraction);
+      in.set_attribute("trim_fraction", framed ? map_options(s).trim_fraction : nan);
       auto g = h5.create_group("map");
       g.set_attribute("layout", std::string("h[i * 152 + j]: azimuth bin i (theta = -pi + (i + 1) 2pi/209), "
                                             "height bin j (Y = j 2pi/209); NaN = empty"));
@@ -38,11 +119,11 @@ namespace jointcal
       g.write_dataset("azimuth_rad", azimuth);
       g.write_dataset("height", height);
       auto f = h5.create_group("frame");
-      f.set_attribute("radius", map.frame.radius);
-      f.set_attribute("axis_x", map.frame.axis_x);
-      f.set_attribute("axis_y", map.frame.axis_y);
-      f.set_attribute("cap_centre_z", map.frame.cap_centre_z);
-      f.set_attribute("tilt_deg", map.tilt_deg);
+      f.set_attribute("radius", framed ? map.frame.radius : nan);
+      f.set_attribute("axis_x", framed ? map.frame.axis_x : nan);
+      f.set_attribute("axis_y", framed ? map.frame.axis_y : nan);
+      f.set_attribute("cap_centre_z", framed ? map.frame.cap_centre_z : nan);
+      f.set_attribute("tilt_deg", framed ? map.tilt_deg : nan);
       auto features = h5.create_group("features");
       for (const auto &feature : m.features)
         {
@@ -51,57 +132,87 @@ namespace jointcal
           k.set_attribute("area", feature.region.area);
           k.set_attribute("volume", feature.region.volume);
           k.set_attribute("level", feature.region.level);
-          k.set_attribute("centroid_azimuth_deg", feature.region.centroid_azimuth_deg);
-          k.set_attribute("centroid_height", feature.region.centroid_height);
+          k.set_attribute("centroid_azimuth_deg", feature.found ? feature.region.centroid_azimuth_deg : nan);
+          k.set_attribute("centroid_height", feature.found ? feature.region.centroid_height : nan);
         }
+      auto r = h5.create_group("regions");
+      r.set_attribute("count", unsigned(m.regions.size()));
+      std::string names;
+      for (const auto &feature : m.features)
+        names += (names.empty() ? "" : ", ") + feature.name;
+      r.set_attribute("chosen_as", "index of the feature (" + names + "), -1 for none");
+      if (m.regions.empty())
+        return;
+      std::vector<double> level, area, volume, centroid_azimuth, centroid_height;
+      std::vector<int> candidate, proximal_edge, chosen_as;
+      for (const auto &c : m.regions)
+        {
+          level.push_back(c.region.level), area.push_back(c.region.area), volume.push_back(c.region.volume);
+          centroid_azimuth.push_back(c.region.centroid_azimuth_deg), centroid_height.push_back(c.region.centroid_height);
+          candidate.push_back(c.candidate), proximal_edge.push_back(c.region.touches_proximal_edge);
+          chosen_as.push_back(feature_index(m, c));
+        }
+      r.write_dataset("level", level);
+      r.write_dataset("area", area);
+      r.write_dataset("volume", volume);
+      r.write_dataset("centroid_azimuth_deg", centroid_azimuth);
+      r.write_dataset("centroid_height", centroid_height);
+      r.write_dataset("candidate", candidate);
+      r.write_dataset("touches_proximal_edge", proximal_edge);
+      r.write_dataset("chosen_as", chosen_as);
     }
 
+    nlohmann::json summary(const MorphometricsSettings &s, const SurfaceMap &map, const EpicondyleMetrics &m)
+    {
+      const bool framed = map.frame.radius > 0;
+      nlohmann::json j;
+      j["command"] = "morphometrics";
+      j["input"] = s.surface;
+      j["dataset"] = s.map_dataset.empty() ? s.dataset : s.map_dataset;
+      j["frame"] = s.map_dataset.empty() ? s.frame : "(a given map)";
+      j["units"] = "areas in R^2, volumes in R^3 of the fitted radius R; diameter in the input's length unit";
+      j["fitted_diameter"] = framed ? nlohmann::json(2 * map.frame.radius) : nlohmann::json();
+      j["tilt_deg"] = framed ? nlohmann::json(map.tilt_deg) : nlohmann::json();
+      for (const auto &f : m.features)
+        j["features"][f.name] = {{"found", f.found},
+                                 {"level", f.region.level},
+                                 {"area", f.region.area},
+                                 {"volume", f.region.volume},
+                                 {"centroid_azimuth_deg", f.found ? nlohmann::json(f.region.centroid_azimuth_deg) : nlohmann::json()},
+                                 {"centroid_height", f.found ? nlohmann::json(f.region.centroid_height) : nlohmann::json()}};
+      j["candidates"] = "regions of area >= 0.05 R^2 not touching the proximal edge; each feature the largest on its side";
+      j["regions"] = nlohmann::json::array();
+      for (const auto &c : m.regions)
+        j["regions"].push_back({{"level", c.region.level},
+                                {"centroid_azimuth_deg", c.region.centroid_azimuth_deg},
+                                {"centroid_height", c.region.centroid_height},
+                                {"area", c.region.area},
+                                {"volume", c.region.volume},
+                                {"candidate", c.candidate},
+                                {"touches_proximal_edge", c.region.touches_proximal_edge},
+                                {"chosen_as", c.chosen_as.empty() ? nlohmann::json() : nlohmann::json(c.chosen_as)}});
+      j["status"] = "done";
+      return j;
+    }
   } // namespace
 
   int run_morphometrics(const MorphometricsSettings &s)
-    {
-      if (s.frame != "aligned" && s.frame != "fe")
-        throw InputError("option --frame: unknown frame '" + s.frame + "' (known: aligned, fe)");
-      std::vector<dealii::Point<3>> points = s.dataset.empty() ? read_vtk_surface(s.surface, s.displacement_scale)
-                                                               : read_point_cloud(s.surface, s.dataset);
-      if (s.frame == "fe")
-        rotate_half_turn_about_z(points);
-      const SurfaceMap map = surface_map(points, s.map);
-      const EpicondyleMetrics m = epicondyle_metrics(map);
-      std::printf("%s: %zu points sampled, %u on the map; fitted diameter %.4g (input units), axis (%.3g, %.3g), "
-                  "tilt of a free axis %.2f deg, cap centre z = %.4g\n",
-                  s.surface.c_str(), points.size(), map.points_used, 2 * map.frame.radius, map.frame.axis_x,
-                  map.frame.axis_y, map.tilt_deg, map.frame.cap_centre_z);
-      std::printf("%-20s %6s %10s %10s %10s %9s\n", "feature", "level", "area [R2]", "volume[R3]", "azimuth", "height");
-      for (const auto &f : m.features)
-        if (f.found)
-          std::printf("%-20s %+6.1f %10.4f %10.4f %9.1f° %9.3f\n", f.name.c_str(), f.region.level, f.region.area,
-                      f.region.volume, f.region.centroid_azimuth_deg, f.region.centroid_height);
-        else
-          std::printf("%-20s %+6.1f %10s %10s   (absent: counts as area 0, volume 0)\n", f.name.c_str(), f.region.level,
-                      "0", "0");
-      std::printf("%zu regions beyond +-0.2 in all\n", m.regions.size());
+  {
+    if (s.frame != "aligned" && s.frame != "fe" && s.frame != "given")
+      throw InputError("option --frame: unknown frame '" + s.frame + "' (known: aligned, fe, given)");
+    std::size_t points_read = 0;
+    const SurfaceMap map = input_map(s, points_read);
+    const EpicondyleMetrics m = epicondyle_metrics(map);
+    print_metrics(s, map, m, points_read);
 
-      write_map(s.output, s, map, m);
-      std::vector<std::string> outputs = {s.output};
-      draw_report_figure("surface_map.py", s.output, s.figure, outputs);
-      if (!s.summary.empty())
-        {
-          nlohmann::json j;
-          j["command"] = "morphometrics";
-          j["input"] = s.surface;
-          j["units"] = "areas in R^2, volumes in R^3 of the fitted radius R; diameter in the input's length unit";
-          j["fitted_diameter"] = 2 * map.frame.radius;
-          j["tilt_deg"] = map.tilt_deg;
-          for (const auto &f : m.features)
-            j["features"][f.name] = {{"found", f.found}, {"area", f.region.area}, {"volume", f.region.volume},
-                                     {"centroid_azimuth_deg", f.region.centroid_azimuth_deg}};
-          j["status"] = "done";
-          write_json_summary(s.summary, j, outputs);
-        }
-      print_outputs(outputs);
-      return 0;
-    }
+    write_result(s.output, s, map, m);
+    std::vector<std::string> outputs = {s.output};
+    draw_report_figure("surface_map.py", s.output, s.figure, outputs);
+    if (!s.summary.empty())
+      write_json_summary(s.summary, summary(s, map, m), outputs);
+    print_outputs(outputs);
+    return 0;
+  }
 
   void add_morphometrics_command(CLI::App &app, int &status)
   {
@@ -109,15 +220,23 @@ namespace jointcal
     auto *cmd = app.add_subcommand("morphometrics", "2-D surface map and epicondyle metrics of a humerus surface "
                                                     "(MORPHOMETRICS.md)");
     cmd->add_option("SURFACE", s->surface, "legacy-VTK quadrilateral surface (e.g. the output of forward humerus "
-                                           "--surface-vtk), or an HDF5 point cloud with --dataset")
+                                           "--surface-vtk), or an HDF5 file with --dataset or --map")
       ->required()->check(CLI::ExistingFile);
-    cmd->add_option("--dataset", s->dataset, "HDF5 dataset of shape (points, 3), e.g. /humerus_DMSO/Location");
-    cmd->add_option("--frame", s->frame, "aligned (z distal up, lateral +y; default) | fe (the paper's FE frame: "
-                                         "turned 180 deg about z first)");
-    cmd->add_option("--displacement-scale", s->displacement_scale,
-                    "VTK: shape = X + S u (e.g. 3600 cycles of a cycle's displacement; default 0)");
-    cmd->add_option("--trim", s->map.trim_fraction, "proximal fraction of the z-extent cut (FE 0.02, segmented 0.2)");
-    cmd->add_option("--cylinder-loss", s->map.cylinder_loss, "none | huber: loss of the cylinder fit");
+    auto *dataset = cmd->add_option("--dataset", s->dataset,
+                                    "HDF5 point cloud of shape (points, 3), e.g. /humerus_DMSO/Location");
+    auto *frame = cmd->add_option("--frame", s->frame,
+                                  "aligned (z distal up, lateral +y; default) | fe (the paper's FE frame: turned 180 deg "
+                                  "about z first) | given (already in the map's frame: axis z, radius 1, cap centre "
+                                  "at z = 3; no cylinder refit, no trim)");
+    auto *scale = cmd->add_option("--displacement-scale", s->displacement_scale,
+                                  "VTK: shape = X + S u (e.g. 3600 cycles of a cycle's displacement; default 0)");
+    auto *trim = cmd->add_option("--trim", s->trim_fraction,
+                                 "proximal fraction of the z-extent cut (default 0.02 as for FE surfaces, 0 with "
+                                 "--frame given; segmented surfaces 0.2)");
+    auto *loss = cmd->add_option("--cylinder-loss", s->map.cylinder_loss, "none | huber: loss of the cylinder fit");
+    cmd->add_option("--map", s->map_dataset, "HDF5 dataset of an existing 209 x 152 map (the layout of "
+                                             "heatmap_means.h5, e.g. /DMSO_HeatmapMean): its metrics, steps 8-10 only")
+      ->excludes(dataset)->excludes(frame)->excludes(scale)->excludes(trim)->excludes(loss);
     cmd->add_option("--output", s->output, "HDF5 file of the map and metrics (default morphometrics.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the map with its +-0.2 contours (PNG; empty: none)");

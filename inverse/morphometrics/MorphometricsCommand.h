@@ -1,20 +1,23 @@
 #pragma once
 // `jointcal morphometrics SURFACE`: the 2-D surface map and the epicondyle metrics of a surface
-// (MORPHOMETRICS.md), with the map in HDF5, a figure and a JSON summary.
+// (MORPHOMETRICS.md), or the metrics of an existing map (`--map`), with the map in HDF5, a figure
+// and a JSON summary.
 
 #include "forward/morphometrics/SurfaceMap.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <string>
 
 namespace jointcal
 {
   struct MorphometricsSettings
   {
-    std::string surface, dataset, frame = "aligned", output = "morphometrics.h5", summary,
-                                  figure = "morphometrics.png";
+    std::string surface, dataset, map_dataset, frame = "aligned", output = "morphometrics.h5", summary,
+                                               figure = "morphometrics.png";
     double displacement_scale = 0;
+    double trim_fraction = NAN;   // NaN: the frame's (0.02; 0 in the given frame, whose map begins at Y = 0)
     SurfaceMapOptions map;
   };
 
