@@ -38,9 +38,13 @@ surfaces="$data/maps/mean_surfaces.h5"
 "$jointcal" morphometrics "$surfaces" --dataset /humerus_DMSO/Location --figure "" \
   --output "$out/refit.h5" --summary "$out/refit.json" > "$out/refit.txt"
 grep -q "lateral_epicondyle" "$out/refit.txt"
-/usr/bin/python3 - "$out/map.json" "$out/given.json" "$out/refit.json" <<'PY'
+# The map of a result (h[i * 152 + j] in a row) measured again.
+"$jointcal" morphometrics "$out/given.h5" --map /map/h --figure "" --output "$out/again.h5" --summary "$out/again.json" \
+  > /dev/null
+/usr/bin/python3 - "$out/map.json" "$out/given.json" "$out/refit.json" "$out/again.json" <<'PY'
 import json, sys
-published, given, refit = (json.load(open(f)) for f in sys.argv[1:])
+published, given, refit, again = (json.load(open(f)) for f in sys.argv[1:])
+assert again["features"] == given["features"] and again["regions"] == given["regions"]
 assert published["fitted_diameter"] is None and published["frame"] == "(a given map)"
 for name, f in published["features"].items():
     g = given["features"][name]
@@ -63,9 +67,9 @@ if "$jointcal" morphometrics "$out/bad.csv" --figure "" --output "$out/x.h5" 2> 
   echo "bad surface accepted"; exit 1
 fi
 grep -q "no POINTS or no CELLS section" "$out/err2.txt"
-for bad in "--map /azimuth_rad:heatmap_means.h5: dataset '/azimuth_rad' has 1 dimensions, 2 expected" \
+for bad in "--map /azimuth_rad:heatmap_means.h5: dataset '/azimuth_rad' is 209, a map is 209 x 152" \
            "--map /NoSuchMap:heatmap_means.h5: no readable dataset '/NoSuchMap' (a map of 209 x 152 bins)" \
-           "--dataset /DMSO_HeatmapMean:heatmap_means.h5: dataset '/DMSO_HeatmapMean' has 152 columns, 3 expected"; do
+           "--dataset /DMSO_HeatmapMean:heatmap_means.h5: dataset '/DMSO_HeatmapMean' is 209 x 152, a point cloud is (points) x 3"; do
   if "$jointcal" morphometrics "$maps" ${bad%%:*} --figure "" --output "$out/x.h5" 2> "$out/err4.txt"; then
     echo "bad dataset accepted: ${bad%%:*}"; exit 1
   fi

@@ -421,12 +421,15 @@ TEST(Morphometrics, BadMapOrPointCloudDatasetsAreOneLineMessagesNamingFileAndDat
   } cases[] = {
     {[&] { read_surface_map(maps, "/NoSuchMap"); }, maps + ": no readable dataset '/NoSuchMap' (a map of 209 x 152 bins)"},
     {[&] { read_surface_map(surfaces, "/humerus_DMSO/Location"); },
-     surfaces + ": dataset '/humerus_DMSO/Location' is 31559 x 3, a map is 209 x 152 (azimuth x proximo-distal bins)"},
+     surfaces + ": dataset '/humerus_DMSO/Location' is 31559 x 3, a map is 209 x 152 (azimuth x proximo-distal bins) "
+                "or those 31768 values in a row"},
     {[&] { read_surface_map(maps, "/azimuth_rad"); },
-     maps + ": dataset '/azimuth_rad' has 1 dimensions, 2 expected (a map of 209 x 152 bins)"},
+     maps + ": dataset '/azimuth_rad' is 209, a map is 209 x 152 (azimuth x proximo-distal bins) or those 31768 "
+            "values in a row"},
     {[&] { read_surface_map(surfaces, "/humerus_DMSO"); },
      surfaces + ": no readable dataset '/humerus_DMSO' (a map of 209 x 152 bins)"},
-    {[&] { read_point_cloud(maps, "/DMSO_HeatmapMean"); }, maps + ": dataset '/DMSO_HeatmapMean' has 152 columns, 3 expected"},
+    {[&] { read_point_cloud(maps, "/DMSO_HeatmapMean"); },
+     maps + ": dataset '/DMSO_HeatmapMean' is 209 x 152, a point cloud is (points) x 3"},
     {[&] { read_surface_map(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", "/x"); },
      JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk: no readable dataset '/x' (a map of 209 x 152 bins)"},
   };

@@ -62,17 +62,26 @@ namespace jointcal
       std::size_t line_ = 0;
     };
 
-    struct Hdf5Matrix
+    struct Hdf5Dataset
     {
-      std::size_t rows = 0, columns = 0;
+      std::vector<hsize_t> shape;
       std::vector<double> values; // row-major
+      std::string shape_text() const // e.g. "209 x 152"
+      {
+        if (shape.empty())
+          return "a single value";
+        std::string t;
+        for (const hsize_t d : shape)
+          t += (t.empty() ? "" : " x ") + std::to_string(d);
+        return t;
+      }
     };
 
-    // A 2-D dataset of numbers; throws InputError "FILE: no readable dataset 'PATH' (WHAT)" when
-    // the file is not HDF5 or PATH is no such dataset. Read with the C library, errors not printed:
+    // A dataset of numbers; throws InputError "FILE: no readable dataset 'PATH' (WHAT)" when the
+    // file is not HDF5 or PATH is no such dataset. Read with the C library, errors not printed:
     // deal.II's HDF5 classes check only in Debug builds, and abort the run when an exception passes
     // one of them.
-    Hdf5Matrix read_hdf5_matrix(const std::string &file, const std::string &path, const std::string &what)
+    Hdf5Dataset read_hdf5_dataset(const std::string &file, const std::string &path, const std::string &what)
     {
       if (!std::ifstream(file))
         throw InputError(file + ": cannot open the file");
@@ -83,18 +92,21 @@ namespace jointcal
       void *handler_data = nullptr;
       H5Eget_auto2(H5E_DEFAULT, &handler, &handler_data);
       H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      Hdf5Matrix m;
+      Hdf5Dataset dataset;
       bool read = false;
       const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
       const hid_t d = f < 0 ? -1 : H5Dopen2(f, path.c_str(), H5P_DEFAULT);
       const hid_t space = d < 0 ? -1 : H5Dget_space(d);
       const int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims(space);
-      hsize_t shape[2] = {0, 0};
-      if (rank == 2 && H5Sget_simple_extent_dims(space, shape, nullptr) == 2)
+      if (rank >= 0)
         {
-          m.rows = shape[0], m.columns = shape[1];
-          m.values.resize(m.rows * m.columns);
-          read = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.values.data()) >= 0;
+          dataset.shape.resize(std::size_t(rank));
+          H5Sget_simple_extent_dims(space, dataset.shape.data(), nullptr);
+          std::size_t size = 1;
+          for (const hsize_t n : dataset.shape)
+            size *= n;
+          dataset.values.resize(size);
+          read = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, dataset.values.data()) >= 0;
         }
       if (space >= 0)
         H5Sclose(space);
@@ -103,12 +115,9 @@ namespace jointcal
       if (f >= 0)
         H5Fclose(f);
       H5Eset_auto2(H5E_DEFAULT, handler, handler_data);
-      if (rank >= 0 && rank != 2)
-        throw InputError(file + ": dataset '" + path + "' has " + std::to_string(rank) + " dimensions, 2 expected (" +
-                         what + ")");
       if (!read)
         throw InputError(unreadable);
-      return m;
+      return dataset;
     }
   } // namespace
 
@@ -191,11 +200,11 @@ namespace jointcal
 
   std::vector<Point<3>> read_point_cloud(const std::string &file, const std::string &dataset)
   {
-    const Hdf5Matrix xyz = read_hdf5_matrix(file, dataset, "a point cloud of shape (points, 3)");
-    if (xyz.columns != 3)
-      throw InputError(file + ": dataset '" + dataset + "' has " + std::to_string(xyz.columns) + " columns, 3 expected");
+    const Hdf5Dataset xyz = read_hdf5_dataset(file, dataset, "a point cloud of shape (points, 3)");
+    if (xyz.shape.size() != 2 || xyz.shape[1] != 3)
+      throw InputError(file + ": dataset '" + dataset + "' is " + xyz.shape_text() + ", a point cloud is (points) x 3");
     std::vector<Point<3>> p;
-    for (std::size_t k = 0; k < xyz.rows; ++k)
+    for (std::size_t k = 0; k < xyz.shape[0]; ++k)
       {
         const double *x = &xyz.values[3 * k];
         if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
@@ -206,12 +215,14 @@ namespace jointcal
 
   SurfaceMap read_surface_map(const std::string &file, const std::string &dataset)
   {
-    const Hdf5Matrix h = read_hdf5_matrix(file, dataset, "a map of 209 x 152 bins");
-    if (h.rows != SurfaceMap::n_azimuth || h.columns != SurfaceMap::n_height)
-      throw InputError(file + ": dataset '" + dataset + "' is " + std::to_string(h.rows) + " x " +
-                       std::to_string(h.columns) + ", a map is 209 x 152 (azimuth x proximo-distal bins)");
+    const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
+    const Hdf5Dataset h = read_hdf5_dataset(file, dataset, "a map of 209 x 152 bins");
+    const bool published = h.shape == std::vector<hsize_t>{n, m}, flat = h.shape == std::vector<hsize_t>{n * m};
+    if (!published && !flat)
+      throw InputError(file + ": dataset '" + dataset + "' is " + h.shape_text() +
+                       ", a map is 209 x 152 (azimuth x proximo-distal bins) or those 31768 values in a row");
     SurfaceMap map;
-    map.h = h.values; // the same layout: [i * 152 + j]
+    map.h = h.values; // both in the order [i * 152 + j]
     return map;
   }
 

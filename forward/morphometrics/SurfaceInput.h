@@ -25,6 +25,7 @@ namespace jointcal
   // Throw InputError "FILE: ..." naming the dataset when it is missing, unreadable or of another shape.
   std::vector<dealii::Point<3>> read_point_cloud(const std::string &file, const std::string &dataset);
   // A 209 × 152 dataset in the layout of ../shared/data/maps/heatmap_means.h5 (NaN = empty bin),
+  // or its 31768 values in a row (h[i * 152 + j], as `morphometrics` and `fit-growth` write maps),
   // taken as it is (steps 8–10 only: no filling); no frame (radius 0).
   SurfaceMap read_surface_map(const std::string &file, const std::string &dataset);
   // The paper's FE frame → the aligned frame of the metrics: 180° about z.
