@@ -1,12 +1,15 @@
 // The Ceres permeability fit with the closed-form model on curves made at known parameters:
 // recovery inside the interval, honest coverage of the interval over noise draws, the weak
-// identification of K0 at the paper's parameters, and the rank deficiency of peak-normalised curves.
+// identification of K0 at the paper's parameters, the rank deficiency of peak-normalised curves,
+// profiles that are smooth by construction, and an instrument export fitted end to end.
 #include "forward/indentation/SphericalIndentation.h"
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace jointcal;
 
@@ -90,6 +93,8 @@ TEST(PermeabilityFit, SaysHowWeaklyThePaperParametersIdentifyK0)
   for (const auto &[a, b] : r.profile_set)
     truth_inside = truth_inside || (a <= -3.0 && -3.0 <= b);
   EXPECT_TRUE(truth_inside);
+  // Two pieces: the profile has a second valley, inside the confidence set, and says so.
+  EXPECT_EQ(r.profile_shape.rfind("not unimodal: a second valley", 0), 0u) << r.profile_shape;
   bool warned = false;
   for (const auto &w : r.warnings)
     warned = warned || w.rfind("K0 is weakly identified", 0) == 0;
@@ -191,4 +196,70 @@ TEST(PermeabilityFit, ClosedFormOnTheBundledPaperCurveSaysK0IsWeaklyIdentified)
   const PermeabilityFitResult r = fit_bundled("paper-parameters.csv", MaterialParameters{});
   EXPECT_LT(r.curves[0].hold_relaxation, 0.002); // under 0.1 % relaxation, plus 0.2 % noise
   EXPECT_TRUE(warns(r, "K0 is weakly identified"));
+}
+
+// With μ and λ free the inner refits of a profile have other minima; swept from the optimum, each
+// point started from its neighbour's optimum and from the global one, the profile of an absolute
+// gel fit is unimodal and its lowest point is the fit's own objective.
+TEST(PermeabilityFit, ProfilesWithMuAndLambdaFreeAreSmooth)
+{
+  PermeabilityFitOptions o;
+  o.free = {"K0", "mu", "lambda"};
+  o.absolute_force = true;
+  o.profile_points = 41;
+  const PermeabilityFitResult r = fit_permeability({closed_form_curve(gel(), 11)}, start_from(gel(), 1e-2), o);
+  EXPECT_EQ(r.profile_shape, "unimodal");
+  const double lowest = *std::min_element(r.profile_rss.begin(), r.profile_rss.end());
+  EXPECT_GE(lowest, r.statistics.rss * (1 - 1e-9));
+  // Away from the optimum the profile rises on both sides, step by step.
+  const std::size_t m = std::min_element(r.profile_rss.begin(), r.profile_rss.end()) - r.profile_rss.begin();
+  for (std::size_t i = m + 1; i < r.profile_rss.size(); ++i)
+    EXPECT_GE(r.profile_rss[i], r.profile_rss[i - 1] - 0.5 * r.statistics.residual_variance) << i;
+  for (std::size_t i = m; i-- > 0;)
+    EXPECT_GE(r.profile_rss[i], r.profile_rss[i + 1] - 0.5 * r.statistics.residual_variance) << i;
+}
+
+// An instrument export as a user has it (TriboScan layout, 60 Hz, approach from a negative depth,
+// unloading, a force baseline, depth noise, the depth's zero 0.15 µm off contact): read, segmented,
+// its contact point found, and fitted with absolute forces; K0 and μ are recovered within their
+// statistical intervals and the uncertainty the contact point and baseline add, combined. (The
+// baseline's drift is reported, not corrected: a 2 s approach measures it to ±0.3 µN/s, and even
+// 0.5 nN/s over the 80 s curve moves log10 K0 here by −0.004, 1.7 statistical half-widths.)
+TEST(PermeabilityFit, FitsAnInstrumentExportEndToEnd)
+{
+  MaterialParameters m = gel(); // μ = λ = 100 kPa
+  m.initial_permeability = 1e-2; // D = 3.4 µm²/s: a²/D ≈ 300 s at R = 239 µm, 4.4 µm
+  Sampling s;
+  s.rate_hz = 60, s.approach_s = 2, s.approach_start_depth_um = -0.44, s.ramp_rate_um_per_s = 0.22;
+  s.hold_depth_um = 4.4, s.hold_s = 60, s.unload_s = 10;
+  s.noise = 0.003, s.depth_noise_um = 0.001, s.baseline_nN = 2000, s.depth_offset_um = 0.15;
+  s.seed = 5;
+  const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 239.0};
+  const UnitInterval rule(24);
+  const std::string file = testing::TempDir() + "instrument.txt";
+  write_triboscan_export(file, synthetic_curve("export", s, 239.0, [&](double t) {
+                           return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(),
+                                                            m.consolidation_coefficient(), rule);
+                         }));
+  CurveMetadata radius;
+  radius.indenter_radius_um = 239;
+  std::vector<IndentationCurve> curves = read_indentation_curves(file, radius);
+  prepare_curve(curves[0], {}, 10);
+  ASSERT_TRUE(curves[0].prepared.contact_estimate);
+  EXPECT_NEAR(curves[0].prepared.contact_estimate->depth_um, 0.15, 0.02);
+  EXPECT_TRUE(curves[0].prepared.segments.unloading_found());
+
+  PermeabilityFitOptions o;
+  o.free = {"K0", "mu"};
+  o.absolute_force = true;
+  o.profile_points = 0;
+  const PermeabilityFitResult r = fit_permeability(curves, start_from(gel(), 1e-3), o);
+  EXPECT_TRUE(r.converged) << r.termination;
+  EXPECT_NEAR(r.rms_residual, 0.003, 0.0003); // the noise
+  ASSERT_EQ(r.curves[0].contact_effect_log10.size(), 2u);
+  const double truth[2] = {-2.0, 2.0};
+  for (unsigned int k = 0; k < 2; ++k)
+    EXPECT_LE(std::abs(r.statistics.estimate(k) - truth[k]),
+              std::hypot(r.statistics.half_width(k), r.curves[0].contact_effect_log10[k]))
+      << r.statistics.names[k] << " = " << r.statistics.estimate(k);
 }

@@ -67,7 +67,7 @@ namespace jointcal
     // uncertainty of d0 with that of the baseline included.
     struct Onset
     {
-      double d0 = 0, b = 0, A = 0, rss = 0, sd_d0 = 0;
+      double d0 = 0, b = 0, A = 0, rss = 0, sd_d0 = 0, sd_b = 0, correlation = 0; // of d0 and b
     };
 
     Onset fit_onset(const std::vector<double> &d, const std::vector<double> &y, std::size_t lo, std::size_t hi)
@@ -120,7 +120,14 @@ namespace jointcal
         }
       const double s2 = m > 3 ? best.rss / (m - 3) : 0;
       const Eigen::FullPivLU<Eigen::Matrix3d> lu(JtJ);
-      best.sd_d0 = lu.isInvertible() ? std::sqrt(s2 * lu.inverse()(2, 2)) : INFINITY;
+      if (lu.isInvertible())
+        {
+          const Eigen::Matrix3d C = s2 * lu.inverse();
+          best.sd_d0 = std::sqrt(C(2, 2)), best.sd_b = std::sqrt(C(0, 0));
+          best.correlation = C(0, 2) / std::sqrt(C(0, 0) * C(2, 2));
+        }
+      else
+        best.sd_d0 = best.sd_b = INFINITY;
       return best;
     }
   } // namespace
@@ -173,6 +180,8 @@ namespace jointcal
         local_offset = onset.b;
         e.depth_um = onset.d0;
         e.uncertainty_um = 1.96 * onset.sd_d0;
+        e.baseline_uncertainty_nN = 1.96 * onset.sd_b;
+        e.correlation = onset.correlation;
         e.onset_coefficient = onset.A;
         e.onset_rms_nN = std::sqrt(onset.rss / double(hi - lo + 1));
         e.onset_samples = hi - lo + 1;

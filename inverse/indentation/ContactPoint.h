@@ -22,6 +22,8 @@ namespace jointcal
     double uncertainty_um = 0;            // 95 % half-width of d0
     double departure_depth_um = 0;        // where the force leaves the baseline for good (step 2)
     double baseline_nN = 0;               // the baseline at contact (approach mean + the onset's offset b)
+    double baseline_uncertainty_nN = 0;   // 95 % half-width of the baseline
+    double correlation = 0;               // of d0 and the baseline in the onset fit
     double baseline_slope_nN_per_s = 0;   // its drift over the approach
     double baseline_slope_uncertainty_nN_per_s = 0; // 95 % half-width of that drift
     double noise_nN = 0;                  // robust SD of the approach force about the baseline

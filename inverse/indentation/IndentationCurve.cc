@@ -195,12 +195,15 @@ namespace jointcal
     derive_ramp_history(c, min_hold_samples);
   }
 
-  IndentationCurve with_contact_moved(const IndentationCurve &curve, const double delta_um)
+  IndentationCurve with_contact_moved(const IndentationCurve &curve, const double depth_um, const double force_nN)
   {
     IndentationCurve c = curve;
     for (double &d : c.depth_um)
-      d -= delta_um;
-    c.prepared.contact_shift_um += delta_um;
+      d -= depth_um;
+    for (double &f : c.force_nN)
+      f -= force_nN;
+    c.prepared.contact_shift_um += depth_um;
+    c.prepared.baseline_nN += force_nN;
     derive_ramp_history(c, min_hold_for_moved_contact);
     return c;
   }

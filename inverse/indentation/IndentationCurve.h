@@ -88,7 +88,7 @@ namespace jointcal
   // a curve without contact, ramp or a hold of at least min_hold_samples samples.
   void prepare_curve(IndentationCurve &curve, const CurveCorrections &corrections, std::size_t min_hold_samples);
 
-  // The same prepared curve with its contact point moved deeper by delta [µm] (the ramp-hold
-  // history derived again): for the effect of the contact point's uncertainty on a fit.
-  IndentationCurve with_contact_moved(const IndentationCurve &curve, double delta_um);
+  // The same prepared curve with its contact point moved deeper by depth_um and its baseline raised
+  // by force_nN (the ramp-hold history derived again): for the effect of their uncertainty on a fit.
+  IndentationCurve with_contact_moved(const IndentationCurve &curve, double depth_um, double force_nN = 0);
 } // namespace jointcal

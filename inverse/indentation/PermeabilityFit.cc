@@ -34,28 +34,33 @@ namespace jointcal
 
     ProfileState state_of(const PermeabilityProblem &p, double rss) { return {{{p.theta[0], p.theta[1], p.theta[2]}}, p.scales, rss}; }
 
-    // Whether the profile (x increasing) falls from its minimum outwards nowhere by more than
-    // `tolerance`; else where it rises and falls again (a second minimum).
-    std::string profile_shape(const std::vector<double> &x, const std::vector<double> &y, const double tolerance)
+    // "unimodal" when the profile (x increasing) rises from its minimum outwards, falling nowhere by
+    // more than half a residual variance s²; else where its second valley is and how high it lies
+    // above the minimum, in units of s² (the 95 % set ends at χ²₁(0.95) = 3.84).
+    std::string profile_shape(const std::vector<double> &x, const std::vector<double> &y, const double s2)
     {
       const std::size_t m = std::min_element(y.begin(), y.end()) - y.begin();
-      auto check = [&](long step) -> std::string {
+      auto valley = [&](long step) -> std::string {
         double highest = y[m];
         for (long j = long(m) + step; j >= 0 && j < long(y.size()); j += step)
           {
-            if (y[j] < highest - tolerance)
+            if (y[j] < highest - 0.5 * s2)
               {
+                long low = j;
+                while (low + step >= 0 && low + step < long(y.size()) && y[low + step] <= y[low])
+                  low += step;
                 char text[200];
                 std::snprintf(text, sizeof text,
-                              "not unimodal: it falls again by %.3g (%.2g residual variances) at log10 K0 = %.3f",
-                              highest - y[j], (highest - y[j]) / (2 * tolerance), x[j]);
+                              "not unimodal: a second valley at log10 K0 = %.3f, %.3g residual variances above the "
+                              "minimum",
+                              x[low], (y[low] - y[m]) / s2);
                 return text;
               }
             highest = std::max(highest, y[j]);
           }
         return "";
       };
-      const std::string right = check(1), left = check(-1);
+      const std::string right = valley(1), left = valley(-1);
       return !right.empty() ? right : !left.empty() ? left : "unimodal";
     }
 
@@ -286,7 +291,7 @@ namespace jointcal
         profile_low = std::min(pieces.front().first, best.theta[0]);
         profile_high = std::max(pieces.back().second, best.theta[0]);
         open_low = profile_low <= lo, open_high = profile_high >= hi;
-        result.profile_shape = profile_shape(xs, y, 0.5 * s.residual_variance);
+        result.profile_shape = profile_shape(xs, y, s.residual_variance);
         std::copy(best.theta.begin(), best.theta.end(), p.theta);
         p.scales = best.scales;
       }
@@ -382,10 +387,12 @@ namespace jointcal
             {
               char w[400];
               std::snprintf(w, sizeof w,
-                            "curve %s: the contact point's 95 %% uncertainty (+-%.2g um) moves %s by %.2g decades, more "
-                            "than its statistical 95 %% half-width (%.2g decades), which covers the force noise only",
+                            "curve %s: the contact point's uncertainty (+-%.2g um, baseline +-%.2g uN, 95 %%) moves %s by "
+                            "+-%.2g decades, more than its statistical 95 %% half-width (%.2g decades), which covers the "
+                            "force noise only",
                             curves[c].name.c_str(), curves[c].prepared.contact_estimate->uncertainty_um,
-                            p.free_names[k].c_str(), std::abs(effect[c][k]), s.half_width(Eigen::Index(k)));
+                            1e-3 * curves[c].prepared.contact_estimate->baseline_uncertainty_nN, p.free_names[k].c_str(),
+                            effect[c][k], s.half_width(Eigen::Index(k)));
               result.warnings.push_back(w);
             }
       }
@@ -445,9 +452,6 @@ namespace jointcal
                           100 * result.max_sensitivity, 100 * std::sqrt(s.residual_variance));
             result.warnings.push_back(w);
           }
-        if (!result.profile_shape.empty() && result.profile_shape != "unimodal")
-          result.warnings.push_back("the profile of log10 K0 is " + result.profile_shape +
-                                    ": the data admit K0 values apart from the optimum's valley");
         if (k.at_bound)
           result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
         // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).

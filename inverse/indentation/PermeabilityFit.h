@@ -59,8 +59,8 @@ namespace jointcal
     double hold_relaxation = 0;              // measured: 1 − (mean of the last tenth of the hold)/peak
     std::string source, format;
     CurvePreparation prepared;               // segments, contact point, baseline, notes
-    // Shift of each free parameter [log10 units] when a detected contact point moves by its 95 %
-    // uncertainty (ContactPointEffect.h); empty when the contact point was given.
+    // The 95 % half-width each free parameter [log10 units] inherits from a detected contact point
+    // and baseline (ContactPointEffect.h); empty when the contact point was given.
     std::vector<double> contact_effect_log10;
   };
 
@@ -81,7 +81,7 @@ namespace jointcal
     std::vector<double> profile_log10_K0, profile_rss;
     double profile_threshold = 0;            // RSS_min + s² χ²₁(0.95)
     std::vector<std::pair<double, double>> profile_set; // the 95 % confidence set of log10 K0, in pieces
-    std::string profile_shape;               // "unimodal", or where it falls again (tolerance: half a residual variance)
+    std::string profile_shape;               // "unimodal", or where its second valley lies (PermeabilityFit.cc)
     double rms_residual = 0;                 // [fraction of the peak force]
     double max_sensitivity = 0;              // max |∂r/∂log10 K0| [fraction of the peak per decade]
     std::vector<std::string> warnings;

@@ -79,10 +79,11 @@ namespace jointcal
                      c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor);
         if (c.prepared.contact_estimate && !c.contact_effect_log10.empty())
           {
-            std::fprintf(out, "    contact point +-%.2g um (95 %%) moves", c.prepared.contact_estimate->uncertainty_um);
+            std::fprintf(out, "    contact point +-%.2g um, baseline +-%.2g uN (95 %%): uncertainty of",
+                         c.prepared.contact_estimate->uncertainty_um,
+                         1e-3 * c.prepared.contact_estimate->baseline_uncertainty_nN);
             for (std::size_t k = 0; k < c.contact_effect_log10.size(); ++k)
-              std::fprintf(out, "%s %s by %.2g", k == 0 ? "" : ",", r.statistics.names[k].c_str(),
-                           std::abs(c.contact_effect_log10[k]));
+              std::fprintf(out, "%s %s +-%.2g", k == 0 ? "" : ",", r.statistics.names[k].c_str(), c.contact_effect_log10[k]);
             std::fprintf(out, " decades\n");
           }
       }
@@ -217,7 +218,7 @@ namespace jointcal
           notes += n + "\n";
         g.set_attribute("notes", notes);
         if (!f.contact_effect_log10.empty())
-          g.write_dataset("contact_effect_log10", f.contact_effect_log10);
+          g.write_dataset("contact_point_uncertainty95_of_log10_parameters", f.contact_effect_log10);
         g.write_dataset("time_s", r.curves[c].time_s);
         g.write_dataset("data", r.curves[c].data);
         g.write_dataset("model", r.curves[c].model);
@@ -267,9 +268,13 @@ namespace jointcal
         curve["contact_point"] = {{"method", contact_method(f.prepared)},
                                   {"recorded_depth_um", f.prepared.contact_shift_um}};
         if (f.prepared.contact_estimate)
-          curve["contact_point"]["uncertainty95_um"] = finite_or_null(f.prepared.contact_estimate->uncertainty_um);
+          {
+            curve["contact_point"]["uncertainty95_um"] = finite_or_null(f.prepared.contact_estimate->uncertainty_um);
+            curve["contact_point"]["baseline_uncertainty95_uN"] =
+              finite_or_null(1e-3 * f.prepared.contact_estimate->baseline_uncertainty_nN);
+          }
         for (std::size_t k = 0; k < f.contact_effect_log10.size(); ++k)
-          curve["contact_point"]["effect_log10"][r.statistics.names[k]] = f.contact_effect_log10[k];
+          curve["contact_point"]["uncertainty95_of_log10"][r.statistics.names[k]] = f.contact_effect_log10[k];
         j["curves"].push_back(curve);
       }
     if (!r.profile_shape.empty())
