@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Figure of a permeability fit from its HDF5 result: fitted vs measured curves with residuals,
-and the profile of the objective over log10 K0 with its 95 % threshold.
+"""Figure of a permeability fit from its HDF5 result: each curve as recorded with its segments and
+contact point, fitted vs measured curves with residuals, and the profile of the objective over
+log10 K0 with its 95 % threshold.
 Usage: permeability_fit.py RESULT.h5 FIGURE.png"""
 import sys
 
@@ -10,15 +11,45 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+SEGMENTS = (("approach", "0.85"), ("ramp", "tab:blue"), ("hold", "tab:green"), ("unloading", "tab:red"))
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def draw_recorded(ax, c, name):
+    """The recorded force against time, the segments shaded, the unloading marked as cut."""
+    r = c["recorded"]
+    ax.plot(r["time_s"][()], r["force_uN"][()], "-", lw=0.8, color="k", label=f"{name} as recorded")
+    for segment, colour in SEGMENTS:
+        n = c.attrs[f"{segment}_samples"]
+        if n > 0:
+            label = segment + (" (cut)" if segment == "unloading" else "")
+            ax.axvspan(c.attrs[f"{segment}_start_s"], c.attrs[f"{segment}_end_s"], color=colour, alpha=0.15, label=label)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("force as recorded [uN]")
+    method = text(c.attrs["contact_point_method"])
+    depth = c.attrs["contact_point_recorded_depth_um"]
+    title = f"contact point ({method}): recorded depth {depth:.4g} um"
+    if "contact_point_uncertainty95_um" in c.attrs:
+        title += f" +- {c.attrs['contact_point_uncertainty95_um']:.2g}"
+    ax.set_title(title, fontsize=8)
+    ax.legend(fontsize=7)
+
 
 def main(result, figure):
     with h5py.File(result, "r") as f:
         curves = [f["curves"][k] for k in sorted(f["curves"], key=int)]
+        recorded = [c for c in curves if "recorded" in c]
         has_profile = "profile" in f
-        fig, axes = plt.subplots(1, 3 if has_profile else 2, figsize=(15 if has_profile else 10, 4.2))
+        n = 2 + has_profile + (1 if recorded else 0)
+        fig, axes = plt.subplots(1, n, figsize=(5 * n, 4.2))
+        if recorded:
+            draw_recorded(axes[0], recorded[0], text(recorded[0].attrs["name"]))
+            axes = axes[1:]
         for c in curves:
-            name = c.attrs["name"]
-            name = name.decode() if isinstance(name, bytes) else name
+            name = text(c.attrs["name"])
             t, data, model = c["time_s"][()], c["data"][()], c["model"][()]
             axes[0].plot(t, data, ".", ms=2, alpha=0.5, label=f"{name} measured")
             axes[0].plot(t, model, "-", lw=1.5, label=f"{name} fitted")

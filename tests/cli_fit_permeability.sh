@@ -15,6 +15,22 @@ assert k["unit"] == "um^2" and k["lower95"] <= 1e-3 <= k["upper95"], k
 assert abs(k["value"] / 1e-3 - 1) < 0.02, k
 PY
 grep -q "K0 .*95 % interval" "$dir/report.txt"
+# An instrument export (TriboScan layout, approach from a negative depth, unloading, the depth's
+# zero 0.1 um off contact): segments, contact point and the unloading cut are in the summary.
+"$jointcal" forward indentation --format triboscan --csv "$dir/export.txt" --K0 1e-3 --mu 100 --lambda 100 \
+  --rate-hz 10 --hold 60 --approach 3 --approach-from -0.3 --unload 5 --baseline 0.5 --depth-offset 0.1 --seed 4 > /dev/null
+"$jointcal" fit-permeability "$dir/export.txt" --config "$source/configs/gel.prm" --quiet --figure "" \
+  --profile-points 0 --output "$dir/export.h5" --summary "$dir/export.json" > /dev/null
+/usr/bin/python3 - "$dir/export.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["curves"][0]
+assert c["format"] == "TriboScan text export", c["format"]
+assert c["segments"]["unloading"]["samples"] > 40 and abs(c["segments"]["unloading"]["start_s"] - 113) < 0.3, c["segments"]
+assert abs(c["segments"]["ramp"]["start_s"] - 3) < 0.3, c["segments"]
+p = c["contact_point"]
+assert p["method"] == "detected" and abs(p["recorded_depth_um"] - 0.1) <= max(p["uncertainty95_um"], 0.01), p
+assert abs(c["baseline_uN"] - 0.5) < 0.05, c["baseline_uN"]
+PY
 # Bad input: one line naming the file and line, exit status 2.
 printf 'time_s,depth_um,force_uN\n0,0,0\n1,x,1\n' > "$dir/bad.csv"
 set +e

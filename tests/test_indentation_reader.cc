@@ -219,6 +219,7 @@ TEST(IndentationReader, DetectsTheContactPointFromTheForce)
       EXPECT_NEAR(c.contact_time_s, 2.0, 3 * e.uncertainty_um / 0.22) << seed;
     }
   // 95 % intervals: at least 34 of 40 (the binomial 1 % quantile) contain the truth.
+  std::printf("contact point within its 95 %% uncertainty in %u of %u draws\n", covered, draws);
   EXPECT_GE(covered, 34u);
   EXPECT_NEAR(noise_sum / draws, 1.0, 0.1);
 }

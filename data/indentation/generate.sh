@@ -2,6 +2,7 @@
 # Regenerates the bundled indentation curves with the project's axisymmetric FE model at known
 # parameters, on a finer mesh (1 µm contact elements, penalty 100) and a smaller first time step
 # (0.25 s) than the fit's defaults (2 µm, 30, 0.5 s), so that generator and fit differ.
+# The instrument export at the end is made with the closed form, like a user's file.
 # Usage: bash data/indentation/generate.sh [path to jointcal]   (about 2 minutes on 2 cores)
 set -euo pipefail
 jointcal=${1:-build/jointcal}
@@ -11,3 +12,11 @@ fine="--model fe --element 1 --penalty 100 --first-step 0.25 --rate-hz 10 --nois
 "$jointcal" forward indentation $fine --seed 11 --name paper --csv "$here/paper-parameters.csv"
 # A soft, compressible gel-like tissue (configs/gel.prm): strong relaxation.
 "$jointcal" forward indentation $fine --seed 12 --name gel --K0 1e-3 --mu 100 --lambda 100 --csv "$here/gel.csv"
+# An instrument export as a TriboScan text export (Latin-1 header, rows between blank lines), made
+# like a real sphere indentation: R = 239 um, 60 Hz, a 2 s approach from -0.44 um, a 20 s ramp to
+# 4.4 um, a 60 s hold, a 10 s unloading; the gel of configs/gel.prm with K0 = 1e-2 um^2 (closed
+# form); force noise 0.3 % of the peak, depth noise 1 nm, a 2 uN baseline drifting by 0.5 nN/s, and
+# the recorded depth's zero 0.15 um before the true contact.
+"$jointcal" forward indentation --format triboscan --seed 13 --csv "$here/triboscan-export.txt" \
+  --K0 1e-2 --mu 100 --lambda 100 --radius 239 --depth 4.4 --ramp-rate 0.22 --hold 60 --unload 10 --rate-hz 60 \
+  --approach 2 --approach-from -0.44 --noise 0.003 --depth-noise 0.001 --baseline 2 --drift 0.0005 --depth-offset 0.15

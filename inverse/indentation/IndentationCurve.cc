@@ -127,6 +127,7 @@ namespace jointcal
     if (c.time_s.size() < 3)
       throw InputError(at(c, c.time_s.size()) + std::to_string(c.time_s.size()) + " samples: no ramp and hold");
     CurvePreparation &p = c.prepared;
+    p.recorded_time_s = c.time_s, p.recorded_depth_um = c.depth_um, p.recorded_force_nN = c.force_nN;
     // 1. The unloading and anything after it is cut.
     std::size_t plateau = 0;
     const std::size_t unload = unloading_start(c, plateau);

@@ -62,6 +62,7 @@ namespace jointcal
     double contact_shift_um = 0;  // subtracted from the recorded depth (the contact point)
     double baseline_nN = 0;       // subtracted from the recorded force
     std::vector<std::string> notes;
+    std::vector<double> recorded_time_s, recorded_depth_um, recorded_force_nN; // as read, before any cut
   };
 
   struct IndentationCurve

@@ -219,6 +219,16 @@ namespace jointcal
         g.set_attribute("notes", notes);
         if (!f.contact_effect_log10.empty())
           g.write_dataset("contact_point_uncertainty95_of_log10_parameters", f.contact_effect_log10);
+        if (!f.prepared.recorded_time_s.empty())
+          {
+            auto recorded = g.create_group("recorded");
+            recorded.write_dataset("time_s", f.prepared.recorded_time_s);
+            recorded.write_dataset("depth_um", f.prepared.recorded_depth_um);
+            std::vector<double> force(f.prepared.recorded_force_nN);
+            for (double &v : force)
+              v *= 1e-3;
+            recorded.write_dataset("force_uN", force);
+          }
         g.write_dataset("time_s", r.curves[c].time_s);
         g.write_dataset("data", r.curves[c].data);
         g.write_dataset("model", r.curves[c].model);
