@@ -14,13 +14,21 @@ namespace jointcal
     std::filesystem::create_directories(directory);
     const std::string config = std::string(JOINTCAL_SOURCE_DIR) + "/configs/gel.prm";
 
+    // The curve as an instrument exports it: a TriboScan text export with an approach from a
+    // negative depth, an unloading, a force baseline and the depth's zero 0.1 um off contact.
     ForwardIndentationSettings curve;
-    curve.csv = directory + "/gel-closed-form.csv";
+    curve.csv = directory + "/gel-export.txt";
+    curve.format = "triboscan";
     curve.material = MaterialParameters::from_file(config); // the curve is made at the gel's own parameters
+    curve.sampling.approach_s = 3, curve.sampling.approach_start_depth_um = -0.3, curve.sampling.unload_s = 10;
+    curve.sampling.depth_offset_um = 0.1;
+    curve.baseline_uN = 0.5;
     std::printf("\nindentation: a gel-like curve (K0 = 1e-3 um^2, mu = lambda = 100 kPa) from the closed-form model, "
-                "0.2 %% noise, fitted back\n");
-    run_forward_indentation(curve, "jointcal forward indentation --model closed-form --K0 1e-3 --mu 100 --lambda 100 --csv " +
-                                     curve.csv);
+                "0.2 %% noise, exported as an instrument would (approach, unloading, 0.5 uN baseline, depth zero "
+                "0.1 um off contact), fitted back\n");
+    run_forward_indentation(curve, "jointcal forward indentation --model closed-form --format triboscan --K0 1e-3 "
+                                   "--mu 100 --lambda 100 --approach 3 --approach-from -0.3 --unload 10 --baseline 0.5 "
+                                   "--depth-offset 0.1 --csv " + curve.csv);
 
     FitPermeabilitySettings fit;
     fit.files = {curve.csv};

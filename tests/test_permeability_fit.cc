@@ -223,7 +223,7 @@ TEST(PermeabilityFit, ProfilesWithMuAndLambdaFreeAreSmooth)
 // unloading, a force baseline, depth noise, the depth's zero 0.15 µm off contact): read, segmented,
 // its contact point found, and fitted with absolute forces; K0 and μ are recovered within their
 // statistical intervals and the uncertainty the contact point and baseline add, combined. (The
-// baseline's drift is reported, not corrected: a 2 s approach measures it to ±0.3 µN/s, and even
+// baseline's drift is reported, not corrected: a 2 s approach measures it to ±0.08 µN/s, and even
 // 0.5 nN/s over the 80 s curve moves log10 K0 here by −0.004, 1.7 statistical half-widths.)
 TEST(PermeabilityFit, FitsAnInstrumentExportEndToEnd)
 {

@@ -25,7 +25,6 @@ namespace jointcal
     {
       double level = 0, slope = 0, slope_sd = 0, noise = 0;
       std::size_t samples = 0;
-      double operator()(double) const { return level; }
     };
 
     constexpr std::size_t min_approach_samples = 10;
@@ -50,13 +49,12 @@ namespace jointcal
       return line;
     }
 
-    // The first sample after which the force stays above the baseline by more than `level` until
-    // the end of the ramp (0 when it is above at every sample).
-    std::size_t departure(const std::vector<double> &t, const std::vector<double> &F, std::size_t n,
-                          const Baseline &base, double level)
+    // The first sample after which the force stays above `threshold` until the end of the ramp (0
+    // when it is above at every sample).
+    std::size_t departure(const std::vector<double> &F, std::size_t n, double threshold)
     {
       for (std::size_t i = n; i-- > 0;)
-        if (F[i] - base(t[i]) <= level)
+        if (F[i] <= threshold)
           return i + 1;
       return 0;
     }
@@ -141,11 +139,12 @@ namespace jointcal
     // and 40 % of the force rise in the ratio (d10 − d0)/(d40 − d0) = (1/4)^{2/3}.
     Baseline base;
     base.level = median(std::vector<double>(F.begin(), F.begin() + std::max<std::size_t>(3, n / 20)));
-    auto rise = [&]() { return F[n - 1] - base(t[n - 1]); };
+    auto rise = [&]() { return F[n - 1] - base.level; };
+    auto above = [&](double fraction) { return departure(F, n, base.level + fraction * rise()); };
     if (!(rise() > 0))
       throw InputError(at + "contact point: the force does not rise along the ramp");
     const double r = std::pow(0.25, 2.0 / 3.0);
-    double d0 = (d[departure(t, F, n, base, 0.1 * rise())] - r * d[departure(t, F, n, base, 0.4 * rise())]) / (1 - r);
+    double d0 = (d[above(0.1)] - r * d[above(0.4)]) / (1 - r);
 
     // Baseline of the approach before that estimate, then the onset fit; repeated, since each
     // depends on the other's contact point.
@@ -153,10 +152,13 @@ namespace jointcal
     double local_offset = 0;
     for (unsigned int pass = 0; pass < 3; ++pass)
       {
-        const std::size_t top = std::min(n - 1, departure(t, F, n, base, 0.3 * rise()));
+        // The approach: before the contact estimate, by a margin that covers its error (a tenth of
+        // the onset window for the first, Hertzian estimate; then the onset fit's 95 % uncertainty).
+        const std::size_t top = std::min(n - 1, above(0.3));
         const double window = std::max(d[top] - d0, 1e-9);
+        const double margin = pass == 0 ? 0.1 * window : std::min(0.1 * window, e.uncertainty_um);
         std::size_t approach = 0;
-        while (approach < n && d[approach] < d0 - 0.1 * window)
+        while (approach < n && d[approach] < d0 - margin)
           ++approach;
         const Baseline fitted = fit_baseline(t, F, approach);
         if (fitted.samples > 0)
@@ -167,8 +169,8 @@ namespace jointcal
           throw InputError(at + "contact point: the force does not rise above the approach baseline");
         std::vector<double> y(n);
         for (std::size_t i = 0; i < n; ++i)
-          y[i] = F[i] - base(t[i]);
-        const std::size_t hi = std::min(n - 1, departure(t, F, n, base, 0.3 * rise()));
+          y[i] = F[i] - base.level;
+        const std::size_t hi = std::min(n - 1, above(0.3));
         std::size_t lo = 0;
         while (lo < hi && d[lo] < d0 - window)
           ++lo;
@@ -190,13 +192,10 @@ namespace jointcal
         e.baseline_slope_nN_per_s = base.slope;
         e.baseline_slope_uncertainty_nN_per_s = 1.96 * base.slope_sd;
       }
-    // The baseline at contact (the time the depth passes d0) and the departure for good.
-    std::size_t c = 0;
-    while (c + 1 < n && d[c + 1] <= d0)
-      ++c;
-    e.baseline_nN = base(t[c]) + local_offset;
-    const double level = base.noise > 0 ? 3 * base.noise : 0.01 * rise();
-    e.departure_depth_um = d[std::min(n - 1, departure(t, F, n, base, level))];
+    // The baseline at contact, and where the force departs from it for good.
+    e.baseline_nN = base.level + local_offset;
+    const double noise = base.noise > 0 ? base.noise : e.onset_rms_nN;
+    e.departure_depth_um = d[std::min(n - 1, departure(F, n, e.baseline_nN + 3 * noise))];
     return e;
   }
 } // namespace jointcal

@@ -4,11 +4,12 @@
 // 1. the baseline of the approach (the samples before a first, Hertzian estimate of the contact):
 //    its mean, its drift (a line's slope, reported) and a robust noise estimate (1.4826 × the
 //    median absolute deviation from that line);
-// 2. the departure: the depth after which the force stays more than 3 noise SDs above it;
+// 2. the departure: the depth after which the force stays more than 3 noise SDs above the
+//    baseline at contact (a diagnostic);
 // 3. the Hertzian onset F − baseline = b + A ⟨d − d0⟩^{3/2} fitted by least squares to the
 //    samples around contact and the ramp up to 30 % of its force rise: d0 is the contact point,
 //    with a 95 % interval from the fit's covariance (the local offset b included; independent
-//    noise assumed).
+//    noise assumed). Without approach samples (fewer than 10) the baseline is b alone.
 
 #include <cstddef>
 #include <string>

@@ -70,8 +70,7 @@ namespace jointcal
     for (auto &c : curves)
       {
         prepare_curve(c, s.corrections, s.min_hold);
-        if (!s.quiet)
-          print_curve_preparation(c, stderr);
+        print_curve_preparation(c, stdout);
       }
 
     FitInputs inputs{s.files, "", command_line};

@@ -155,7 +155,8 @@ namespace jointcal
                                  "force departs from the baseline at %.4g um)",
                                  e.depth_um, e.uncertainty_um, e.departure_depth_um));
         if (e.approach_samples == 0)
-          p.notes.push_back("no approach before contact: the baseline is the force as recorded");
+          p.notes.push_back("fewer than 10 approach samples before contact: the baseline is the onset fit's offset "
+                            "alone, and no noise or drift is estimated from an approach");
       }
     if (c.metadata.baseline_force_nN)
       p.baseline_nN = *c.metadata.baseline_force_nN;
@@ -164,14 +165,16 @@ namespace jointcal
         if (p.contact_estimate)
           {
             p.baseline_nN = p.contact_estimate->baseline_nN;
-            if (p.contact_estimate->approach_samples > 0)
-              {
-                const ContactPointEstimate &e = *p.contact_estimate;
-                p.notes.push_back(format("baseline %.4g uN at contact subtracted (approach: %zu samples, noise SD %.3g "
-                                         "uN, drift %.2g +- %.2g uN/s, not corrected)",
-                                         1e-3 * p.baseline_nN, e.approach_samples, 1e-3 * e.noise_nN,
-                                         1e-3 * e.baseline_slope_nN_per_s, 1e-3 * e.baseline_slope_uncertainty_nN_per_s));
-              }
+            const ContactPointEstimate &e = *p.contact_estimate;
+            if (e.approach_samples > 0)
+              p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted (approach: %zu samples, noise "
+                                       "SD %.3g uN, drift %.2g +- %.2g uN/s, not corrected)",
+                                       1e-3 * p.baseline_nN, 1e-3 * e.baseline_uncertainty_nN, e.approach_samples,
+                                       1e-3 * e.noise_nN, 1e-3 * e.baseline_slope_nN_per_s,
+                                       1e-3 * e.baseline_slope_uncertainty_nN_per_s));
+            else
+              p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted", 1e-3 * p.baseline_nN,
+                                       1e-3 * e.baseline_uncertainty_nN));
           }
         else
           {
