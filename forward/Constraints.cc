@@ -1,5 +1,6 @@
 #include "forward/Constraints.h"
 
+#include "forward/ParameterFile.h"
 #include "forward/Scene.h"
 
 #include <deal.II/base/function.h>
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <stdexcept>
 
 namespace jointcal
 {
@@ -67,7 +67,8 @@ namespace jointcal
               }
           }
     if (rows.empty())
-      throw std::logic_error("remove_mean_in_plane_motion: the boundary part has no faces");
+      throw InputError("supports: boundary part " + std::to_string(boundary) +
+                       " has no faces to remove the in-plane rigid motions on (a mesh without a flat bottom?)");
 
     // Pivots: the u_x and the u_y dof of largest weight, and the u_y dof that best separates the
     // moment from the u_y mean (the largest 2 × 2 minor); then u_pivots = −C_pivots⁻¹ C_others u_others.
@@ -84,7 +85,8 @@ namespace jointcal
       if (component[i] == uy && i != b && std::abs(rows[b][1] * row[2] - row[1] * rows[b][2]) > minor)
         minor = std::abs(rows[b][1] * row[2] - row[1] * rows[b][2]), r = i;
     if (!(wa > 0 && wb > 0 && minor > 0))
-      throw std::logic_error("remove_mean_in_plane_motion: the boundary part cannot fix the in-plane motions");
+      throw InputError("supports: boundary part " + std::to_string(boundary) +
+                       " cannot fix the in-plane rigid motions (its faces are degenerate or on one line)");
     const types::global_dof_index pivots[3] = {a, b, r};
     Tensor<2, 3> C;
     for (unsigned int k = 0; k < 3; ++k)
@@ -94,7 +96,8 @@ namespace jointcal
     for (const auto p : pivots)
       {
         if (c.is_constrained(p))
-          throw std::logic_error("remove_mean_in_plane_motion: a pivot dof is already constrained");
+          throw InputError("supports: a dof of boundary part " + std::to_string(boundary) +
+                           " chosen to fix the in-plane motions is already constrained (hanging nodes on the face?)");
         c.add_line(p);
       }
     for (const auto &[i, row] : rows)

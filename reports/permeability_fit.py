@@ -18,10 +18,13 @@ def text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def draw_recorded(ax, c, name):
-    """The recorded force against time, the segments shaded, the unloading marked as cut."""
-    r = c["recorded"]
-    ax.plot(r["time_s"][()], r["force_uN"][()], "-", lw=0.8, color="k", label=f"{name} as recorded")
+def draw_recorded(ax, curves):
+    """Every curve's recorded force against time; the first's segments shaded (the unloading cut)
+    and its contact point in the title."""
+    for c in curves:
+        r = c["recorded"]
+        ax.plot(r["time_s"][()], r["force_uN"][()], "-", lw=0.8, label=f"{text(c.attrs['name'])} as recorded")
+    c = curves[0]
     for segment, colour in SEGMENTS:
         n = c.attrs[f"{segment}_samples"]
         if n > 0:
@@ -31,7 +34,7 @@ def draw_recorded(ax, c, name):
     ax.set_ylabel("force as recorded [uN]")
     method = text(c.attrs["contact_point_method"])
     depth = c.attrs["contact_point_recorded_depth_um"]
-    title = f"contact point ({method}): recorded depth {depth:.4g} um"
+    title = f"{text(c.attrs['name'])}: contact point ({method}) at recorded depth {depth:.4g} um"
     if "contact_point_uncertainty95_um" in c.attrs:
         title += f" +- {c.attrs['contact_point_uncertainty95_um']:.2g}"
     ax.set_title(title, fontsize=8)
@@ -46,7 +49,7 @@ def main(result, figure):
         n = 2 + has_profile + (1 if recorded else 0)
         fig, axes = plt.subplots(1, n, figsize=(5 * n, 4.2))
         if recorded:
-            draw_recorded(axes[0], recorded[0], text(recorded[0].attrs["name"]))
+            draw_recorded(axes[0], recorded)
             axes = axes[1:]
         for c in curves:
             name = text(c.attrs["name"])

@@ -159,6 +159,8 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
 // quadrature points of the cells around it is singular, several times the largest cell mean of
 // the mesh (MODEL.md: 29 against 5.4 kPa·s at Δt = 0.01 s). Averaged, the reaction is a uniform
 // traction on the bottom face, and no bottom-cell point exceeds that largest cell mean by much.
+// Measured: 1.37 (averaged; 4.76 against 3.47 kPa·s) and 5.4 (pinned; 28.0 against 5.21 kPa·s);
+// the bounds 1.5 and 3 lie between the two with a margin of a tenth and of a half.
 TEST(Humerus, AveragedSupportsSpreadTheLateralReaction)
 {
   double ratio[2] = {0, 0};

@@ -214,14 +214,46 @@ TEST(IndentationReader, DetectsTheContactPointFromTheForce)
       // Force noise SD: 0.3 % of the noise-free peak (≈ the measured one).
       const double sd = 0.003 * c.peak_force_nN;
       noise_sum += e.noise_nN / sd;
-      // Baseline 2000 nN + 5 nN/s × 2 s at contact, to within 4 SDs of a mean of the approach.
-      EXPECT_NEAR(e.baseline_nN, 2010.0, 4 * sd / std::sqrt(double(e.approach_samples))) << seed;
+      // Baseline 2000 nN + 5 nN/s × 2 s at contact, to within twice its reported 95 % uncertainty.
+      EXPECT_NEAR(e.baseline_nN, 2010.0, 2 * e.baseline_uncertainty_nN) << seed;
       EXPECT_NEAR(c.contact_time_s, 2.0, 3 * e.uncertainty_um / 0.22) << seed;
     }
   // 95 % intervals: at least 34 of 40 (the binomial 1 % quantile) contain the truth.
   std::printf("contact point within its 95 %% uncertainty in %u of %u draws\n", covered, draws);
   EXPECT_GE(covered, 34u);
   EXPECT_NEAR(noise_sum / draws, 1.0, 0.1);
+}
+
+// A tip resting on the surface before contact with a noisy depth signal (crossing zero many
+// times), and a one-sample glitch inside the hold: the contact is where the depth leaves zero for
+// good, and the hold is not cut at the glitch.
+TEST(IndentationReader, NoisyRestingApproachAndHoldGlitch)
+{
+  Sampling s = instrument_sampling(3);
+  s.approach_start_depth_um = 0; // resting at the surface for 2 s
+  s.depth_noise_um = 0.002;
+  s.unload_s = 0;
+  s.depth_offset_um = 0;
+  const MaterialParameters m = instrument_material();
+  const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 239.0};
+  const UnitInterval rule(24);
+  IndentationCurve c = synthetic_curve("resting", s, 239.0, [&](double t) {
+    return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
+  });
+  const std::size_t glitch = std::size_t(50 * s.rate_hz); // inside the hold (22-82 s)
+  c.depth_um[glitch] -= 0.5;
+  const std::size_t recorded = c.time_s.size();
+  IndentationCurve by_depth = c;
+  prepare_curve(by_depth, depth_zero, 10);
+  EXPECT_FALSE(by_depth.prepared.segments.unloading_found());
+  EXPECT_EQ(by_depth.time_s.size(), recorded);
+  // The depth's own zero: the last zero crossing before the ramp, within a few noise samples of 2 s.
+  EXPECT_NEAR(by_depth.time_s[by_depth.contact], 2.0, 0.1);
+  EXPECT_NEAR(by_depth.contact_time_s, 2.0, 0.05);
+  prepare_curve(c, {}, 10);
+  ASSERT_TRUE(c.prepared.contact_estimate);
+  EXPECT_NEAR(c.prepared.contact_estimate->depth_um, 0.0, 2 * c.prepared.contact_estimate->uncertainty_um);
+  EXPECT_NEAR(c.contact_time_s, 2.0, 0.05);
 }
 
 TEST(IndentationReader, BadInputNamesFileAndLine)
@@ -233,6 +265,10 @@ TEST(IndentationReader, BadInputNamesFileAndLine)
             dir + "u.csv:1: unknown unit 'h' in column 'time_h' (known: s, ms)");
   EXPECT_EQ(error_of("ub.txt", "Time (min)\tDepth (nm)\tLoad (\xB5N)\n"),
             dir + "ub.txt:1: unknown unit 'min' in column 'Time (min)' (known: s, ms)");
+  EXPECT_EQ(error_of("ul.txt", "Time (s)\tDepth (nm)\tLoad (\xB5N)\n0\t1\tx\n"),
+            dir + "ul.txt:2: column 'Load (uN)': 'x' is not a number");
+  EXPECT_EQ(error_of("np.txt", "Number of Points = 99999999999999999999\nTime (s)\tDepth (nm)\tLoad (uN)\n"),
+            dir + "np.txt:1: 'Number of Points = 99999999999999999999' is not a count of rows");
   EXPECT_EQ(error_of("s.csv", "time,depth_um,force_uN\n"),
             dir + "s.csv:1: column 'time' has no unit (e.g. time_s or time (s))");
   EXPECT_EQ(error_of("two.csv", "time_s,depth_um,force_uN,load_nN\n"),

@@ -246,7 +246,7 @@ TEST(PermeabilityFit, FitsAnInstrumentExportEndToEnd)
   std::vector<IndentationCurve> curves = read_indentation_curves(file, radius);
   prepare_curve(curves[0], {}, 10);
   ASSERT_TRUE(curves[0].prepared.contact_estimate);
-  EXPECT_NEAR(curves[0].prepared.contact_estimate->depth_um, 0.15, 0.02);
+  EXPECT_NEAR(curves[0].prepared.contact_estimate->depth_um, 0.15, 2 * curves[0].prepared.contact_estimate->uncertainty_um);
   EXPECT_TRUE(curves[0].prepared.segments.unloading_found());
 
   PermeabilityFitOptions o;

@@ -12,15 +12,6 @@ namespace jointcal
 {
   using namespace dealii;
 
-  HumerusSupports parse_humerus_supports(const std::string &name)
-  {
-    if (name == "averaged")
-      return HumerusSupports::averaged;
-    if (name == "pinned")
-      return HumerusSupports::pinned;
-    throw InputError("option --supports: unknown supports '" + name + "' (known: averaged, pinned)");
-  }
-
   std::string to_string(const HumerusSupports s) { return s == HumerusSupports::averaged ? "averaged" : "pinned"; }
 
   void HumerusCycleParameters::validate() const

@@ -36,7 +36,6 @@ namespace jointcal
     averaged,
     pinned
   };
-  HumerusSupports parse_humerus_supports(const std::string &name); // throws InputError naming the option
   std::string to_string(HumerusSupports s);
 
   struct HumerusCycleParameters

@@ -104,6 +104,7 @@ namespace jointcal
     const GrowthFitResult r = fit_growth(model, targets, s.fit, &journal);
 
     in.command_line = command_line, in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
+    in.supports = to_string(s.scene.supports), in.drainage = s.scene.drainage;
     in.targets = targets, in.model = s.model, in.options = s.fit;
     in.reference_kb = s.reference_kb, in.reference_km = s.reference_km;
     in.permeability_um2 = c.material.initial_permeability;

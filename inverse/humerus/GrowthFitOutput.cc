@@ -107,6 +107,8 @@ namespace jointcal
     auto g = h5.create_group("inputs");
     g.set_attribute("command_line", in.command_line);
     g.set_attribute("mesh", in.mesh.empty() ? std::string("(idealised humerus)") : in.mesh);
+    g.set_attribute("supports", in.supports);
+    g.set_attribute("drainage", in.drainage);
     g.set_attribute("configuration", in.configuration.empty() ? std::string("(embedded defaults)") : in.configuration);
     g.set_attribute("targets", in.targets.source);
     g.set_attribute("se_unit", in.targets.unit);

@@ -17,6 +17,7 @@ namespace jointcal
   struct GrowthFitInputs
   {
     std::string command_line, mesh, configuration, mean_maps; // mean_maps: heatmap_means.h5 or empty
+    std::string supports, drainage;                            // of the humerus scene
     GrowthTargets targets;
     GrowthModelSettings model;
     GrowthFitOptions options;

@@ -11,8 +11,9 @@ namespace jointcal
       ->check(CLI::ExistingFile);
     cmd.add_option("--grid-scale", scene.grid_scale, "mesh coordinates x this (default 2.5)");
     cmd.add_option("--drainage", scene.drainage, "faces with p = 0: 'shaft and head' (default) | everywhere | bottom");
-    const std::map<std::string, HumerusSupports> supports = {{"averaged", HumerusSupports::averaged},
-                                                             {"pinned", HumerusSupports::pinned}};
+    std::map<std::string, HumerusSupports> supports;
+    for (const HumerusSupports s : {HumerusSupports::averaged, HumerusSupports::pinned})
+      supports[to_string(s)] = s; // the names the results record
     cmd.add_option("--supports", scene.supports,
                    "in-plane supports of the bottom face: averaged (default; rigid motions removed on average) | "
                    "pinned (two vertices; the lateral load through one vertex)")

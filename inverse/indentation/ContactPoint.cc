@@ -178,6 +178,9 @@ namespace jointcal
           throw InputError(at + "contact point: too few samples (" + std::to_string(hi - lo + 1) +
                            ") in the onset of the ramp to fit the Hertzian onset");
         const Onset onset = fit_onset(d, y, lo, hi);
+        if (!(onset.A > 0) || !std::isfinite(onset.sd_d0) || !std::isfinite(onset.sd_b))
+          throw InputError(at + "contact point: the ramp's onset does not fit F = b + A (d - d0)^1.5 (no rising force "
+                                "to locate d0 by); give contact_point_um in --metadata or use --contact-point depth");
         d0 = onset.d0;
         local_offset = onset.b;
         e.depth_um = onset.d0;

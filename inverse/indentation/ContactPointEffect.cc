@@ -60,12 +60,15 @@ namespace jointcal
             !(e->uncertainty_um > 0))
           continue;
         const CurveRows rows{c, first, Eigen::Index(curves[c].fitted_samples())};
+        // The baseline is uncertain only when the onset fit gave it (not from --metadata or none).
+        const bool baseline_detected = curves[c].prepared.baseline_source == BaselineSource::detected;
         // Derivatives of the estimates by the contact depth and by the baseline force, each a
         // central difference over its 95 % half-width u: g = (step(+u) − step(−u)) / 2 per u.
         Eigen::VectorXd g[2];
         try
           {
-            for (unsigned int which = 0; which < 2; ++which)
+            g[1] = Eigen::VectorXd::Zero(parameters);
+            for (unsigned int which = 0; which < (baseline_detected ? 2u : 1u); ++which)
               {
                 const double u = which == 0 ? e->uncertainty_um : e->baseline_uncertainty_nN;
                 auto moved = [&](double sign) {

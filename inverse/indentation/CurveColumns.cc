@@ -33,24 +33,6 @@ namespace jointcal
       return s;
     }
 
-    // µ in UTF-8 (U+00B5 micro sign, U+03BC Greek mu) or Latin-1 (0xB5) → u.
-    std::string ascii_micro(const std::string &unit)
-    {
-      std::string out;
-      for (std::size_t i = 0; i < unit.size(); ++i)
-        {
-          const unsigned char c = static_cast<unsigned char>(unit[i]);
-          const unsigned char next = i + 1 < unit.size() ? static_cast<unsigned char>(unit[i + 1]) : 0;
-          if ((c == 0xC2 && next == 0xB5) || (c == 0xCE && next == 0xBC))
-            out += 'u', ++i;
-          else if (c == 0xB5)
-            out += 'u';
-          else
-            out += char(c);
-        }
-      return out;
-    }
-
     std::string trim(const std::string &s)
     {
       const auto b = s.find_first_not_of(" \t");
@@ -58,11 +40,10 @@ namespace jointcal
       return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
     }
 
-    // (name, unit, how the unit was written) of a header cell: `name (unit)`, `name [unit]` or `name_unit`.
+    // The name and unit of a header cell: `name (unit)`, `name [unit]` or `name_unit`.
     struct NameAndUnit
     {
       std::string name, unit;
-      bool bracketed = false;
     };
 
     NameAndUnit split_name_and_unit(const std::string &cell)
@@ -73,12 +54,12 @@ namespace jointcal
           {
             const auto b = c.rfind(open);
             if (b != std::string::npos)
-              return {lower(trim(c.substr(0, b))), ascii_micro(trim(c.substr(b + 1, c.size() - b - 2))), true};
+              return {lower(trim(c.substr(0, b))), ascii_micro(trim(c.substr(b + 1, c.size() - b - 2)))};
           }
       const auto underscore = c.rfind('_');
       if (underscore == std::string::npos)
-        return {lower(c), "", false};
-      return {lower(c.substr(0, underscore)), ascii_micro(c.substr(underscore + 1)), false};
+        return {lower(c), ""};
+      return {lower(c.substr(0, underscore)), ascii_micro(c.substr(underscore + 1))};
     }
 
     const QuantityNames *named(const std::string &name)
@@ -89,6 +70,23 @@ namespace jointcal
       return nullptr;
     }
   } // namespace
+
+  std::string ascii_micro(const std::string &unit)
+  {
+    std::string out;
+    for (std::size_t i = 0; i < unit.size(); ++i)
+      {
+        const unsigned char c = static_cast<unsigned char>(unit[i]);
+        const unsigned char next = i + 1 < unit.size() ? static_cast<unsigned char>(unit[i + 1]) : 0;
+        if ((c == 0xC2 && next == 0xB5) || (c == 0xCE && next == 0xBC))
+          out += 'u', ++i;
+        else if (c == 0xB5)
+          out += 'u';
+        else
+          out += char(c);
+      }
+    return out;
+  }
 
   const char *to_string(const CurveQuantity q)
   {

@@ -23,6 +23,8 @@ namespace jointcal
     double factor = 1; // to s, µm or nN
   };
 
+  // The text with µ in UTF-8 (U+00B5 micro sign, U+03BC Greek mu) or Latin-1 (0xB5) written as u.
+  std::string ascii_micro(const std::string &text);
   // Whether a header cell names one of the three quantities, ignoring its unit.
   bool names_curve_quantity(const std::string &cell);
   // The quantity and unit factor of a header cell; nullopt when it names none of them (another

@@ -74,7 +74,8 @@ namespace jointcal
     auto s = std::make_shared<ForwardIndentationSettings>();
     auto *cmd = forward.add_subcommand("indentation", "a ramp-hold spherical indentation curve, sampled with noise, as CSV");
     cmd->add_option("--model", s->model, "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
-    cmd->add_option("--csv", s->csv, "output file")->required();
+    cmd->add_option("--output,--csv", s->csv, "output file (the project CSV or, with --format triboscan, the export)")
+      ->required();
     cmd->add_option("--format", s->format, "csv (the project CSV, default) | triboscan (a TriboScan text export)");
     cmd->add_option("--name", s->name, "curve name (the `curve` column)");
     cmd->add_option("--K0", s->material.initial_permeability, "permeability K0 [um^2]");

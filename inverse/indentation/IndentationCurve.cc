@@ -41,9 +41,11 @@ namespace jointcal
     }
 
     // The unloading: where the depth, after reaching its hold, falls below the hold level for good.
-    // The hold level is the median depth of the plateau; a sample belongs to the hold while it stays
-    // within 5 robust SDs of the depth noise (at least 0.1 % of the depth range) of that level.
-    // Returns the first sample of the unloading (the size when there is none).
+    // The plateau starts at the first sample within 1 % of the depth range of the largest depth and
+    // ends at the last within 5 %; the hold level is its median depth, and the hold ends at its last
+    // sample within 5 robust SDs of the depth noise (at least 0.1 % of the range) of that level, so
+    // that a glitch inside the hold does not end it. Returns the first sample of the unloading (the
+    // size when there is none).
     std::size_t unloading_start(const IndentationCurve &c, std::size_t &plateau)
     {
       const std::vector<double> &d = c.depth_um;
@@ -52,20 +54,19 @@ namespace jointcal
       if (!(range > 0))
         throw InputError(at(c, n - 1) + "the depth never changes: no ramp");
       plateau = std::find_if(d.begin(), d.end(), [&](double x) { return x >= d_max - 0.01 * range; }) - d.begin();
-      std::size_t exit = plateau;
-      while (exit < n && d[exit] >= d_max - 0.05 * range)
-        ++exit;
-      if (exit == n)
+      std::size_t end = n; // one past the plateau's last sample
+      while (d[end - 1] < d_max - 0.05 * range)
+        --end;
+      if (end == n)
         return n;
-      const double level = median(std::vector<double>(d.begin() + plateau, d.begin() + exit));
+      const double level = median(std::vector<double>(d.begin() + plateau, d.begin() + end));
       std::vector<double> deviation;
-      for (std::size_t i = plateau; i < exit; ++i)
+      for (std::size_t i = plateau; i < end; ++i)
         deviation.push_back(std::abs(d[i] - level));
       const double tolerance = std::max(5 * 1.4826 * median(deviation), 1e-3 * range);
-      std::size_t last = exit;
-      while (last > plateau + 1 && d[last - 1] < level - tolerance)
-        --last;
-      return last;
+      while (end > plateau + 1 && d[end - 1] < level - tolerance)
+        --end;
+      return end;
     }
 
     void cut_from(IndentationCurve &c, std::size_t from)
@@ -80,20 +81,21 @@ namespace jointcal
     void derive_ramp_history(IndentationCurve &c, const std::size_t min_hold_samples)
     {
       const std::size_t n = c.time_s.size();
-      c.contact = std::find_if(c.depth_um.begin(), c.depth_um.end(), [](double d) { return d > 0; }) - c.depth_um.begin();
-      if (c.contact == n)
+      const double h_max = *std::max_element(c.depth_um.begin(), c.depth_um.end());
+      if (!(h_max > 0))
         throw InputError(at(c, n - 1) + "the depth never exceeds the contact point: no contact");
       // The ramp ends at the first sample within 1 % of the largest depth; the hold follows.
-      const double h_max = *std::max_element(c.depth_um.begin(), c.depth_um.end());
       c.peak = std::find_if(c.depth_um.begin(), c.depth_um.end(), [&](double d) { return d >= 0.99 * h_max; }) -
                c.depth_um.begin();
+      // Contact: the first sample after the last one at or above the surface before the ramp's end
+      // (a noisy depth resting at the surface crosses zero many times).
+      c.contact = c.peak;
+      while (c.contact > 0 && c.depth_um[c.contact - 1] > 0)
+        --c.contact;
       if (c.peak + 1 >= n)
         throw InputError(at(c, n - 1) + "no hold: the depth rises until the last sample");
       if (c.peak <= c.contact)
         throw InputError(at(c, c.peak) + "no ramp: the depth jumps to its maximum at the first contact sample");
-      if (c.hold_samples() < min_hold_samples)
-        throw InputError(at(c, n - 1) + std::to_string(c.hold_samples()) + " hold samples; the fit needs at least " +
-                         std::to_string(min_hold_samples));
       double hold = 0;
       for (std::size_t i = c.peak; i < n; ++i)
         hold += c.depth_um[i];
@@ -111,6 +113,9 @@ namespace jointcal
       // The peak sample: the one nearest the end of the idealised ramp.
       while (c.peak + 2 < n && std::abs(c.time_s[c.peak + 1] - c.peak_time_s) < std::abs(c.time_s[c.peak] - c.peak_time_s))
         ++c.peak;
+      if (c.hold_samples() < min_hold_samples)
+        throw InputError(at(c, n - 1) + std::to_string(c.hold_samples()) + " hold samples; the fit needs at least " +
+                         std::to_string(min_hold_samples));
       c.peak_force_nN = c.force_nN[c.peak];
       if (!(c.peak_force_nN > 0))
         throw InputError(at(c, c.peak) + "the force at the end of the ramp is not positive");
@@ -121,6 +126,19 @@ namespace jointcal
 
     constexpr std::size_t min_hold_for_moved_contact = 1;
   } // namespace
+
+  std::string to_string(const ContactSource s)
+  {
+    return s == ContactSource::detected ? "detected" : s == ContactSource::metadata ? "metadata" : "recorded depth zero";
+  }
+
+  std::string to_string(const BaselineSource s)
+  {
+    return s == BaselineSource::detected        ? "detected"
+           : s == BaselineSource::approach_mean ? "approach mean"
+           : s == BaselineSource::metadata      ? "metadata"
+                                                : "none";
+  }
 
   void prepare_curve(IndentationCurve &c, const CurveCorrections &corrections, const std::size_t min_hold_samples)
   {
@@ -144,6 +162,7 @@ namespace jointcal
     if (c.metadata.contact_point_um)
       {
         p.contact_shift_um = *c.metadata.contact_point_um;
+        p.contact_source = ContactSource::metadata;
         p.notes.push_back(format("contact point from the metadata: recorded depth %.4g um", p.contact_shift_um));
       }
     else if (corrections.contact_point == ContactPointMethod::detect)
@@ -151,6 +170,7 @@ namespace jointcal
         const ContactPointEstimate e = detect_contact_point(c.time_s, c.depth_um, c.force_nN, plateau + 1, where);
         p.contact_estimate = e;
         p.contact_shift_um = e.depth_um;
+        p.contact_source = ContactSource::detected;
         p.notes.push_back(format("contact point detected at recorded depth %.4g +- %.2g um (95 %%; Hertzian onset, "
                                  "force departs from the baseline at %.4g um)",
                                  e.depth_um, e.uncertainty_um, e.departure_depth_um));
@@ -159,12 +179,16 @@ namespace jointcal
                             "alone, and no noise or drift is estimated from an approach");
       }
     if (c.metadata.baseline_force_nN)
-      p.baseline_nN = *c.metadata.baseline_force_nN;
+      {
+        p.baseline_nN = *c.metadata.baseline_force_nN;
+        p.baseline_source = BaselineSource::metadata;
+      }
     else if (corrections.baseline == BaselineMethod::approach)
       {
         if (p.contact_estimate)
           {
             p.baseline_nN = p.contact_estimate->baseline_nN;
+            p.baseline_source = BaselineSource::detected;
             const ContactPointEstimate &e = *p.contact_estimate;
             if (e.approach_samples > 0)
               p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted (approach: %zu samples, noise "
@@ -185,6 +209,7 @@ namespace jointcal
             if (before >= 2)
               {
                 p.baseline_nN = sum / before;
+                p.baseline_source = BaselineSource::approach_mean;
                 p.notes.push_back(format("baseline %.4g uN (mean of the %zu samples before contact) subtracted",
                                          1e-3 * p.baseline_nN, before));
               }

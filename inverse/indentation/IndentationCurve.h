@@ -40,6 +40,23 @@ namespace jointcal
     BaselineMethod baseline = BaselineMethod::approach;
   };
 
+  // Where a prepared curve's contact point and baseline came from.
+  enum class ContactSource
+  {
+    recorded_depth_zero,
+    detected,
+    metadata
+  };
+  enum class BaselineSource
+  {
+    none,
+    detected,      // the Hertzian onset fit's (ContactPoint.h)
+    approach_mean, // the mean force before the recorded depth's zero
+    metadata
+  };
+  std::string to_string(ContactSource s);
+  std::string to_string(BaselineSource s);
+
   // A run of samples [begin, end) of one kind, with its start and end times [s].
   struct Segment
   {
@@ -59,6 +76,8 @@ namespace jointcal
   {
     CurveSegments segments;
     std::optional<ContactPointEstimate> contact_estimate; // when detected from the force
+    ContactSource contact_source = ContactSource::recorded_depth_zero;
+    BaselineSource baseline_source = BaselineSource::none;
     double contact_shift_um = 0;  // subtracted from the recorded depth (the contact point)
     double baseline_nN = 0;       // subtracted from the recorded force
     std::vector<std::string> notes;

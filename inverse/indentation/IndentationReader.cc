@@ -134,7 +134,10 @@ namespace jointcal
         std::smatch m;
         if (std::regex_match(t, m, points_declaration))
           {
-            declared_points = std::stoul(m[1]);
+            double count = 0;
+            if (!parse_number(m[1], count) || count > 1e12)
+              throw InputError(csv_where(file, line_no) + "'" + t + "' is not a count of rows");
+            declared_points = std::size_t(count);
             points_line = line_no;
             continue;
           }
@@ -143,7 +146,8 @@ namespace jointcal
           {
             h.line = line_no;
             h.delimiter = delimiter;
-            h.cells = split_cells(text, delimiter);
+            for (const auto &cell : split_cells(text, delimiter))
+              h.cells.push_back(ascii_micro(cell)); // messages quote the header in plain ASCII
             break;
           }
         if (all_numbers(text))

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <memory>
 #include <numeric>
+#include <tuple>
 
 namespace jointcal
 {
@@ -35,33 +36,39 @@ namespace jointcal
     ProfileState state_of(const PermeabilityProblem &p, double rss) { return {{{p.theta[0], p.theta[1], p.theta[2]}}, p.scales, rss}; }
 
     // "unimodal" when the profile (x increasing) rises from its minimum outwards, falling nowhere by
-    // more than half a residual variance s²; else where its second valley is and how high it lies
-    // above the minimum, in units of s² (the 95 % set ends at χ²₁(0.95) = 3.84).
+    // more than half a residual variance s² (or 1e-9 of its range when s² is 0); else where its
+    // second valley is and how high it lies above the minimum, in units of s² (the 95 % set ends at
+    // χ²₁(0.95) = 3.84). A valley more than 100 s² above the minimum is far outside any confidence
+    // set: the profile is then called unimodal near its minimum, and the valley is named.
     std::string profile_shape(const std::vector<double> &x, const std::vector<double> &y, const double s2)
     {
       const std::size_t m = std::min_element(y.begin(), y.end()) - y.begin();
-      auto valley = [&](long step) -> std::string {
+      const double range = *std::max_element(y.begin(), y.end()) - y[m];
+      const double tolerance = std::max(0.5 * s2, 1e-9 * range), unit = s2 > 0 ? s2 : 1.0;
+      auto valley = [&](long step) -> std::pair<long, double> {
         double highest = y[m];
         for (long j = long(m) + step; j >= 0 && j < long(y.size()); j += step)
           {
-            if (y[j] < highest - 0.5 * s2)
+            if (y[j] < highest - tolerance)
               {
                 long low = j;
                 while (low + step >= 0 && low + step < long(y.size()) && y[low + step] <= y[low])
                   low += step;
-                char text[200];
-                std::snprintf(text, sizeof text,
-                              "not unimodal: a second valley at log10 K0 = %.3f, %.3g residual variances above the "
-                              "minimum",
-                              x[low], (y[low] - y[m]) / s2);
-                return text;
+                return {low, (y[low] - y[m]) / unit};
               }
             highest = std::max(highest, y[j]);
           }
-        return "";
+        return {-1, 0.0};
       };
-      const std::string right = valley(1), left = valley(-1);
-      return !right.empty() ? right : !left.empty() ? left : "unimodal";
+      auto [low, height] = valley(1);
+      if (low < 0)
+        std::tie(low, height) = valley(-1);
+      if (low < 0)
+        return "unimodal";
+      char text[240];
+      std::snprintf(text, sizeof text, "%s a second valley at log10 K0 = %.3f, %.3g residual variances above the minimum",
+                    height > 100 ? "unimodal near its minimum; far from it" : "not unimodal:", x[low], height);
+      return text;
     }
 
     // Point i of n evenly spaced over [lo, hi] (the start scan and the profile grid).

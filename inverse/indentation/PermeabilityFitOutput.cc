@@ -33,22 +33,19 @@ namespace jointcal
       return k == 0 ? s.approach : k == 1 ? s.ramp : k == 2 ? s.hold : s.unloading;
     }
 
-    // How the contact point was set: detected (with its estimate), or given.
-    std::string contact_method(const CurvePreparation &p)
-    {
-      return p.contact_estimate ? "detected" : p.contact_shift_um != 0 ? "metadata" : "recorded depth zero";
-    }
   } // namespace
 
   void print_curve_preparation(const IndentationCurve &c, std::FILE *out)
   {
     std::fprintf(out, "curve %s (%s, %s):", c.name.c_str(), c.source.c_str(), c.format.c_str());
+    const char *separator = "";
     for (unsigned int k = 0; k < 4; ++k)
       {
         const Segment &s = segment(c.prepared.segments, k);
         if (s.samples() > 0)
-          std::fprintf(out, "%s %s %.4g-%.4g s (%zu samples%s)", k == 0 ? "" : ",", segment_names[k], s.start_s, s.end_s,
+          std::fprintf(out, "%s %s %.4g-%.4g s (%zu samples%s)", separator, segment_names[k], s.start_s, s.end_s,
                        s.samples(), k == 3 ? ", cut" : "");
+        separator = s.samples() > 0 ? "," : separator;
       }
     std::fprintf(out, "\n");
     for (const auto &n : c.prepared.notes)
@@ -208,11 +205,12 @@ namespace jointcal
             g.set_attribute(std::string(segment_names[k]) + "_end_s", s.end_s);
             g.set_attribute(std::string(segment_names[k]) + "_samples", unsigned(s.samples()));
           }
-        g.set_attribute("contact_point_method", contact_method(f.prepared));
+        g.set_attribute("contact_point_method", to_string(f.prepared.contact_source));
         g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
         if (f.prepared.contact_estimate)
           g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
         g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
+        g.set_attribute("baseline_source", to_string(f.prepared.baseline_source));
         std::string notes;
         for (const auto &n : f.prepared.notes)
           notes += n + "\n";
@@ -268,14 +266,15 @@ namespace jointcal
     for (const auto &f : r.curves)
       {
         nlohmann::json curve = {{"name", f.name}, {"source", f.source}, {"format", f.format},
-                                {"baseline_uN", 1e-3 * f.prepared.baseline_nN}, {"notes", f.prepared.notes},
+                                {"baseline_uN", 1e-3 * f.prepared.baseline_nN},
+                                {"baseline_source", to_string(f.prepared.baseline_source)}, {"notes", f.prepared.notes},
                                 {"hold_relaxation", f.hold_relaxation}, {"peak_factor", f.peak_factor}};
         for (unsigned int k = 0; k < 4; ++k)
           {
             const Segment &s = segment(f.prepared.segments, k);
             curve["segments"][segment_names[k]] = {{"start_s", s.start_s}, {"end_s", s.end_s}, {"samples", s.samples()}};
           }
-        curve["contact_point"] = {{"method", contact_method(f.prepared)},
+        curve["contact_point"] = {{"method", to_string(f.prepared.contact_source)},
                                   {"recorded_depth_um", f.prepared.contact_shift_um}};
         if (f.prepared.contact_estimate)
           {

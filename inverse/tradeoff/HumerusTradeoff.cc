@@ -114,6 +114,7 @@ namespace jointcal
         auto in = h5.create_group("inputs");
         in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
         in.set_attribute("supports", to_string(s.scene.supports));
+        in.set_attribute("drainage", s.scene.drainage);
         in.set_attribute("kb_per_s", kb), in.set_attribute("km_per_kPa_s", km);
         in.set_attribute("horizon_cycles", s.model.horizon_cycles), in.set_attribute("epochs", s.model.epochs);
         in.set_attribute("response_seconds", t.response_seconds);
