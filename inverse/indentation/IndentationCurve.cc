@@ -140,88 +140,105 @@ namespace jointcal
                                                 : "none";
   }
 
+  namespace
+  {
+    // 1. The unloading and anything after it are cut; returns the plateau's first sample.
+    std::size_t cut_unloading(IndentationCurve &c)
+    {
+      std::size_t plateau = 0;
+      const std::size_t unload = unloading_start(c, plateau);
+      c.prepared.segments.unloading = segment(c, unload, c.time_s.size());
+      if (unload < c.time_s.size())
+        {
+          c.prepared.notes.push_back(format("unloading from t = %.4g s (%zu samples to t = %.4g s) cut",
+                                            c.time_s[unload], c.time_s.size() - unload, c.time_s.back()));
+          cut_from(c, unload);
+        }
+      return plateau;
+    }
+
+    // 2. The contact point: the metadata's, else detected from the force on samples [0, ramp_end),
+    // else the recorded depth's zero.
+    void set_contact_point(IndentationCurve &c, const ContactPointMethod method, const std::size_t ramp_end)
+    {
+      CurvePreparation &p = c.prepared;
+      if (c.metadata.contact_point_um)
+        {
+          p.contact_shift_um = *c.metadata.contact_point_um;
+          p.contact_source = ContactSource::metadata;
+          p.notes.push_back(format("contact point from the metadata: recorded depth %.4g um", p.contact_shift_um));
+          return;
+        }
+      if (method != ContactPointMethod::detect)
+        return;
+      const ContactPointEstimate e = detect_contact_point(c.time_s, c.depth_um, c.force_nN, ramp_end, at(c, 0));
+      p.contact_estimate = e;
+      p.contact_shift_um = e.depth_um;
+      p.contact_source = ContactSource::detected;
+      p.notes.push_back(format("contact point detected at recorded depth %.4g +- %.2g um (95 %%; Hertzian onset, "
+                               "force departs from the baseline at %.4g um)",
+                               e.depth_um, e.uncertainty_um, e.departure_depth_um));
+      if (e.approach_samples == 0)
+        p.notes.push_back("fewer than 10 approach samples before contact: the baseline is the onset fit's offset "
+                          "alone, and no noise or drift is estimated from an approach");
+    }
+
+    // 3. The baseline force: the metadata's, else the onset fit's at contact (a detected contact
+    // point), else the mean force before the contact point, else none.
+    void set_baseline(IndentationCurve &c, const BaselineMethod method)
+    {
+      CurvePreparation &p = c.prepared;
+      if (c.metadata.baseline_force_nN)
+        {
+          p.baseline_nN = *c.metadata.baseline_force_nN;
+          p.baseline_source = BaselineSource::metadata;
+          return;
+        }
+      if (method != BaselineMethod::approach)
+        return;
+      if (p.contact_estimate)
+        {
+          const ContactPointEstimate &e = *p.contact_estimate;
+          p.baseline_nN = e.baseline_nN;
+          p.baseline_source = BaselineSource::detected;
+          if (e.approach_samples > 0)
+            p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted (approach: %zu samples, noise "
+                                     "SD %.3g uN, drift %.2g +- %.2g uN/s, not corrected)",
+                                     1e-3 * p.baseline_nN, 1e-3 * e.baseline_uncertainty_nN, e.approach_samples,
+                                     1e-3 * e.noise_nN, 1e-3 * e.baseline_slope_nN_per_s,
+                                     1e-3 * e.baseline_slope_uncertainty_nN_per_s));
+          else
+            p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted", 1e-3 * p.baseline_nN,
+                                     1e-3 * e.baseline_uncertainty_nN));
+          return;
+        }
+      double sum = 0;
+      std::size_t before = 0;
+      for (std::size_t i = 0; i < c.time_s.size() && c.depth_um[i] - p.contact_shift_um <= 0; ++i)
+        sum += c.force_nN[i], ++before;
+      if (before < 2)
+        return;
+      p.baseline_nN = sum / before;
+      p.baseline_source = BaselineSource::approach_mean;
+      p.notes.push_back(
+        format("baseline %.4g uN (mean of the %zu samples before contact) subtracted", 1e-3 * p.baseline_nN, before));
+    }
+  } // namespace
+
   void prepare_curve(IndentationCurve &c, const CurveCorrections &corrections, const std::size_t min_hold_samples)
   {
     if (c.time_s.size() < 3)
       throw InputError(at(c, c.time_s.size()) + std::to_string(c.time_s.size()) + " samples: no ramp and hold");
     CurvePreparation &p = c.prepared;
     p.recorded_time_s = c.time_s, p.recorded_depth_um = c.depth_um, p.recorded_force_nN = c.force_nN;
-    // 1. The unloading and anything after it is cut.
-    std::size_t plateau = 0;
-    const std::size_t unload = unloading_start(c, plateau);
-    p.segments.unloading = segment(c, unload, c.time_s.size());
-    if (unload < c.time_s.size())
-      {
-        p.notes.push_back(format("unloading from t = %.4g s (%zu samples to t = %.4g s) cut", c.time_s[unload],
-                                 c.time_s.size() - unload, c.time_s.back()));
-        cut_from(c, unload);
-      }
-
-    // 2. Contact point and baseline force: the metadata's, else detected or the depth's zero.
-    const std::string where = at(c, 0);
-    if (c.metadata.contact_point_um)
-      {
-        p.contact_shift_um = *c.metadata.contact_point_um;
-        p.contact_source = ContactSource::metadata;
-        p.notes.push_back(format("contact point from the metadata: recorded depth %.4g um", p.contact_shift_um));
-      }
-    else if (corrections.contact_point == ContactPointMethod::detect)
-      {
-        const ContactPointEstimate e = detect_contact_point(c.time_s, c.depth_um, c.force_nN, plateau + 1, where);
-        p.contact_estimate = e;
-        p.contact_shift_um = e.depth_um;
-        p.contact_source = ContactSource::detected;
-        p.notes.push_back(format("contact point detected at recorded depth %.4g +- %.2g um (95 %%; Hertzian onset, "
-                                 "force departs from the baseline at %.4g um)",
-                                 e.depth_um, e.uncertainty_um, e.departure_depth_um));
-        if (e.approach_samples == 0)
-          p.notes.push_back("fewer than 10 approach samples before contact: the baseline is the onset fit's offset "
-                            "alone, and no noise or drift is estimated from an approach");
-      }
-    if (c.metadata.baseline_force_nN)
-      {
-        p.baseline_nN = *c.metadata.baseline_force_nN;
-        p.baseline_source = BaselineSource::metadata;
-      }
-    else if (corrections.baseline == BaselineMethod::approach)
-      {
-        if (p.contact_estimate)
-          {
-            p.baseline_nN = p.contact_estimate->baseline_nN;
-            p.baseline_source = BaselineSource::detected;
-            const ContactPointEstimate &e = *p.contact_estimate;
-            if (e.approach_samples > 0)
-              p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted (approach: %zu samples, noise "
-                                       "SD %.3g uN, drift %.2g +- %.2g uN/s, not corrected)",
-                                       1e-3 * p.baseline_nN, 1e-3 * e.baseline_uncertainty_nN, e.approach_samples,
-                                       1e-3 * e.noise_nN, 1e-3 * e.baseline_slope_nN_per_s,
-                                       1e-3 * e.baseline_slope_uncertainty_nN_per_s));
-            else
-              p.notes.push_back(format("baseline %.4g +- %.2g uN at contact subtracted", 1e-3 * p.baseline_nN,
-                                       1e-3 * e.baseline_uncertainty_nN));
-          }
-        else
-          {
-            double sum = 0;
-            std::size_t before = 0;
-            for (std::size_t i = 0; i < c.time_s.size() && c.depth_um[i] - p.contact_shift_um <= 0; ++i)
-              sum += c.force_nN[i], ++before;
-            if (before >= 2)
-              {
-                p.baseline_nN = sum / before;
-                p.baseline_source = BaselineSource::approach_mean;
-                p.notes.push_back(format("baseline %.4g uN (mean of the %zu samples before contact) subtracted",
-                                         1e-3 * p.baseline_nN, before));
-              }
-          }
-      }
+    const std::size_t plateau = cut_unloading(c);
+    set_contact_point(c, corrections.contact_point, plateau + 1);
+    set_baseline(c, corrections.baseline);
     for (double &d : c.depth_um)
       d -= p.contact_shift_um;
     for (double &f : c.force_nN)
       f -= p.baseline_nN;
-
-    // 3. The ramp-hold history the models see.
-    derive_ramp_history(c, min_hold_samples);
+    derive_ramp_history(c, min_hold_samples); // 4. the ramp-hold history the models see
   }
 
   IndentationCurve with_contact_moved(const IndentationCurve &curve, const double depth_um, const double force_nN)
