@@ -1,68 +1,60 @@
-#!/usr/bin/env python3
-"""Figure of `jointcal fit-growth`: the chi2 map over (k_b, k_m) with every evaluation, the profiles
-of chi2 along each parameter, predicted against measured metrics, and the predicted surface maps at
-the estimate (beside the measured mean maps when the fit was given them).
+#!/usr/bin/python3
+"""The report of `jointcal fit-growth`: the figure (the chi2 map over (k_b, k_m) with every
+evaluation, the profiles of chi2 along each parameter, predicted against measured metrics, the
+predicted surface maps at the estimate beside the measured mean maps when the fit was given them),
+the estimates with their profile intervals, the chi2 terms and what the data determine.
 Usage: growth_fit.py RESULT.h5 OUT.png"""
-import sys
-
-import h5py
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-N_AZ, N_H = 209, 152
-BIN = 2 * np.pi / N_AZ
+import figure_file
+from report_parts import Table, lines, number, text
+from surface_map import draw_map
+
+RESULT_TYPE = "fit-growth"
 
 
-def draw_map(ax, h, title):
-    az = np.degrees(-np.pi + (np.arange(N_AZ) + 1) * BIN)
-    y = np.arange(N_H) * BIN
-    im = ax.pcolormesh(az, y, h.T, cmap="RdBu_r", vmin=-0.5, vmax=0.5, shading="nearest")
-    ax.contour(az, y, np.nan_to_num(h.T), levels=[-0.2, 0.2], colors=["navy", "darkred"], linewidths=0.8)
-    ax.set(title=title, xlabel="azimuth [deg] (lateral +90)", ylabel="proximo-distal")
-    return im
+def recognises(f):
+    return "predicted_maps" in f and "targets" in f
 
 
-def main(result, figure):
-    with h5py.File(result, "r") as f:
-        ev = {k: f["evaluations"][k][()] for k in ("log10_kb", "log10_km", "chi2", "failed")}
-        est = dict(f["estimates"].attrs)
-        chi_map = {k: f["chi2_map"][k][()] for k in ("log10_kb", "log10_km", "chi2")} if "chi2_map" in f else None
-        profiles = {k: {d: f["profiles"][k][d][()] for d in ("log10_value", "chi2")} for k in f["profiles"]}
-        targets = {k: f["targets"][k][()] for k in ("control_mean", "control_se", "gsk101_mean", "gsk101_se")}
-        metrics = f["targets"].attrs["metrics"].split(",")
-        best = int(np.nanargmin(np.where(ev["failed"] == 1, np.nan, ev["chi2"])))
-        control = f["evaluations/control_metrics"][()].reshape(-1, 4)[best]
-        gsk = f["evaluations/gsk101_metrics"][()].reshape(-1, 4)[best]
-        maps = {g: f["predicted_maps"][g][()].reshape(N_AZ, N_H) for g in ("control", "gsk101")}
-        inputs = dict(f["inputs"].attrs)
-    measured = {}
-    if inputs.get("mean_maps"):
-        with h5py.File(inputs["mean_maps"], "r") as m:
-            measured = {"control": m["DMSO_HeatmapMean"][()], "gsk101": m["GSK_HeatmapMean"][()]}
+def best_evaluation(f):
+    ev = f["evaluations"]
+    return int(np.nanargmin(np.where(ev["failed"][()] == 1, np.nan, ev["chi2"][()])))
 
-    rows = 3 if measured else 2
+
+def figures(f):
+    ev = {k: f["evaluations"][k][()] for k in ("log10_kb", "log10_km", "chi2", "failed")}
+    est = dict(f["estimates"].attrs)
+    inputs = dict(f["inputs"].attrs)
+    targets = {k: f["targets"][k][()] for k in ("control_mean", "control_se", "gsk101_mean", "gsk101_se")}
+    metrics = text(f["targets"].attrs["metrics"]).split(",")
+    best = best_evaluation(f)
+    control = f["evaluations/control_metrics"][()].reshape(-1, 4)[best]
+    gsk = f["evaluations/gsk101_metrics"][()].reshape(-1, 4)[best]
+    measured = f["measured_maps"] if "measured_maps" in f else None
+
+    rows = 3 if measured is not None else 2
     fig = plt.figure(figsize=(15, 4.6 * rows))
     ax = fig.add_subplot(rows, 3, 1)
-    if chi_map is not None:
-        z = chi_map["chi2"].reshape(len(chi_map["log10_kb"]), len(chi_map["log10_km"]))
-        c = ax.contourf(chi_map["log10_kb"], chi_map["log10_km"], np.log10(z.T), levels=20, cmap="viridis")
+    if "chi2_map" in f:
+        m = {k: f["chi2_map"][k][()] for k in ("log10_kb", "log10_km", "chi2")}
+        z = m["chi2"].reshape(len(m["log10_kb"]), len(m["log10_km"]))
+        c = ax.contourf(m["log10_kb"], m["log10_km"], np.log10(z.T), levels=20, cmap="viridis")
         fig.colorbar(c, ax=ax, label="log10 chi2")
     ok = ev["failed"] == 0
     ax.plot(ev["log10_kb"][ok], ev["log10_km"][ok], "w.", ms=2)
     ax.plot(ev["log10_kb"][~ok], ev["log10_km"][~ok], "rx", ms=4, label="failed")
     ax.plot(np.log10(est["kb_per_s"]), np.log10(est["km_per_kPa_s"]), "r*", ms=12, label="estimate")
     ax.set(xlabel="log10 k_b [1/s]", ylabel="log10 k_m [1/(kPa s)]",
-           title=f"{inputs['objective']} chi2 (min {est['chi2']:.4g}, {inputs['fidelity']})")
+           title=f"{text(inputs['objective'])} chi2 (min {est['chi2']:.4g}, {text(inputs['fidelity'])})")
     ax.legend(fontsize=7)
 
     ax = fig.add_subplot(rows, 3, 2)
     for name, label in (("kb", "k_b [1/s]"), ("km", "k_m [1/(kPa s)]")):
-        if name in profiles:
-            p = profiles[name]
-            ax.plot(p["log10_value"], p["chi2"] - est["chi2"], "o-", ms=3, label=f"log10 {label}")
+        if name in f["profiles"]:
+            p = f["profiles"][name]
+            ax.plot(p["log10_value"][()], p["chi2"][()] - est["chi2"], "o-", ms=3, label=f"log10 {label}")
     ax.axhline(3.84, color="grey", ls="--", lw=0.8, label="95 % (3.84)")
     ax.set(xlabel="log10 of the profiled parameter", ylabel="chi2 - chi2_min (other parameter minimised)",
            title="profiles", yscale="symlog")
@@ -80,13 +72,49 @@ def main(result, figure):
     ax.legend(fontsize=7)
 
     for k, group in enumerate(("control", "gsk101")):
-        im = draw_map(fig.add_subplot(rows, 3, 4 + k), maps[group], f"predicted {group}")
-        if measured:
-            draw_map(fig.add_subplot(rows, 3, 7 + k), measured[group], f"measured mean {group}")
+        im = draw_map(fig.add_subplot(rows, 3, 4 + k), f["predicted_maps"][group][()], f"predicted {group}")
+        if measured is not None:
+            draw_map(fig.add_subplot(rows, 3, 7 + k), measured[group][()], f"measured mean {group}")
     fig.colorbar(im, ax=fig.axes[-1], label="h")
     fig.tight_layout()
-    fig.savefig(figure, dpi=100)
+    return [("The chi2 map, the profiles, the metrics and the surface maps at the estimate", fig)]
+
+
+def profile_interval(e, name):
+    lower, upper = 10 ** e[f"log10_{name}_lower95"], 10 ** e[f"log10_{name}_upper95"]
+    below = "≤ " if e[f"{name}_open_below"] else ""
+    above = " (open above: the profile stays below the threshold to the bound)" if e[f"{name}_open_above"] else ""
+    return f"[{below}{number(lower)}, {number(upper)}]{above}"
+
+
+def tables(f):
+    e = f["estimates"].attrs
+    estimates = [["k_b", number(e["kb_per_s"]), "1/s", profile_interval(e, "kb") if "kb" in f["profiles"] else "–"],
+                 ["k_m", number(e["km_per_kPa_s"]), "1/(kPa s)", profile_interval(e, "km") if "km" in f["profiles"] else "–"],
+                 ["S k_m/(1 + S k_b t_active)", number(e["combination_per_kPa_s"]), "1/(kPa s)",
+                  f"[{number(e['combination_lower_per_kPa_s'])}, {number(e['combination_upper_per_kPa_s'])}]"]]
+    fit = [["chi2", number(e["chi2"])], ["degrees of freedom", str(e["degrees_of_freedom"])],
+           ["p-value", number(e["p_value"], 3)], ["objective", text(f["inputs"].attrs["objective"])],
+           ["fidelity", text(f["inputs"].attrs["fidelity"])],
+           ["evaluations", f"{len(f['evaluations/chi2'])} ({int(f['evaluations/failed'][()].sum())} failed)"]]
+    s = f["estimates"]
+    terms = [[name, number(p), number(m), number(se), number(((p - m) / se) ** 2, 3)]
+             for name, p, m, se in zip(text(e["terms"]).split(","), s["term_predicted"][()], s["term_measured"][()],
+                                       s["term_se"][()])]
+    cycles = [[name, number(c.attrs["kb_per_s"]), number(c.attrs["km_per_kPa_s"]), number(c.attrs["seconds"], 3),
+               str(c.attrs["newton_iterations"]), "yes" if c.attrs["resumed_from_journal"] else "no"]
+              for name, c in f["cycles"].items()]
+    return [Table("estimates", "Estimates with their 95 % profile intervals", ["parameter", "value", "unit",
+                                                                              "95 % interval"], estimates),
+            Table("fit-quality", "Fit", ["", ""], fit),
+            Table("chi2-terms", "Terms of chi2", ["term", "predicted", "measured", "SE", "chi2"], terms),
+            Table("cycles", "Response cycles", ["cycle", "k_b [1/s]", "k_m [1/(kPa s)]", "time [s]",
+                                                "Newton iterations", "from the journal"], cycles)]
+
+
+def warnings(f):
+    return lines(f["estimates"].attrs.get("findings", ""))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    figure_file.main(figures, __doc__)

@@ -1,21 +1,27 @@
-#!/usr/bin/env python3
-"""Figure of `jointcal tradeoff indentation`: the curve at every level, the error of each against
-the reference over time, and error against cost.  Usage: tradeoff_indentation.py RESULT.h5 OUT.png"""
-import sys
-
-import h5py
-import matplotlib
-
-matplotlib.use("Agg")
+#!/usr/bin/python3
+"""The report of `jointcal tradeoff indentation`: the curve at every level, the error of each
+against the reference over time, and error against cost (the figure), and the levels' cost and
+accuracy (table).  Usage: tradeoff_indentation.py RESULT.h5 OUT.png"""
 import matplotlib.pyplot as plt
 import numpy as np
 
+import figure_file
+from report_parts import Table, number, text
 
-def main(result, figure):
-    with h5py.File(result, "r") as f:
-        t = f["time_s"][()]
-        levels = sorted(f["levels"].items(), key=lambda kv: kv[1].attrs["order"])
-        curves = [(name, g["force_nN"][()], dict(g.attrs)) for name, g in levels]
+RESULT_TYPE = "tradeoff indentation"
+
+
+def recognises(f):
+    return "levels" in f and "time_s" in f
+
+
+def levels(f):
+    return sorted(f["levels"].items(), key=lambda kv: kv[1].attrs["order"])
+
+
+def figures(f):
+    t = f["time_s"][()]
+    curves = [(name, g["force_nN"][()], dict(g.attrs)) for name, g in levels(f)]
     ref = curves[-1][1]
     peak = np.argmax(ref)
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
@@ -35,8 +41,28 @@ def main(result, figure):
         a.grid(alpha=0.3)
     ax[2].grid(alpha=0.3, which="both")
     fig.tight_layout()
-    fig.savefig(figure, dpi=120)
+    return [("The curve at every level, its shape error against the reference, and error against cost", fig)]
+
+
+def tables(f):
+    chosen = levels(f)
+    rows = []
+    for name, g in chosen:
+        a = g.attrs
+        reference = name == chosen[-1][0]
+        rows.append([name, text(a["description"]), number(a["seconds"], 3), str(a["dofs"]),
+                     "reference" if reference else number(100 * a["force_error"], 3),
+                     "reference" if reference else number(100 * a["shape_error"], 3),
+                     "reference" if reference else f"{a['log10_K0_bias']:+.4f}"])
+    return [Table("levels", "Cost and accuracy of every level (errors: largest over the curve, % of the reference "
+                            "peak force; bias of a peak-normalised fit to the reference)",
+                  ["level", "what", "time per curve [s]", "dofs", "force error [%]", "shape error [%]",
+                   "log10 K0 bias"], rows)]
+
+
+def warnings(f):
+    return []
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    figure_file.main(figures, __doc__)

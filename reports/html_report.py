@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""The self-contained HTML page of a jointcal result file, drawn from the file alone: a header
+(result type, date, command line, version), the estimates, the warnings, the figures (embedded
+PNG), the inputs with their hashes and everything else in the file. The result type comes from
+the file's result_type attribute (or its layout); a file of another type gets its whole tree.
+Usage: html_report.py RESULT.h5 OUT.html
+       html_report.py --index INDEX.html RESULT.h5...   (each result's page beside it, RESULT.html,
+                                                         and an index page linking them)"""
+import base64
+import datetime
+import html
+import os
+import sys
+
+import h5py
+
+import figure_file
+import forward_humerus
+import forward_indentation
+import forward_verification
+import growth_fit
+import permeability_fit
+import result_tree
+import sensitivity
+import surface_map
+import tradeoff_humerus
+import tradeoff_indentation
+from report_parts import text
+
+RESULT_TYPES = (sensitivity, permeability_fit, growth_fit, tradeoff_indentation, tradeoff_humerus, surface_map,
+                forward_verification, forward_humerus, forward_indentation)
+STYLE = """body{font-family:sans-serif;margin:1.5em auto;max-width:1250px;padding:0 1em;color:#222}
+h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em}caption{text-align:left;font-weight:bold;padding:.3em 0}
+td,th{border:1px solid #ccc;padding:.25em .5em;vertical-align:top;white-space:pre-wrap;text-align:left}
+th{background:#f2f2f2}img{max-width:100%;border:1px solid #eee}figure{margin:1em 0}
+figcaption{font-size:.9em;color:#555}.warnings li{color:#8a4b00}code{background:#f4f4f4;padding:.1em .3em}"""
+
+
+class ReportError(Exception):
+    """A result the report cannot read; its message names the file."""
+
+
+def open_result(path):
+    if not os.path.isfile(path):
+        raise ReportError(f"{path}: no such file")
+    if not h5py.is_hdf5(path):
+        raise ReportError(f"{path}: not an HDF5 file (jointcal results are HDF5, layouts in data/README.md)")
+    return h5py.File(path, "r")
+
+
+def result_type(f):
+    """The module that reports on f, or None."""
+    declared = text(f.attrs.get("result_type", ""))
+    for module in RESULT_TYPES:
+        if module.RESULT_TYPE == declared:
+            return module
+    for module in RESULT_TYPES:
+        if not declared and module.recognises(f):
+            return module
+    return None
+
+
+def run_record(path, f):
+    """Type, date, command line and version of the run, from the root (older files: inputs, mtime)."""
+    inputs = f["inputs"].attrs if "inputs" in f else {}
+    module = result_type(f)
+    date = text(f.attrs["date"]) if "date" in f.attrs else datetime.datetime.fromtimestamp(
+        os.path.getmtime(path), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ") + " (the file's modification)"
+    command = f.attrs.get("command_line", inputs.get("command_line", "(not recorded)"))
+    return {"result file": os.path.basename(path), "result type": module.RESULT_TYPE if module else "(unknown)",
+            "date": date, "command line": text(command), "version": text(f.attrs.get("version", "(not recorded)"))}
+
+
+def table_html(t):
+    head = "".join(f"<th>{html.escape(str(h))}</th>" for h in t.header) if any(t.header) else ""
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row) + "</tr>" for row in t.rows)
+    return (f'<table id="{html.escape(t.id)}"><caption>{html.escape(t.caption)}</caption>'
+            + (f"<thead><tr>{head}</tr></thead>" if head else "") + f"<tbody>{body}</tbody></table>")
+
+
+def figure_html(caption, figure):
+    data = base64.b64encode(figure_file.png(figure)).decode("ascii")
+    return (f'<figure><img alt="{html.escape(caption)}" src="data:image/png;base64,{data}">'
+            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+
+
+def type_sections(f, module):
+    """The estimates and figures of a known result type, and its warnings; an older or partial file
+    that the type's page cannot read gets a warning saying so instead."""
+    if module is None:
+        return "<p>jointcal has no page for this file's type; everything in it follows.</p>", "", [], False
+    try:
+        estimates = "".join(table_html(t) for t in module.tables(f))
+        figures = "".join(figure_html(c, fig) for c, fig in module.figures(f))
+        return f"<h2>Estimates</h2>{estimates}", f"<h2>Figures</h2>{figures}", module.warnings(f), True
+    except Exception as error:
+        return "", "", [f"the {module.RESULT_TYPE} page could not be drawn from this file "
+                        f"({type(error).__name__}: {error}); everything in it follows"], False
+
+
+def page(path):
+    """The page of the result at path (ReportError for a file it cannot open)."""
+    with open_result(path) as f:
+        record = run_record(path, f)
+        estimates, figures, warnings, drawn = type_sections(f, result_type(f))
+        items = "".join(f"<li>{html.escape(w)}</li>" for w in warnings) or "<li>none</li>"
+        inputs = "".join(table_html(t) for t in result_tree.tables(f["inputs"], "inputs")) if "inputs" in f else ""
+        everything = "".join(table_html(t) for t in result_tree.tables(f))
+    header = table_html(result_tree.Table("run-record", "Run", ["", ""], [[k, v] for k, v in record.items()]))
+    title = f"jointcal report: {record['result type']} — {record['result file']}"
+    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
+            f"<style>{STYLE}</style></head><body><h1>{html.escape(title)}</h1>{header}{estimates}"
+            f'<h2>Warnings</h2><ul class="warnings" id="warnings">{items}</ul>{figures}'
+            + (f"<h2>Inputs</h2>{inputs}" if inputs else "")
+            + f"<details{'' if drawn else ' open'}><summary>Everything in the file</summary>{everything}</details>"
+            + "</body></html>\n")
+
+
+def write_page(result, out):
+    content = page(result)
+    with open(out, "w", encoding="utf-8") as stream:
+        stream.write(content)
+
+
+def page_path(result):
+    return os.path.splitext(result)[0] + ".html"
+
+
+def write_index(index, results):
+    """Each result's page beside it and the index linking them; a result that cannot be read is
+    listed with its message. Returns the messages."""
+    rows, messages = [], []
+    for result in results:
+        try:
+            write_page(result, page_path(result))
+            with open_result(result) as f:
+                record = run_record(result, f)
+            link = os.path.relpath(page_path(result), os.path.dirname(os.path.abspath(index)) or ".")
+            cells = [f'<a href="{html.escape(link)}">{html.escape(record["result type"])}</a>',
+                     html.escape(record["result file"]), html.escape(record["date"]),
+                     f"<code>{html.escape(record['command line'])}</code>"]
+        except ReportError as error:
+            messages.append(str(error))
+            cells = ["(no report)", html.escape(os.path.basename(result)), "", html.escape(str(error))]
+        rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+    table = ('<table id="reports"><caption>Reports</caption><thead><tr><th>result</th><th>file</th><th>date</th>'
+             f"<th>command line</th></tr></thead><tbody>{''.join(rows)}</tbody></table>")
+    with open(index, "w", encoding="utf-8") as stream:
+        stream.write(f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>jointcal reports</title>'
+                     f"<style>{STYLE}</style></head><body><h1>jointcal reports</h1>{table}</body></html>\n")
+    return messages
+
+
+def main(argv):
+    try:
+        if len(argv) >= 3 and argv[0] == "--index":
+            messages = write_index(argv[1], argv[2:])
+            for m in messages:
+                print(f"jointcal: {m}", file=sys.stderr)
+            return 1 if messages else 0
+        if len(argv) != 2:
+            print(__doc__, file=sys.stderr)
+            return 2
+        write_page(argv[0], argv[1])
+        return 0
+    except ReportError as error:
+        print(f"jointcal: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
