@@ -1,4 +1,5 @@
 #include "forward/output/ResultFile.h"
+#include "forward/output/RunRecord.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -9,10 +10,12 @@ namespace jointcal
 {
   using namespace dealii;
 
-  ResultFile::ResultFile(const std::string &filename, const std::string &scene, const std::string &description)
+  ResultFile::ResultFile(const std::string &filename, const std::string &result_type, const std::string &scene,
+                         const std::string &description)
     : filename_(filename)
   {
     HDF5::File file(filename_, HDF5::File::FileAccessMode::create);
+    write_run_record(file, result_type);
     auto inputs = file.create_group("inputs");
     inputs.set_attribute("scene", scene);
     inputs.set_attribute("description", description);

@@ -1,5 +1,5 @@
 #pragma once
-// The HDF5 result file of a forward run: the inputs, then one group per output time written as
+// The HDF5 result file of a forward run: the run record (RunRecord), the inputs, then one group per output time written as
 // soon as that time is reached (the file is closed after each, so an interrupted run keeps every
 // finished output). Layout: /inputs (attributes), /steps/NNNNNN with attribute time_s and datasets
 // solution (dofs: u then p), and per quadrature point growth_stretch, elastic_jacobian,
@@ -15,7 +15,9 @@ namespace jointcal
   class ResultFile
   {
   public:
-    ResultFile(const std::string &filename, const std::string &scene, const std::string &description);
+    // result_type: the command that writes it (RunRecord), e.g. "forward verify".
+    ResultFile(const std::string &filename, const std::string &result_type, const std::string &scene,
+               const std::string &description);
     template <int dim>
     void append(const BiphasicSolver<dim> &solver, const std::map<std::string, double> &scalars = {});
     unsigned int steps_written() const { return count_; }

@@ -9,6 +9,7 @@
 #include "forward/verification/UniformGrowthScene.h"
 #include "forward/verification/UnconfinedCompressionScene.h"
 
+#include <deal.II/base/hdf5.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/fe/fe_values.h>
@@ -49,7 +50,7 @@ namespace jointcal
         if (o.output_directory.empty())
           return;
         prefix_ = o.output_directory + "/" + name;
-        file_ = std::make_unique<ResultFile>(prefix_ + ".h5", name, description);
+        file_ = std::make_unique<ResultFile>(prefix_ + ".h5", "forward verify", name, description);
       }
       template <int dim>
       void operator()(const BiphasicSolver<dim> &s, const std::map<std::string, double> &scalars = {})
@@ -66,6 +67,29 @@ namespace jointcal
       std::string prefix_;
       std::unique_ptr<ResultFile> file_;
     };
+
+    // The checks of a finished run, appended to its result file: /checks with the run's cost as
+    // attributes and one group NN per check (quantity, error, tolerance, passed).
+    void write_checks(const std::string &file, const VerificationReport &r)
+    {
+      HDF5::File h5(file, HDF5::File::FileAccessMode::open);
+      auto g = h5.create_group("checks");
+      g.set_attribute("passed", r.passed() ? 1u : 0u);
+      g.set_attribute("seconds", r.seconds);
+      g.set_attribute("dofs", static_cast<unsigned int>(r.dofs));
+      g.set_attribute("steps", r.statistics.steps);
+      g.set_attribute("newton_iterations", r.statistics.newton_iterations);
+      for (std::size_t k = 0; k < r.checks.size(); ++k)
+        {
+          char name[16];
+          std::snprintf(name, sizeof(name), "%02zu", k);
+          auto c = g.create_group(name);
+          c.set_attribute("quantity", r.checks[k].quantity);
+          c.set_attribute("error", r.checks[k].error);
+          c.set_attribute("tolerance", r.checks[k].tolerance);
+          c.set_attribute("passed", r.checks[k].passed() ? 1u : 0u);
+        }
+    }
 
     // ‖p_h − p‖_L2 and ‖p‖-normalising volume over the whole domain.
     double pressure_l2_error(const BiphasicSolver<3> &s, const std::function<double(const Point<3> &)> &exact,
@@ -376,7 +400,12 @@ namespace jointcal
   {
     for (const auto &e : entries)
       if (name == e.name)
-        return e.run(options);
+        {
+          const VerificationReport r = e.run(options);
+          if (!options.output_directory.empty())
+            write_checks(options.output_directory + "/" + name + ".h5", r);
+          return r;
+        }
     std::string known;
     for (const auto &e : entries)
       known += std::string(known.empty() ? "" : ", ") + e.name;

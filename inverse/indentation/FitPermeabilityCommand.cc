@@ -73,7 +73,7 @@ namespace jointcal
         print_curve_preparation(c, stdout);
       }
 
-    FitInputs inputs{s.files, "", command_line};
+    FitInputs inputs{s.files, "", command_line, s.config};
     const MaterialParameters start = material_from(s.config, inputs.configuration);
     if (!s.quiet)
       std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), o.model.c_str());

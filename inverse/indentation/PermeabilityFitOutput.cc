@@ -1,6 +1,7 @@
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
@@ -9,22 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
 namespace jointcal
 {
-  std::string file_hash(const std::string &file)
-  {
-    std::ifstream in(file, std::ios::binary);
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::istreambuf_iterator<char> c(in), end; c != end; ++c)
-      h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-    return text;
-  }
-
   namespace
   {
     const char *const segment_names[4] = {"approach", "ramp", "hold", "unloading"};
@@ -110,9 +98,15 @@ namespace jointcal
   {
     using namespace dealii;
     HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+    write_run_record(h5, "fit-permeability");
     auto in = h5.create_group("inputs");
     in.set_attribute("command_line", inputs.command_line);
     in.set_attribute("configuration", inputs.configuration.empty() ? std::string("(embedded defaults)") : inputs.configuration);
+    if (!inputs.configuration_file.empty())
+      {
+        in.set_attribute("configuration_file", inputs.configuration_file);
+        write_file_hash(in, "configuration_file", inputs.configuration_file);
+      }
     in.set_attribute("model", o.model);
     in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
     in.set_attribute("loss", o.loss);

@@ -2,6 +2,7 @@
 // What a permeability fit leaves behind: the printed report, the HDF5 result (inputs, iterations,
 // estimates, curves, profile) and the JSON summary (DESIGN.md).
 
+#include "forward/output/RunRecord.h"
 #include "inverse/indentation/PermeabilityFit.h"
 
 #include <cstdio>
@@ -17,9 +18,8 @@ namespace jointcal
     std::vector<std::string> files;  // data files, with their FNV-1a 64-bit hashes
     std::string configuration;       // the parameter-file text used (empty: embedded defaults)
     std::string command_line;
+    std::string configuration_file; // its path (empty: embedded defaults)
   };
-
-  std::string file_hash(const std::string &file); // FNV-1a 64-bit, hex
 
   // The segments, contact point, baseline and notes of a prepared curve.
   void print_curve_preparation(const IndentationCurve &c, std::FILE *out);
