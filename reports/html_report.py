@@ -31,7 +31,7 @@ RESULT_TYPES = (sensitivity, permeability_fit, growth_fit, tradeoff_indentation,
                 forward_verification, forward_humerus, forward_indentation)
 STYLE = """body{font-family:sans-serif;margin:1.5em auto;max-width:1250px;padding:0 1em;color:#222}
 h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
-table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em}caption{text-align:left;font-weight:bold;padding:.3em 0}
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;min-width:28em}caption{text-align:left;font-weight:bold;padding:.3em 0}
 td,th{border:1px solid #ccc;padding:.25em .5em;vertical-align:top;white-space:pre-wrap;text-align:left}
 th{background:#f2f2f2}img{max-width:100%;border:1px solid #eee}figure{margin:1em 0}
 figcaption{font-size:.9em;color:#555}.warnings li{color:#8a4b00}code{background:#f4f4f4;padding:.1em .3em}"""

@@ -213,7 +213,7 @@ def tables(f):
     ranges = [[name, number(lo), number(hi), number(nominal), s, u, r] for name, lo, hi, nominal, s, u, r in
               zip(parameters(f), p["lower"][()], p["upper"][()], p["nominal"][()], strings(p["scale"]),
                   strings(p["unit"]), strings(p["reason"]))]
-    result = [Table("run", "Run", ["", ""], run),
+    result = [Table("run", "Analysis", ["", ""], run),
               Table("parameters", "Parameter ranges", ["parameter", "lower", "upper", "nominal", "scale", "unit",
                                                        "reason"], ranges)]
     units = dict(zip(observables(f), strings(f["observables/unit"])))

@@ -34,3 +34,6 @@ add_test(NAME cli.stats_morphometrics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stats_morphometrics.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
 add_test(NAME cli.fit_growth
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_growth.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
+add_test(NAME cli.report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
+set_tests_properties(cli.report PROPERTIES TIMEOUT 600)

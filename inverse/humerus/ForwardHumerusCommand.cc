@@ -5,6 +5,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
 #include "forward/output/FieldOutput.h"
+#include "forward/output/RunRecord.h"
 
 #include <deal.II/base/hdf5.h>
 #include <deal.II/base/parameter_handler.h>
@@ -37,8 +38,12 @@ namespace jointcal
     {
       using namespace dealii;
       HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "forward humerus");
       auto in = h5.create_group("inputs");
       in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
+      write_file_hash(in, "mesh", s.scene.mesh);
+      in.set_attribute("configuration", s.config.empty() ? std::string("(embedded defaults)") : s.config);
+      write_file_hash(in, "configuration", s.config);
       in.set_attribute("grid_scale", s.scene.grid_scale);
       in.set_attribute("drainage", s.scene.drainage);
       in.set_attribute("supports", to_string(s.scene.supports));

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/output/Hdf5Probe.h"
+#include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
@@ -59,6 +60,9 @@ namespace jointcal
           throw InputError(file + ": the mean maps must be 209 x 152 (azimuth x proximo-distal bins)");
         d.control = rms_difference(p.control.map.h, dmso);
         d.gsk101 = rms_difference(p.gsk101.map.h, gsk);
+        for (unsigned int i = 0; i < SurfaceMap::n_azimuth; ++i)
+          for (unsigned int j = 0; j < SurfaceMap::n_height; ++j)
+            d.measured_control.push_back(dmso(i, j)), d.measured_gsk101.push_back(gsk(i, j));
       }
     catch (const InputError &)
       {
@@ -104,9 +108,14 @@ namespace jointcal
   {
     using namespace dealii;
     HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+    write_run_record(h5, "fit-growth");
     auto g = h5.create_group("inputs");
     g.set_attribute("command_line", in.command_line);
     g.set_attribute("mesh", in.mesh.empty() ? std::string("(idealised humerus)") : in.mesh);
+    write_file_hash(g, "mesh", in.mesh);
+    write_file_hash(g, "targets", in.targets.source);
+    write_file_hash(g, "mean_maps", in.mean_maps);
+    write_file_hash(g, "permeability_source", in.permeability_source);
     g.set_attribute("supports", in.supports);
     g.set_attribute("drainage", in.drainage);
     g.set_attribute("configuration", in.configuration.empty() ? std::string("(embedded defaults)") : in.configuration);
@@ -226,6 +235,14 @@ namespace jointcal
     maps.write_dataset("gsk101", r.best_prediction.gsk101.map.h);
     maps.set_attribute("rms_difference_control", d.control);
     maps.set_attribute("rms_difference_gsk101", d.gsk101);
+    if (!d.measured_control.empty())
+      {
+        auto measured = h5.create_group("measured_maps");
+        measured.set_attribute("layout", std::string("as /predicted_maps; DMSO_HeatmapMean and GSK_HeatmapMean of "
+                                                     "/inputs/mean_maps"));
+        measured.write_dataset("control", d.measured_control);
+        measured.write_dataset("gsk101", d.measured_gsk101);
+      }
   }
 
   nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d)

@@ -26,10 +26,12 @@ namespace jointcal
     std::vector<CycleSummary> cycles;
   };
 
-  // RMS of predicted − measured map over the bins both have, per group (NaN without measured maps).
+  // RMS of predicted − measured map over the bins both have, per group (NaN without measured maps),
+  // and the measured maps in the layout of the predicted ones (empty without them).
   struct MapDifference
   {
     double control = 0, gsk101 = 0;
+    std::vector<double> measured_control, measured_gsk101;
   };
   MapDifference map_difference(const std::string &mean_maps, const GroupPrediction &p);
 

@@ -3,6 +3,7 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
+#include "forward/output/RunRecord.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include <algorithm>
@@ -11,6 +12,33 @@
 
 namespace jointcal
 {
+  namespace
+  {
+    void write_result(const std::string &file, const ForwardIndentationSettings &s, const std::string &command_line,
+                      const std::string &settings, const IndentationCurve &c)
+    {
+      using namespace dealii;
+      HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "forward indentation");
+      auto in = h5.create_group("inputs");
+      in.set_attribute("command_line", command_line);
+      in.set_attribute("model", s.model);
+      in.set_attribute("settings", settings);
+      in.set_attribute("curve_file", s.csv);
+      in.set_attribute("curve_format", s.format);
+      write_file_hash(in, "curve_file", s.csv);
+      in.set_attribute("units", std::string("um, s, kPa; force uN"));
+      auto g = h5.create_group("curve");
+      g.set_attribute("name", c.name);
+      g.write_dataset("time_s", c.time_s);
+      g.write_dataset("depth_um", c.depth_um);
+      std::vector<double> force(c.force_nN);
+      for (double &v : force)
+        v *= 1e-3;
+      g.write_dataset("force_uN", force);
+    }
+  } // namespace
+
   int run_forward_indentation(ForwardIndentationSettings s, const std::string &command_line)
   {
     s.sampling.baseline_nN = 1e3 * s.baseline_uN;
@@ -66,6 +94,11 @@ namespace jointcal
       }
     std::printf("wrote %s (%zu samples; peak force %.4g uN)\n", s.csv.c_str(), c.time_s.size(),
                 1e-3 * *std::max_element(c.force_nN.begin(), c.force_nN.end()));
+    if (!s.result.empty())
+      {
+        write_result(s.result, s, command_line, settings, c);
+        std::printf("wrote %s\n", s.result.c_str());
+      }
     return 0;
   }
 
@@ -76,6 +109,7 @@ namespace jointcal
     cmd->add_option("--model", s->model, "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
     cmd->add_option("--output,--csv", s->csv, "output file (the project CSV or, with --format triboscan, the export)")
       ->required();
+    cmd->add_option("--result", s->result, "HDF5 result: the run record, the settings and the curve");
     cmd->add_option("--format", s->format, "csv (the project CSV, default) | triboscan (a TriboScan text export)");
     cmd->add_option("--name", s->name, "curve name (the `curve` column)");
     cmd->add_option("--K0", s->material.initial_permeability, "permeability K0 [um^2]");

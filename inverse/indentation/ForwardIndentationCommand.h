@@ -1,7 +1,8 @@
 #pragma once
 // `jointcal forward indentation`: one ramp-hold indentation curve at given parameters, sampled
 // like an instrument (approach, unloading, noise, baseline drift, depth offset) and written as the
-// project CSV or a TriboScan text export (the generator of the bundled data).
+// project CSV or a TriboScan text export (the generator of the bundled data), and on request an
+// HDF5 result (the run record, the generator settings, the curve).
 
 #include "forward/MaterialParameters.h"
 #include "forward/indentation/IndentationModel.h"
@@ -16,6 +17,7 @@ namespace jointcal
   struct ForwardIndentationSettings
   {
     std::string model = "closed-form", csv, name = "A", format = "csv"; // csv | triboscan
+    std::string result; // HDF5 result of the run (empty: none)
     MaterialParameters material;
     Sampling sampling;
     double radius = 25;

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceInput.h"
+#include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
@@ -100,8 +101,10 @@ namespace jointcal
       const double nan = std::numeric_limits<double>::quiet_NaN();
       const bool framed = map.frame.radius > 0; // not with --map
       HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "morphometrics");
       auto in = h5.create_group("inputs");
       in.set_attribute("surface", s.surface);
+      write_file_hash(in, "surface", s.surface);
       in.set_attribute("frame", s.map_dataset.empty() ? s.frame : std::string("(a given map)"));
       in.set_attribute("dataset", s.dataset);
       in.set_attribute("map", s.map_dataset);

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/output/Hdf5Probe.h"
+#include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
@@ -57,7 +58,7 @@ namespace jointcal
       HumerusCycleParameters scene;
       GrowthModelSettings model;
       std::string config, fit, levels = "extrapolated,equilibrium,epochs", se_unit = "limb";
-      std::string output = "tradeoff-humerus.h5", summary;
+      std::string output = "tradeoff-humerus.h5", summary, figure = "tradeoff-humerus.png";
       double kb = -1, km = -1;
       bool quiet = false;
     };
@@ -111,8 +112,14 @@ namespace jointcal
       {
         using namespace dealii;
         HDF5::File h5(s.output, HDF5::File::FileAccessMode::create);
+        write_run_record(h5, "tradeoff humerus");
         auto in = h5.create_group("inputs");
         in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
+        write_file_hash(in, "mesh", s.scene.mesh);
+        in.set_attribute("fit", s.fit);
+        write_file_hash(in, "fit", s.fit);
+        in.set_attribute("configuration", s.config.empty() ? std::string("(embedded defaults)") : s.config);
+        write_file_hash(in, "configuration", s.config);
         in.set_attribute("supports", to_string(s.scene.supports));
         in.set_attribute("drainage", s.scene.drainage);
         in.set_attribute("kb_per_s", kb), in.set_attribute("km_per_kPa_s", km);
@@ -120,6 +127,10 @@ namespace jointcal
         in.set_attribute("response_seconds", t.response_seconds);
         in.set_attribute("units", std::string("areas R^2, volumes R^3, times s"));
         auto g = h5.create_group("levels");
+        std::string metrics;
+        for (const auto &m : GrowthTargets::metrics)
+          metrics += (metrics.empty() ? "" : ",") + m;
+        g.set_attribute("metrics", metrics);
         for (std::size_t k = 0; k < t.levels.size(); ++k)
           {
             const auto &l = t.levels[k];
@@ -131,6 +142,7 @@ namespace jointcal
             x.write_dataset("gsk101_metrics", std::vector<double>(l.gsk101.begin(), l.gsk101.end()));
           }
       }
+      draw_report_figure("tradeoff_humerus.py", s.output, s.figure, outputs);
       if (!s.summary.empty())
         {
           nlohmann::json j = {{"command", "tradeoff humerus"}, {"kb_per_s", kb}, {"km_per_kPa_s", km},
@@ -163,6 +175,7 @@ namespace jointcal
     cmd->add_option("--se-unit", s->se_unit, "SE of the embedded targets used as the unit of differences: limb | animal");
     cmd->add_option("--output", s->output, "HDF5 result (default tradeoff-humerus.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_option("--figure", s->figure, "figure of the metrics and cost of every level (PNG; empty: none)");
     cmd->add_flag("--quiet", s->quiet, "no progress");
     cmd->callback([s, &status]() { status = run_humerus_tradeoff(*s); });
   }

@@ -1,6 +1,7 @@
 #include "inverse/tradeoff/TradeoffCommand.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/tradeoff/HumerusTradeoff.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
@@ -50,8 +51,10 @@ namespace jointcal
     {
       using namespace dealii;
       HDF5::File h5(file, HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "tradeoff indentation");
       auto in = h5.create_group("inputs");
       in.set_attribute("configuration", config);
+      write_file_hash(in, "configuration", config);
       in.set_attribute("units", std::string("um, s, kPa, nN; errors as fractions of the reference peak force"));
       in.set_attribute("indenter_radius_um", t.history.indenter_radius_um);
       in.set_attribute("hold_depth_um", t.history.hold_depth_um);

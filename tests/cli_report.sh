@@ -1,0 +1,101 @@
+#!/bin/bash
+# End-to-end: small results of every type (forward verify, forward indentation, forward humerus,
+# fit-permeability, fit-growth, tradeoff indentation and humerus, morphometrics, synthetic
+# sensitivity results of each method, a file of no known type), `jointcal report` of each, and
+# each page loaded in headless Chromium (check_report_pages.py: it loads, every image decodes, the
+# expected tables are there, the screenshot is not blank); the checker's own failures on a broken
+# and an empty page; the one-line messages for a missing and a non-HDF5 file.
+set -euo pipefail
+jointcal=$1 source=$2 data=$3 chromium=${4:-/usr/bin/chromium}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+[ -x "$chromium" ] || { echo "no $chromium (Debian package chromium; .ci/setup installs it)"; exit 1; }
+quick_humerus=(--time-step 0.25)
+
+"$jointcal" forward verify terzaghi --output "$out" > /dev/null
+"$jointcal" forward indentation --csv "$out/gel.csv" --result "$out/curve.h5" --K0 1e-3 --mu 100 --lambda 100 \
+  --rate-hz 2 --seed 9 > /dev/null
+"$jointcal" forward humerus "${quick_humerus[@]}" --output "$out/cycle.h5" > /dev/null 2>&1
+"$jointcal" fit-permeability "$out/gel.csv" --config "$source/configs/gel.prm" --quiet --figure "" \
+  --output "$out/fit.h5" > /dev/null
+"$jointcal" fit-growth "${quick_humerus[@]}" --global-evaluations 6 --local-evaluations 4 --map-points 3 \
+  --profile-points 3 --quiet --figure "" --output "$out/growth.h5" > /dev/null
+"$jointcal" tradeoff indentation --levels closed-form,fe-coarse --quiet --figure "" --output "$out/tradeoff.h5" > /dev/null
+"$jointcal" tradeoff humerus --fit "$out/growth.h5" "${quick_humerus[@]}" --levels extrapolated,equilibrium --quiet \
+  --figure "" --output "$out/tradeoff-humerus.h5" > /dev/null
+"$jointcal" morphometrics "$data/humerus/humerus_surface_17dpa_coarse.vtk" --frame fe --figure "" \
+  --output "$out/morphometrics.h5" > /dev/null
+/usr/bin/python3 "$source/tests/sensitivity_fixture.py" "$out"
+/usr/bin/python3 -c "import h5py, sys; f = h5py.File(sys.argv[1], 'w'); f.attrs['what'] = 'other'; f['x'] = [1.0, 2.0]" \
+  "$out/other.h5"
+
+# What the writers record for the page: the run record at the root and the inputs' hashes.
+/usr/bin/python3 - "$out" <<'PY'
+import h5py, sys
+d = sys.argv[1]
+types = {"terzaghi": "forward verify", "curve": "forward indentation", "cycle": "forward humerus",
+         "fit": "fit-permeability", "growth": "fit-growth", "tradeoff": "tradeoff indentation",
+         "tradeoff-humerus": "tradeoff humerus", "morphometrics": "morphometrics"}
+for name, kind in types.items():
+    with h5py.File(f"{d}/{name}.h5", "r") as f:
+        a = f.attrs
+        assert a["result_type"] == kind, (name, a["result_type"])
+        assert "jointcal" in a["command_line"] and a["version"].startswith("jointcal") and a["date"].endswith("Z"), dict(a)
+with h5py.File(f"{d}/fit.h5", "r") as f:
+    assert len(f["inputs"].attrs["configuration_file_fnv1a64"]) == 16 and "--config" in f.attrs["command_line"]
+with h5py.File(f"{d}/morphometrics.h5", "r") as f:
+    assert len(f["inputs"].attrs["surface_fnv1a64"]) == 16
+with h5py.File(f"{d}/tradeoff-humerus.h5", "r") as f:
+    assert len(f["inputs"].attrs["fit_fnv1a64"]) == 16
+with h5py.File(f"{d}/terzaghi.h5", "r") as f:
+    assert f["checks"].attrs["passed"] == 1 and len(f["checks"]) >= 2
+PY
+
+pages=()
+expect() { # RESULT MIN_IMAGES TABLES: report it and queue its page for the check
+  "$jointcal" report "$out/$1.h5" -o "$out/$1.html" > /dev/null
+  pages+=("$out/$1.html:$2:run-record,$3")
+}
+expect terzaghi 1 checks,steps,inputs-inputs
+expect curve 1 curve,settings,inputs-inputs
+expect cycle 1 extremes,cost,inputs-inputs
+expect fit 1 estimates,fit-quality,curves,inputs-inputs,inputs-inputs-file0
+expect growth 1 estimates,fit-quality,chi2-terms,cycles,inputs-inputs
+expect tradeoff 1 levels,inputs-inputs
+expect tradeoff-humerus 1 rates,levels,inputs-inputs
+expect morphometrics 1 features,frame,regions,inputs-inputs
+expect sensitivity-local 2 run,parameters,indices-peak_force_uN,indices-relaxed_fraction,fisher,inputs-inputs
+expect sensitivity-oat 1 run,parameters,inputs-inputs
+expect sensitivity-morris 1 run,parameters,indices-y,inputs-inputs
+expect sensitivity-sobol 2 run,parameters,indices-y,inputs-inputs
+expect other 0 tree-root
+# The default page is RESULT.html beside the result.
+"$jointcal" report "$out/fit.h5" > /dev/null
+[ -s "$out/fit.html" ]
+grep -q 'result type</td><td>sensitivity' "$out/sensitivity-sobol.html"
+grep -q 'x3 has a first-order index of 0' "$out/sensitivity-sobol.html"
+grep -q 'result type</td><td>(unknown)' "$out/other.html"
+/usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "${pages[@]}"
+
+# The checker fails a page with an image that does not decode, a missing table, and a blank page.
+printf '<!DOCTYPE html><html><body><p>x</p><img src="data:image/png;base64,AAAA"></body></html>' > "$out/broken.html"
+printf '<!DOCTYPE html><html><body></body></html>' > "$out/blank.html"
+if /usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "$out/broken.html:1:estimates" \
+  > "$out/broken.txt"; then echo "a broken page passed"; exit 1; fi
+grep -q "1 of 1 images do not decode" "$out/broken.txt" && grep -q "tables missing: estimates" "$out/broken.txt"
+if /usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "$out/blank.html:0:" > "$out/blank.txt"; then
+  echo "a blank page passed"; exit 1
+fi
+grep -q "the screenshot has 1 colour" "$out/blank.txt"
+
+# Bad input: one line naming the file, exit status 2.
+for bad in "$out/no-such.h5:no such file" "$out/gel.csv:not an HDF5 file"; do
+  set +e
+  message=$("$jointcal" report "${bad%%:*}" -o "$out/x.html" 2>&1)
+  status=$?
+  set -e
+  [ "$status" -eq 2 ] || { echo "exit status $status for ${bad%%:*}"; exit 1; }
+  [ "$(printf '%s\n' "$message" | wc -l)" -eq 1 ] || { echo "$message"; exit 1; }
+  [[ "$message" == "jointcal: ${bad%%:*}: ${bad#*:}"* ]] || { echo "$message"; exit 1; }
+done
+echo "cli report: ok"
