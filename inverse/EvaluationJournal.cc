@@ -76,6 +76,15 @@ namespace jointcal
 
   void EvaluationJournal::append(const nlohmann::json &record) { write_line(record.dump() + "\n"); }
 
+  void EvaluationJournal::append_all(const std::vector<nlohmann::json> &records)
+  {
+    std::string text;
+    for (const auto &r : records)
+      text += r.dump() + "\n";
+    if (!text.empty())
+      write_line(text);
+  }
+
   void EvaluationJournal::write_line(const std::string &text)
   {
     for (std::size_t done = 0; done < text.size();)

@@ -24,6 +24,7 @@ namespace jointcal
     const std::string &path() const { return path_; }
     const std::vector<nlohmann::json> &resumed() const { return resumed_; } // records read back
     void append(const nlohmann::json &record);                              // durable on return
+    void append_all(const std::vector<nlohmann::json> &records);           // one write, durable on return
 
   private:
     void write_line(const std::string &line);

@@ -1,6 +1,7 @@
 #include "inverse/FitStatistics.h"
 
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
 #include <cmath>
@@ -20,7 +21,8 @@ namespace jointcal
   }
 
   FitStatistics fit_statistics(const Eigen::MatrixXd &J, const Eigen::VectorXd &r, const Eigen::VectorXd &estimate,
-                               const std::vector<std::string> &names, const double relative_rank_tolerance)
+                               const std::vector<std::string> &names, const double relative_rank_tolerance,
+                               const double known_variance)
   {
     FitStatistics s;
     const Eigen::Index p = J.cols();
@@ -38,8 +40,8 @@ namespace jointcal
         ++s.rank;
 
     const unsigned int dof = s.observations > s.rank ? s.observations - s.rank : 1;
-    s.residual_variance = s.rss / dof;
-    s.t_quantile = student_t_975(dof);
+    s.residual_variance = known_variance > 0 ? known_variance : s.rss / dof;
+    s.t_quantile = known_variance > 0 ? boost::math::quantile(boost::math::normal(), 0.975) : student_t_975(dof);
 
     // Pseudo-inverse on the determined subspace.
     s.covariance = Eigen::MatrixXd::Zero(p, p);

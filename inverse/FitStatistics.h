@@ -31,9 +31,12 @@ namespace jointcal
   };
 
   // J: N × p (residual derivatives), r: N residuals. A singular value below
-  // relative_rank_tolerance × the largest counts as zero.
+  // relative_rank_tolerance × the largest counts as zero. known_variance > 0: the residuals' variance
+  // is known (J already divided by the noise: known_variance = 1) and the intervals use the normal
+  // quantile; 0: s² is estimated from r.
   FitStatistics fit_statistics(const Eigen::MatrixXd &J, const Eigen::VectorXd &r, const Eigen::VectorXd &estimate,
-                               const std::vector<std::string> &names, double relative_rank_tolerance = 1e-8);
+                               const std::vector<std::string> &names, double relative_rank_tolerance = 1e-8,
+                               double known_variance = 0);
 
   // Two-sided 95 % quantiles used by the reports.
   double student_t_975(unsigned int degrees_of_freedom);

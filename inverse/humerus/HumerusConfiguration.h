@@ -6,6 +6,8 @@
 #include "forward/MaterialParameters.h"
 #include "forward/SolverParameters.h"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace jointcal
@@ -18,4 +20,7 @@ namespace jointcal
   };
 
   HumerusConfiguration read_humerus_configuration(const std::string &config); // empty: the embedded defaults
+
+  // Every value of the configuration that changes a result, for a journal's identity.
+  nlohmann::json identity(const HumerusConfiguration &c);
 } // namespace jointcal

@@ -1,0 +1,170 @@
+#include "inverse/EvaluationPool.h"
+
+#include "forward/ParameterFile.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <cstdio>
+
+namespace jointcal
+{
+  namespace
+  {
+    using nlohmann::json;
+    const MPI_Comm world = MPI_COMM_WORLD;
+
+    PooledEvaluation from_record(const json &record, const bool resumed)
+    {
+      PooledEvaluation e;
+      e.values = record.value("values", std::vector<double>{});
+      e.error = record.value("error", "");
+      e.seconds = record.value("seconds", 0.0);
+      e.resumed = resumed, e.done = true;
+      return e;
+    }
+  } // namespace
+
+  std::string on_root(const std::function<std::string()> &f)
+  {
+    json message;
+    if (dealii::Utilities::MPI::this_mpi_process(world) == 0)
+      try
+        {
+          message = {{"result", f()}};
+        }
+      catch (const InputError &e)
+        {
+          message = {{"input_error", e.what()}};
+        }
+      catch (const std::exception &e)
+        {
+          message = {{"error", e.what()}};
+        }
+    if (dealii::Utilities::MPI::n_mpi_processes(world) > 1)
+      message = json::parse(dealii::Utilities::MPI::broadcast(world, message.dump(), 0));
+    if (message.contains("input_error"))
+      throw InputError(message["input_error"].get<std::string>());
+    if (message.contains("error"))
+      throw std::runtime_error(message["error"].get<std::string>());
+    return message["result"].get<std::string>();
+  }
+
+  EvaluationPool::EvaluationPool(const std::string &journal_path, const nlohmann::json &identity, const bool resume)
+    : rank_(dealii::Utilities::MPI::this_mpi_process(world)), ranks_(dealii::Utilities::MPI::n_mpi_processes(world)),
+      journal_path_(journal_path)
+  {
+    const std::string records = on_root([&]() {
+      journal_ = std::make_unique<EvaluationJournal>(journal_path, identity, resume);
+      return json(journal_->resumed()).dump();
+    });
+    for (const json &r : json::parse(records))
+      if (r.contains("key"))
+        resumed_[r["key"].dump()] = r;
+  }
+
+  std::vector<PooledEvaluation> EvaluationPool::evaluate(const std::vector<json> &keys,
+                                                         const std::vector<std::string> &groups,
+                                                         const std::function<std::vector<double>(std::size_t)> &f,
+                                                         const double max_seconds, const bool progress)
+  {
+    std::vector<PooledEvaluation> out(keys.size());
+    // Tasks: the pending evaluations, those of one group together, in the order of first appearance.
+    std::vector<std::vector<std::size_t>> tasks;
+    std::map<std::string, std::size_t> task_of_group;
+    std::map<std::string, std::size_t> first_of_key; // a key asked twice is evaluated once
+    std::vector<std::pair<std::size_t, std::size_t>> copies;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      {
+        const std::string key = keys[i].dump();
+        if (const auto r = resumed_.find(key); r != resumed_.end())
+          {
+            out[i] = from_record(r->second, true);
+            continue;
+          }
+        if (const auto c = first_of_key.find(key); c != first_of_key.end())
+          {
+            copies.emplace_back(i, c->second);
+            continue;
+          }
+        first_of_key[key] = i;
+        const std::string g = groups.empty() ? std::string() : groups[i];
+        if (g.empty() || !task_of_group.count(g))
+          {
+            if (!g.empty())
+              task_of_group[g] = tasks.size();
+            tasks.emplace_back();
+          }
+        tasks[g.empty() ? tasks.size() - 1 : task_of_group[g]].push_back(i);
+      }
+
+    std::size_t pending = 0, finished = 0;
+    for (const auto &t : tasks)
+      pending += t.size();
+    dealii::Timer timer;
+    double last_report = 0;
+    std::size_t per_rank = 1; // tasks per rank in a round: rank 0's choice, broadcast
+    for (std::size_t start = 0; start < tasks.size();)
+      {
+        const double round_start = timer.wall_time();
+        // The time limit is rank 0's decision too, so that every rank stops at the same round.
+        bool stop = max_seconds > 0 && round_start > max_seconds;
+        if (ranks_ > 1)
+          stop = dealii::Utilities::MPI::broadcast(world, stop, 0);
+        if (stop)
+          break;
+        const std::size_t round = std::min(tasks.size() - start, per_rank * ranks_);
+        json mine = json::array();
+        for (std::size_t t = start + rank_; t < start + round; t += ranks_)
+          for (const std::size_t i : tasks[t])
+            {
+              dealii::Timer one;
+              json record = {{"key", keys[i]}};
+              try
+                {
+                  record["values"] = f(i);
+                }
+              catch (const std::exception &e)
+                {
+                  record["error"] = e.what();
+                }
+              record["seconds"] = one.wall_time();
+              mine.push_back(record);
+            }
+        const std::vector<std::string> all =
+          ranks_ > 1 ? dealii::Utilities::MPI::all_gather(world, mine.dump()) : std::vector<std::string>{mine.dump()};
+        std::vector<json> journaled;
+        for (unsigned int r = 0; r < all.size(); ++r)
+          {
+            const json records = json::parse(all[r]);
+            std::size_t k = 0;
+            for (std::size_t t = start + r; t < start + round; t += ranks_)
+              for (const std::size_t i : tasks[t])
+                {
+                  out[i] = from_record(records[k], false);
+                  journaled.push_back(records[k++]);
+                }
+          }
+        if (journal_)
+          journal_->append_all(journaled);
+        finished += journaled.size();
+        start += round;
+        const double now = timer.wall_time();
+        if (now - round_start < 1.0 && per_rank < (std::size_t(1) << 16))
+          per_rank *= 2;
+        if (ranks_ > 1)
+          per_rank = dealii::Utilities::MPI::broadcast(world, per_rank, 0);
+        if (progress && root() && (now - last_report > 2 || start == tasks.size()))
+          {
+            last_report = now;
+            std::printf("  evaluations %zu/%zu done (%zu from the journal), %.1f s, ETA %.0f s\n",
+                        finished + keys.size() - pending, keys.size(), keys.size() - pending - copies.size(), now,
+                        now / finished * (pending - finished));
+            std::fflush(stdout);
+          }
+      }
+    for (const auto &[copy, original] : copies)
+      out[copy] = out[original];
+    return out;
+  }
+} // namespace jointcal

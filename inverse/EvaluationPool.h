@@ -1,0 +1,63 @@
+#pragma once
+// Independent forward evaluations, journaled and spread over MPI ranks.
+//
+// Each evaluation is named by a key (the complete JSON of its inputs besides the journal's
+// identity) and is a pure function of it, so any rank can do it and the result is the same for
+// any number of ranks. Work goes out in rounds of one task per rank (a task: the evaluations that
+// share costly work, kept on one rank); after each round every rank has every result and rank 0
+// alone appends them to the journal, so an interruption loses at most one round and a resumed run,
+// on any number of ranks, repeats no finished evaluation. Cheap tasks go out several per rank and
+// round (doubling while a round takes under a second), so that the journal's writes stay few.
+
+#include "inverse/EvaluationJournal.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct PooledEvaluation
+  {
+    std::vector<double> values;
+    std::string error;     // the model's message when it failed; empty when it did not
+    bool resumed = false;  // read back from the journal
+    double seconds = 0;
+    bool done = false;     // false: not reached (time limit)
+  };
+
+  class EvaluationPool
+  {
+  public:
+    // The journal (rank 0 only) at journal_path with the given identity; resume reads it back.
+    // An error on rank 0 (a journal of other inputs) is raised on every rank.
+    EvaluationPool(const std::string &journal_path, const nlohmann::json &identity, bool resume);
+
+    unsigned int rank() const { return rank_; }
+    unsigned int ranks() const { return ranks_; }
+    bool root() const { return rank_ == 0; }
+    std::size_t journaled() const { return resumed_.size(); }
+    const std::string &journal_path() const { return journal_path_; }
+
+    // Evaluates f(i) for every key i not in the journal. groups[i] (may be empty) keeps tasks
+    // together; progress (rank 0) after every round; rounds stop starting after max_seconds (> 0).
+    std::vector<PooledEvaluation> evaluate(const std::vector<nlohmann::json> &keys,
+                                           const std::vector<std::string> &groups,
+                                           const std::function<std::vector<double>(std::size_t)> &f,
+                                           double max_seconds, bool progress);
+
+  private:
+    unsigned int rank_ = 0, ranks_ = 1;
+    std::string journal_path_;
+    std::unique_ptr<EvaluationJournal> journal_; // rank 0
+    std::map<std::string, nlohmann::json> resumed_; // key dump → record
+  };
+
+  // Runs f on rank 0; an exception there is raised on every rank with the same message (so that no
+  // rank waits for a broadcast that never comes). Returns f's string result on every rank.
+  std::string on_root(const std::function<std::string()> &f);
+} // namespace jointcal

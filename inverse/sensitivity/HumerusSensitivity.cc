@@ -1,0 +1,161 @@
+#include "inverse/sensitivity/HumerusSensitivity.h"
+
+#include "forward/ParameterFile.h"
+#include "forward/output/RunRecord.h"
+#include "EmbeddedSensitivityRanges.h"
+#include "inverse/humerus/ResponseCycles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace jointcal
+{
+  namespace
+  {
+    const std::vector<std::string> rate_parameters = {"kb", "km", "horizon"};
+    const std::vector<std::string> loading_parameters = {"K0", "mu", "lambda", "q_min", "q_max",
+                                                         "radius_patch_radius", "ulna_patch_radius"};
+
+    double value_or(const ParameterValues &p, const std::string &name, const double fallback)
+    {
+      const auto it = p.find(name);
+      return it == p.end() ? fallback : it->second;
+    }
+  } // namespace
+
+  HumerusSensitivity::HumerusSensitivity(const HumerusCycleParameters &scene, const HumerusConfiguration &c,
+                                         const GrowthModelSettings &model, const double reference_kb,
+                                         const double reference_km, const bool progress)
+    : scene_(scene), configuration_(c), model_(model), reference_kb_(reference_kb), reference_km_(reference_km),
+      progress_(progress)
+  {
+    scene_.validate();
+    model_.validate();
+    if (model_.fidelity != "extrapolated" && model_.fidelity != "equilibrium")
+      throw InputError("option --level: the humerus scene has levels extrapolated (a) and equilibrium (b), not '" +
+                       model_.fidelity + "'");
+  }
+
+  std::vector<std::string> HumerusSensitivity::parameters() const
+  {
+    std::vector<std::string> names = rate_parameters;
+    names.insert(names.end(), loading_parameters.begin(), loading_parameters.end());
+    return names;
+  }
+
+  std::vector<Observable> HumerusSensitivity::observables() const
+  {
+    std::vector<Observable> o;
+    for (const char *group : {"control", "gsk101"})
+      for (const auto &metric : GrowthTargets::metrics)
+        o.push_back({std::string(group) + "_" + metric, metric.find("area") != std::string::npos ? "R^2" : "R^3"});
+    o.push_back({"max_growth_stretch_minus_1", "1"});
+    o.push_back({"max_displacement", "um"});
+    return o;
+  }
+
+  HumerusSensitivity::Loading HumerusSensitivity::loading(const ParameterValues &p) const
+  {
+    Loading l{scene_, configuration_.material};
+    l.material.initial_permeability = value_or(p, "K0", l.material.initial_permeability);
+    l.material.shear_modulus = value_or(p, "mu", l.material.shear_modulus);
+    l.material.lame_lambda = value_or(p, "lambda", l.material.lame_lambda);
+    l.scene.q_min_kPa = value_or(p, "q_min", l.scene.q_min_kPa);
+    l.scene.q_max_kPa = value_or(p, "q_max", l.scene.q_max_kPa);
+    l.scene.radius_patch.angular_radius = value_or(p, "radius_patch_radius", l.scene.radius_patch.angular_radius);
+    l.scene.ulna_patch.angular_radius = value_or(p, "ulna_patch_radius", l.scene.ulna_patch.angular_radius);
+    return l;
+  }
+
+  std::string HumerusSensitivity::shared_work(const ParameterValues &p) const
+  {
+    const Loading l = loading(p);
+    const auto &m = l.material;
+    return nlohmann::json({m.initial_permeability, m.shear_modulus, m.lame_lambda, l.scene.q_min_kPa, l.scene.q_max_kPa,
+                           l.scene.radius_patch.angular_radius, l.scene.ulna_patch.angular_radius})
+      .dump();
+  }
+
+  const GrowthResponse &HumerusSensitivity::response(const ParameterValues &p) const
+  {
+    const std::string key = shared_work(p);
+    if (const auto it = responses_.find(key); it != responses_.end())
+      return *it->second;
+    const Loading l = loading(p);
+    l.material.validate();
+    l.scene.validate();
+    std::vector<CycleSummary> cycles;
+    auto r = std::make_shared<const GrowthResponse>(response_cycles(l.scene, l.material, configuration_.growth,
+                                                                    configuration_.solver, reference_kb_, reference_km_,
+                                                                    nullptr, false, cycles));
+    double seconds = 0;
+    for (const auto &c : cycles)
+      seconds += c.seconds;
+    seconds_per_cycle_ = seconds / cycles.size();
+    responses_.clear(); // one loading at a time: a task's points share it, and responses are large
+    return *responses_.emplace(key, r).first->second;
+  }
+
+  std::vector<double> HumerusSensitivity::evaluate(const ParameterValues &p) const
+  {
+    const double kb = value_or(p, "kb", configuration_.growth.biological_rate);
+    const double km = value_or(p, "km", configuration_.growth.mechanical_rate);
+    GrowthModelSettings settings = model_;
+    settings.horizon_cycles = value_or(p, "horizon", model_.horizon_cycles);
+    if (!(kb >= 0) || !(km >= 0) || !std::isfinite(kb) || !std::isfinite(km))
+      throw InputError("parameters kb, km: the growth rates must be finite and non-negative");
+    const Loading l = loading(p);
+    const GrowthResponse &r = response(p);
+    const GrowthModel model(r, settings, l.scene, l.material, configuration_.growth, configuration_.solver);
+    const SurfaceSample grown = model.grown_surface(kb, km);
+    const ShapePrediction control = shape_metrics(grown, settings), gsk101 = model.shape(kb, 0.0);
+    std::vector<double> y(control.metrics.begin(), control.metrics.end());
+    y.insert(y.end(), gsk101.metrics.begin(), gsk101.metrics.end());
+    const std::vector<double> increment = growth_increment(r, kb, km);
+    y.push_back(settings.horizon_cycles * *std::max_element(increment.begin(), increment.end()));
+    double largest = 0;
+    for (const auto &u : grown.displacement)
+      largest = std::max(largest, u.norm());
+    y.push_back(largest);
+    return y;
+  }
+
+  nlohmann::json HumerusSensitivity::inputs() const
+  {
+    const auto &s = scene_;
+    nlohmann::json j = identity(configuration_);
+    j.update({{"scene", "humerus"},
+              {"mesh", s.mesh.empty() ? std::string("(idealised)") : s.mesh},
+              {"mesh_fnv1a64", s.mesh.empty() ? std::string() : file_hash(s.mesh)},
+              {"cycle", {s.grid_scale, s.drainage, s.cycles, s.load_end_s, s.time_step_s, s.unload_steps, s.q_max_kPa,
+                         s.q_min_kPa, s.radius_patch.angular_radius, s.ulna_patch.angular_radius,
+                         to_string(s.supports), s.support_offset_um}},
+              {"reference_rates", {reference_kb_, reference_km_}},
+              {"model", {model_.fidelity, model_.horizon_cycles, model_.lattice, model_.map.trim_fraction,
+                         model_.map.shaft_height, model_.map.cylinder_loss}}});
+    return j;
+  }
+
+  std::string HumerusSensitivity::default_ranges() const { return embedded_sensitivity_humerus_csv; }
+
+  std::string HumerusSensitivity::plan(const std::vector<ParameterValues> &points) const
+  {
+    std::set<std::string> loadings;
+    for (const auto &p : points)
+      loadings.insert(shared_work(p));
+    if (seconds_per_cycle_ == 0 && !points.empty())
+      {
+        if (progress_)
+          std::printf("  timing the response cycles of the first loading (3 cycles)...\n"), std::fflush(stdout);
+        response(points.front());
+      }
+    char text[256];
+    std::snprintf(text, sizeof text, "%zu loading(s) x 3 response cycles = %zu cycles, about %.0f s at %.1f s per cycle "
+                  "(on one rank; the first loading's are done)",
+                  loadings.size(), 3 * loadings.size(), 3 * (loadings.size() - 1) * seconds_per_cycle_,
+                  seconds_per_cycle_);
+    return text;
+  }
+} // namespace jointcal

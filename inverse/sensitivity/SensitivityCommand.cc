@@ -1,0 +1,133 @@
+#include "inverse/sensitivity/SensitivityCommand.h"
+
+#include "forward/ParameterFile.h"
+#include "forward/output/RunRecord.h"
+#include "inverse/EvaluationPool.h"
+#include "inverse/ResultTree.h"
+#include "inverse/RunOutputs.h"
+#include "inverse/Version.h"
+#include "inverse/humerus/HumerusConfiguration.h"
+#include "inverse/humerus/HumerusSceneOptions.h"
+#include "inverse/sensitivity/AnalyticScenes.h"
+#include "inverse/sensitivity/HumerusSensitivity.h"
+#include "inverse/sensitivity/IndentationSensitivity.h"
+#include "inverse/sensitivity/SensitivityAnalysis.h"
+
+#include <cmath>
+#include <memory>
+
+namespace jointcal
+{
+  namespace
+  {
+    struct SensitivitySettings
+    {
+      std::string scene, level, parameters, config;
+      SensitivityOptions options;
+      double hold_s = 60;                       // indentation
+      IndentationFeOptions fe;                  // indentation, level fe
+      HumerusCycleParameters humerus;           // humerus
+      GrowthModelSettings model;                // humerus
+      double reference_kb = 2e-5, reference_km = 1e-5;
+      std::string output = "sensitivity.h5", summary;
+      bool resume = false, quiet = false;
+    };
+
+    std::unique_ptr<SensitivityScene> make_scene(SensitivitySettings &s)
+    {
+      if (s.scene == "ishigami" || s.scene == "sobol-g")
+        {
+          if (!s.level.empty() && s.level != "analytic")
+            throw InputError("option --level: the " + s.scene + " test function has the level analytic only");
+          if (s.scene == "ishigami")
+            return std::make_unique<IshigamiScene>();
+          return std::make_unique<SobolGScene>();
+        }
+      if (s.scene == "indentation")
+        return std::make_unique<IndentationSensitivity>(s.level.empty() ? "closed-form" : s.level, s.hold_s, s.fe);
+      if (s.scene == "humerus")
+        {
+          s.model.fidelity = s.level.empty() ? "extrapolated" : s.level;
+          const HumerusConfiguration c = read_humerus_configuration(s.config);
+          for (const double rate : {s.reference_kb, s.reference_km})
+            if (!(rate > 0) || !std::isfinite(rate))
+              throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");
+          return std::make_unique<HumerusSensitivity>(s.humerus, c, s.model, s.reference_kb, s.reference_km, !s.quiet);
+        }
+      throw InputError("SCENE: '" + s.scene + "' is not one of indentation, humerus, ishigami, sobol-g");
+    }
+
+    int run(SensitivitySettings s, const std::string &command_line)
+    {
+      s.options.progress = !s.quiet;
+      s.options.validate();
+      const std::unique_ptr<SensitivityScene> scene = make_scene(s);
+      const std::vector<ParameterRange> ranges =
+        s.parameters.empty() ? parse_parameter_ranges(scene->default_ranges(), scene->default_ranges_source(),
+                                                      scene->parameters())
+                             : read_parameter_ranges(s.parameters, scene->parameters());
+      const std::string journal_file = s.output + ".journal";
+      EvaluationPool pool(journal_file, {{"sensitivity", scene->inputs()}}, s.resume);
+      nlohmann::json evaluations;
+      nlohmann::json tree = run_sensitivity(*scene, ranges, s.options, pool, evaluations);
+      if (!pool.root())
+        return tree["complete"].get<bool>() ? 0 : 3;
+
+      tree["command_line"] = command_line;
+      tree["version"] = version_string();
+      tree["inputs"]["parameters_file"] = s.parameters.empty() ? scene->default_ranges_source() : s.parameters;
+      tree["inputs"]["parameters_fnv1a64"] = s.parameters.empty() ? std::string() : file_hash(s.parameters);
+      if (!s.config.empty())
+        tree["inputs"]["configuration"] = s.config, tree["inputs"]["configuration_fnv1a64"] = file_hash(s.config);
+      print_sensitivity(tree, stdout);
+
+      std::vector<std::string> outputs = {s.output, journal_file};
+      nlohmann::json result = tree;
+      result["evaluations"] = evaluations;
+      write_result_tree(s.output, result);
+      if (!s.summary.empty())
+        write_json_summary(s.summary, tree, outputs);
+      print_outputs(outputs);
+      return tree["complete"].get<bool>() ? 0 : 3;
+    }
+  } // namespace
+
+  void add_sensitivity_command(CLI::App &app, int &status, const std::string &command_line)
+  {
+    auto s = std::make_shared<SensitivitySettings>();
+    auto *cmd = app.add_subcommand("sensitivity", "which parameters drive each observable and which the data can "
+                                                  "determine: local elasticities with the Fisher information, "
+                                                  "one-at-a-time sweeps, Morris screening, Sobol' indices");
+    cmd->add_option("SCENE", s->scene, "indentation | humerus | ishigami | sobol-g (analytic checks)")->required();
+    cmd->add_option("--method", s->options.method, "local | oat | morris | sobol (default)");
+    cmd->add_option("--parameters", s->parameters, "parameter ranges CSV: parameter,unit,nominal,lower,upper,scale,"
+                                                   "reason (default: configs/sensitivity-SCENE.csv, embedded)")
+      ->check(CLI::ExistingFile);
+    cmd->add_option("--samples", s->options.samples, "sobol: base samples N, N (p + 2) evaluations (default 1024); "
+                                                     "oat: points per parameter (default 9)");
+    cmd->add_option("--trajectories", s->options.trajectories, "morris: trajectories R, R (p + 1) evaluations (default 20)");
+    cmd->add_option("--levels", s->options.levels, "morris: grid levels (even; default 4)");
+    cmd->add_option("--seed", s->options.seed, "seed of the Morris trajectories and the bootstrap (default 1)");
+    cmd->add_option("--bootstrap", s->options.bootstrap, "bootstrap resamples of the 95 % intervals (default 1000)");
+    cmd->add_option("--step", s->options.step, "local: relative step h in ln(parameter), checked against h/2 (default 0.02)");
+    cmd->add_option("--noise", s->options.noise, "local: relative noise of each observation for the Fisher "
+                                                 "information (default 0.01)");
+    cmd->add_option("--level", s->level, "indentation: closed-form (default) | fe; humerus: extrapolated (level a, "
+                                         "default) | equilibrium (level b)");
+    cmd->add_option("--hold", s->hold_s, "indentation: hold time [s] (default 60)");
+    cmd->add_option("--element", s->fe.geometry.contact_element_um, "indentation fe: element size under the contact [um] (default 2)");
+    add_humerus_scene_options(*cmd, s->humerus);
+    cmd->add_option("--config", s->config, "humerus: parameter file (.prm) of material, growth law and Newton")
+      ->check(CLI::ExistingFile);
+    cmd->add_option("--reference-kb", s->reference_kb, "humerus: k_b of the biological response cycle [1/s] (default 2e-5)");
+    cmd->add_option("--reference-km", s->reference_km, "humerus: k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)");
+    cmd->add_option("--output", s->output, "HDF5 result (default sensitivity.h5; the journal is OUTPUT.journal)");
+    cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_option("--max-time", s->options.max_seconds, "stop starting evaluations after this many seconds; the "
+                                                         "journal keeps the finished ones (exit status 3)");
+    cmd->add_flag("--resume", s->resume, "continue from OUTPUT.journal without repeating its finished evaluations "
+                                         "(with any number of MPI ranks)");
+    cmd->add_flag("--quiet", s->quiet, "no progress");
+    cmd->callback([s, &status, &command_line]() { status = run(*s, command_line); });
+  }
+} // namespace jointcal
