@@ -4,7 +4,7 @@
 # sensitivity results of each method, a file of no known type), `jointcal report` of each, and
 # each page loaded in headless Chromium (check_report_pages.py: it loads, every image decodes, the
 # expected tables are there, the screenshot is not blank); the checker's own failures on a broken
-# and an empty page; the one-line messages for a missing and a non-HDF5 file.
+# and an empty page; an index of two results; the one-line messages for a missing and a non-HDF5 file.
 set -euo pipefail
 jointcal=$1 source=$2 data=$3 chromium=${4:-/usr/bin/chromium}
 out=$(mktemp -d)
@@ -75,6 +75,13 @@ expect other 0 tree-root
 grep -q 'result type</td><td>sensitivity' "$out/sensitivity-sobol.html"
 grep -q 'x3 has a first-order index of 0' "$out/sensitivity-sobol.html"
 grep -q 'result type</td><td>(unknown)' "$out/other.html"
+# The index of several results (what `jointcal demo` writes as jointcal-demo/index.html), each page beside its result.
+mkdir "$out/index"
+cp "$out/fit.h5" "$out/curve.h5" "$out/index/"
+/usr/bin/python3 "$source/reports/html_report.py" --index "$out/index/index.html" "$out/index/fit.h5" "$out/index/curve.h5"
+grep -q '<a href="fit.html">fit-permeability</a>' "$out/index/index.html"
+grep -q '<a href="curve.html">forward indentation</a>' "$out/index/index.html"
+pages+=("$out/index/index.html:0:reports" "$out/index/fit.html:1:estimates" "$out/index/curve.html:1:curve")
 /usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "${pages[@]}"
 
 # The checker fails a page with an image that does not decode, a missing table, and a blank page.
