@@ -1,6 +1,8 @@
 add_library(jointcal_inverse
   FitStatistics.cc
   EvaluationJournal.cc
+  EvaluationPool.cc
+  ResultTree.cc
   CsvCells.cc
   RunOutputs.cc
   statistics/GroupTests.cc
@@ -37,6 +39,18 @@ add_library(jointcal_inverse
   tradeoff/TradeoffCommand.cc
   tradeoff/HumerusTradeoff.cc
   report/ReportCommand.cc
+  sensitivity/ParameterRange.cc
+  sensitivity/IndexEstimate.cc
+  sensitivity/SobolIndices.cc
+  sensitivity/MorrisScreening.cc
+  sensitivity/OneAtATime.cc
+  sensitivity/LocalSensitivity.cc
+  sensitivity/AnalyticScenes.cc
+  sensitivity/IndentationSensitivity.cc
+  sensitivity/HumerusSensitivity.cc
+  sensitivity/SensitivityAnalysis.cc
+  sensitivity/SensitivityPrintout.cc
+  sensitivity/SensitivityCommand.cc
 )
 jointcal_target(jointcal_inverse)
 target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen NLopt::nlopt_cxx nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -44,6 +58,12 @@ target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eig
 file(READ ${PROJECT_SOURCE_DIR}/configs/growth-targets.csv JOINTCAL_GROWTH_TARGETS_CSV)
 configure_file(humerus/EmbeddedGrowthTargets.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedGrowthTargets.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/growth-targets.csv)
+# The sensitivity's embedded default parameter ranges, from configs/.
+file(READ ${PROJECT_SOURCE_DIR}/configs/sensitivity-indentation.csv JOINTCAL_SENSITIVITY_INDENTATION_CSV)
+file(READ ${PROJECT_SOURCE_DIR}/configs/sensitivity-humerus.csv JOINTCAL_SENSITIVITY_HUMERUS_CSV)
+configure_file(sensitivity/EmbeddedSensitivityRanges.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedSensitivityRanges.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/sensitivity-indentation.csv
+             ${PROJECT_SOURCE_DIR}/configs/sensitivity-humerus.csv)
 target_include_directories(jointcal_inverse PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(jointcal_inverse PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -9,15 +9,14 @@
 #include "inverse/indentation/ForwardIndentationCommand.h"
 #include "inverse/morphometrics/MorphometricsCommand.h"
 #include "inverse/report/ReportCommand.h"
+#include "inverse/sensitivity/SensitivityCommand.h"
+#include "inverse/Version.h"
 #include "inverse/statistics/StatsCommand.h"
 #include "inverse/tradeoff/TradeoffCommand.h"
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/revision.h>
 
 #include <CLI/CLI.hpp>
-#include <ceres/version.h>
-#include <nlopt.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -50,16 +49,8 @@ namespace
     return ok ? 0 : 1;
   }
 
-  // A subcommand whose capability is not built yet says so and fails, rather than pretending.
-  void not_yet(CLI::App &app, const std::string &name, const std::string &what)
-  {
-    auto *cmd = app.add_subcommand(name, what + " (not available in this version)");
-    cmd->allow_extras();
-    cmd->callback([name]() {
-      std::cerr << "jointcal " << name << ": not available in this version of jointcal\n";
-      std::exit(2);
-    });
-  }
+  // The commands that spread their evaluations over MPI ranks; any other runs on one.
+  bool distributes_over_ranks(const std::string &command) { return command == "sensitivity"; }
 } // namespace
 
 int main(int argc, char **argv)
@@ -67,9 +58,28 @@ int main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
   CLI::App app{"jointcal: calibration and inverse analysis for joint-morphogenesis models (units: um, s, kPa)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("jointcal 0.1 (deal.II ") + DEAL_II_PACKAGE_VERSION + ", Ceres " +
-                                       CERES_VERSION_STRING + ", NLopt " + std::to_string(nlopt::version_major()) +
-                                       "." + std::to_string(nlopt::version_minor()) + ")");
+  app.set_version_flag("--version", version_string());
+  std::string command_line = "jointcal";
+  for (int k = 1; k < argc; ++k)
+    command_line += std::string(" ") + argv[k];
+
+  // Under mpirun every rank runs the command; rank 0 alone prints and writes.
+  const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  if (ranks > 1)
+    {
+      if (argc < 2 || !distributes_over_ranks(argv[1]))
+        {
+          if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+            std::cerr << "jointcal " << (argc < 2 ? "" : argv[1])
+                      << ": runs on one rank; under mpirun only `sensitivity` spreads its evaluations\n";
+          return 2;
+        }
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+        {
+          if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
+            return 1;
+        }
+    }
 
   int status = 0;
   VerificationOptions options;
@@ -107,7 +117,7 @@ int main(int argc, char **argv)
 
   add_fit_permeability_command(app, status);
   add_fit_growth_command(app, status);
-  not_yet(app, "sensitivity", "sensitivity and identifiability analysis");
+  add_sensitivity_command(app, status, command_line);
   add_morphometrics_command(app, status);
   add_stats_command(app, status);
   add_tradeoff_command(app, status);
