@@ -228,12 +228,15 @@ def tables(f):
     if "fisher" in f:
         g = f["fisher"]
         names = strings(g["parameters"])
-        determined = g["determined"][()]
-        rows = [[n, "yes" if d else "no"] for n, d in zip(names, determined)]
-        rows += [["determined combination", c] for c in strings(g["combinations"])]
-        rows += [["practically unidentifiable", u] for u in strings(g["unidentifiable"])]
+        half = g["half_width95_decades"][()] if "half_width95_decades" in g else [np.nan] * len(names)
+        rows = [[n, "yes" if d else "no", number(h, 3)] for n, d, h in zip(names, g["determined"][()], half)]
+        for key, label in (("combinations", "determined combination"),
+                           ("undetermined_combinations", "undetermined combination"),
+                           ("unidentifiable", "practically unidentifiable")):
+            rows += [[label, c, ""] for c in (strings(g[key]) if key in g else [])]
         result.append(Table("fisher", f"Identifiability at {100 * g.attrs['noise_relative']:.3g} % noise "
-                                      "(Fisher information)", ["parameter", "determined"], rows))
+                                      "(Fisher information)", ["parameter", "determined", "95 % half-width [decades]"],
+                            rows))
     return result
 
 
