@@ -107,12 +107,6 @@ namespace jointcal
     for (std::size_t start = 0; start < tasks.size();)
       {
         const double round_start = timer.wall_time();
-        // The time limit is rank 0's decision too, so that every rank stops at the same round.
-        bool stop = max_seconds > 0 && round_start > max_seconds;
-        if (ranks_ > 1)
-          stop = dealii::Utilities::MPI::broadcast(world, stop, 0);
-        if (stop)
-          break;
         const std::size_t round = std::min(tasks.size() - start, per_rank * ranks_);
         json mine = json::array();
         for (std::size_t t = start + rank_; t < start + round; t += ranks_)
@@ -162,6 +156,12 @@ namespace jointcal
                         now / finished * (pending - finished));
             std::fflush(stdout);
           }
+        // The time limit is rank 0's decision, so that every rank stops after the same round.
+        bool stop = max_seconds > 0 && now > max_seconds && start < tasks.size();
+        if (ranks_ > 1)
+          stop = dealii::Utilities::MPI::broadcast(world, stop, 0);
+        if (stop)
+          break;
       }
     for (const auto &[copy, original] : copies)
       out[copy] = out[original];

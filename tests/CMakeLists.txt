@@ -15,6 +15,7 @@ add_executable(jointcal_tests
   test_humerus.cc
   test_morphometrics.cc
   test_growth_fit.cc
+  test_sensitivity.cc
   test_main.cc
 )
 jointcal_target(jointcal_tests)
@@ -37,3 +38,5 @@ add_test(NAME cli.fit_growth
 add_test(NAME cli.report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
 set_tests_properties(cli.report PROPERTIES TIMEOUT 600)
+add_test(NAME cli.sensitivity
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sensitivity.sh $<TARGET_FILE:jointcal>)

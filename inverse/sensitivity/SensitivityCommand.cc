@@ -48,7 +48,11 @@ namespace jointcal
       if (s.scene == "humerus")
         {
           s.model.fidelity = s.level.empty() ? "extrapolated" : s.level;
-          const HumerusConfiguration c = read_humerus_configuration(s.config);
+          HumerusConfiguration c = read_humerus_configuration(s.config);
+          if (c.growth.law != "pressure" && c.growth.law != "seepage divergence")
+            throw InputError("Growth/law: the humerus scene needs a mechanical stimulus ('pressure' or 'seepage "
+                             "divergence'), not '" + c.growth.law + "'");
+          c.solver.time_step = s.humerus.time_step_s;
           for (const double rate : {s.reference_kb, s.reference_km})
             if (!(rate > 0) || !std::isfinite(rate))
               throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");
