@@ -1,7 +1,8 @@
 #!/bin/bash
 # End-to-end: small results of every type (forward verify, forward indentation, forward humerus,
 # fit-permeability, fit-growth, tradeoff indentation and humerus, morphometrics, synthetic
-# sensitivity results of each method, a file of no known type), `jointcal report` of each, and
+# sensitivity results of each method and two real ones, a file of no known type), `jointcal
+# report` of each, and
 # each page loaded in headless Chromium (check_report_pages.py: it loads, every image decodes, the
 # expected tables are there, the screenshot is not blank); the checker's own failures on a broken
 # and an empty page; an index of two results; the one-line messages for a missing and a non-HDF5 file.
@@ -26,6 +27,8 @@ quick_humerus=(--time-step 0.25)
 "$jointcal" morphometrics "$data/humerus/humerus_surface_17dpa_coarse.vtk" --frame fe --figure "" \
   --output "$out/morphometrics.h5" > /dev/null
 /usr/bin/python3 "$source/tests/sensitivity_fixture.py" "$out"
+"$jointcal" sensitivity ishigami --method sobol --samples 256 --output "$out/real-sobol.h5" > /dev/null 2>&1
+"$jointcal" sensitivity indentation --method local --output "$out/real-local.h5" > /dev/null 2>&1
 /usr/bin/python3 -c "import h5py, sys; f = h5py.File(sys.argv[1], 'w'); f.attrs['what'] = 'other'; f['x'] = [1.0, 2.0]" \
   "$out/other.h5"
 
@@ -68,6 +71,8 @@ expect sensitivity-local 2 run,parameters,indices-peak_force_uN,indices-relaxed_
 expect sensitivity-oat 1 run,parameters,inputs-inputs
 expect sensitivity-morris 1 run,parameters,indices-y,inputs-inputs
 expect sensitivity-sobol 2 run,parameters,indices-y,inputs-inputs
+expect real-sobol 2 run,parameters,indices-y,inputs-inputs
+expect real-local 2 run,parameters,fisher,inputs-inputs
 expect other 0 tree-root
 # The default page is RESULT.html beside the result.
 "$jointcal" report "$out/fit.h5" > /dev/null
