@@ -24,6 +24,7 @@ add_library(jointcal_inverse
   indentation/ForwardIndentationCommand.cc
   IndentationDemo.cc
   HumerusDemo.cc
+  SensitivityDemo.cc
   humerus/ForwardHumerusCommand.cc
   humerus/GrowthTargets.cc
   humerus/HumerusConfiguration.cc

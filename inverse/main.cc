@@ -3,6 +3,7 @@
 #include "forward/verification/Verification.h"
 #include "inverse/HumerusDemo.h"
 #include "inverse/IndentationDemo.h"
+#include "inverse/SensitivityDemo.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
 #include "inverse/humerus/FitGrowthCommand.h"
 #include "inverse/humerus/ForwardHumerusCommand.h"
@@ -59,9 +60,6 @@ int main(int argc, char **argv)
   CLI::App app{"jointcal: calibration and inverse analysis for joint-morphogenesis models (units: um, s, kPa)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", version_string());
-  std::string command_line = "jointcal";
-  for (int k = 1; k < argc; ++k)
-    command_line += std::string(" ") + argv[k];
 
   // Under mpirun every rank runs the command; rank 0 alone prints and writes.
   const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
@@ -94,7 +92,9 @@ int main(int argc, char **argv)
     status = std::max(status, run_indentation_demo(demo_directory));
     status = std::max(status, run_humerus_demo(demo_directory));
     const std::string &d = demo_directory;
-    if (write_report_index(d + "/index.html", {d + "/gel-export.h5", d + "/permeability-fit.h5", d + "/growth-fit.h5"}) != 0)
+    std::vector<std::string> results = {d + "/gel-export.h5", d + "/permeability-fit.h5", d + "/growth-fit.h5"};
+    status = std::max(status, run_sensitivity_demo(demo_directory, results));
+    if (write_report_index(d + "/index.html", results) != 0)
       status = std::max(status, 1);
     std::printf("\ndemo files (result, summary, figure, report) in %s/; their reports: %s/index.html\n",
                 demo_directory.c_str(), demo_directory.c_str());
@@ -117,7 +117,7 @@ int main(int argc, char **argv)
 
   add_fit_permeability_command(app, status);
   add_fit_growth_command(app, status);
-  add_sensitivity_command(app, status, command_line);
+  add_sensitivity_command(app, status);
   add_morphometrics_command(app, status);
   add_stats_command(app, status);
   add_tradeoff_command(app, status);

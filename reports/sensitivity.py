@@ -206,9 +206,12 @@ def figures(f):
 
 
 def tables(f):
-    a = f.attrs
+    a = dict(f.attrs)
+    if "cost" in f:  # the evaluations' count and cost (resumed, failed, ranks, threads, seconds)
+        a.update({k: v for k, v in f["cost"].attrs.items() if k != "plan"})
     run = [[k, number(a[k]) if k in a else "–"] for k in ("scene", "method", "level", "samples", "trajectories", "seed",
-                                                          "evaluations", "failed", "ranks", "seconds")]
+                                                          "evaluations", "resumed", "failed", "ranks",
+                                                          "threads_per_rank", "seconds")]
     p = f["parameters"]
     ranges = [[name, number(lo), number(hi), number(nominal), s, u, r] for name, lo, hi, nominal, s, u, r in
               zip(parameters(f), p["lower"][()], p["upper"][()], p["nominal"][()], strings(p["scale"]),

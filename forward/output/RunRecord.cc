@@ -49,15 +49,20 @@ namespace jointcal
     return line;
   }
 
-  void write_run_record(dealii::HDF5::File &file, const std::string &result_type)
+  std::string run_date_utc()
   {
     char date[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    return date;
+  }
+
+  void write_run_record(dealii::HDF5::File &file, const std::string &result_type)
+  {
     file.set_attribute("result_type", result_type);
     file.set_attribute("command_line", invocation());
     file.set_attribute("version", std::string("jointcal 0.1 (deal.II ") + DEAL_II_PACKAGE_VERSION + ")");
-    file.set_attribute("date", std::string(date));
+    file.set_attribute("date", run_date_utc());
   }
 
   void write_file_hash(dealii::HDF5::Group &group, const std::string &name, const std::string &path)

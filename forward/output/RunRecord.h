@@ -14,6 +14,7 @@ namespace jointcal
   // This process's command line, each argument shell-quoted where it needs it ("" where unknown).
   std::string invocation();
   std::string shell_quoted(const std::string &argument); // as a POSIX shell reads it back
+  std::string run_date_utc();                              // now, ISO 8601 UTC
   void write_run_record(dealii::HDF5::File &file, const std::string &result_type);
   // Sets attribute NAME_fnv1a64 of group when path names a readable regular file.
   void write_file_hash(dealii::HDF5::Group &group, const std::string &name, const std::string &path);

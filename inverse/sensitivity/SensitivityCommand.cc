@@ -8,6 +8,7 @@
 #include "inverse/Version.h"
 #include "inverse/humerus/HumerusConfiguration.h"
 #include "inverse/humerus/HumerusSceneOptions.h"
+#include "inverse/report/ReportCommand.h"
 #include "inverse/sensitivity/AnalyticScenes.h"
 #include "inverse/sensitivity/HumerusSensitivity.h"
 #include "inverse/sensitivity/IndentationSensitivity.h"
@@ -20,19 +21,6 @@ namespace jointcal
 {
   namespace
   {
-    struct SensitivitySettings
-    {
-      std::string scene, level, parameters, config;
-      SensitivityOptions options;
-      double hold_s = 60;                       // indentation
-      IndentationFeOptions fe;                  // indentation, level fe
-      HumerusCycleParameters humerus;           // humerus
-      GrowthModelSettings model;                // humerus
-      double reference_kb = 2e-5, reference_km = 1e-5;
-      std::string output = "sensitivity.h5", summary;
-      bool resume = false, quiet = false;
-    };
-
     std::unique_ptr<SensitivityScene> make_scene(SensitivitySettings &s)
     {
       if (s.scene == "ishigami" || s.scene == "sobol-g")
@@ -61,7 +49,9 @@ namespace jointcal
       throw InputError("SCENE: '" + s.scene + "' is not one of indentation, humerus, ishigami, sobol-g");
     }
 
-    int run(SensitivitySettings s, const std::string &command_line)
+  } // namespace
+
+  int run_sensitivity_command(SensitivitySettings s)
     {
       s.options.progress = !s.quiet;
       s.options.validate();
@@ -77,8 +67,9 @@ namespace jointcal
       if (!pool.root())
         return tree["complete"].get<bool>() ? 0 : 3;
 
-      tree["command_line"] = command_line;
+      tree["command_line"] = invocation();
       tree["version"] = version_string();
+      tree["date"] = run_date_utc();
       tree["inputs"]["parameters_file"] = s.parameters.empty() ? scene->default_ranges_source() : s.parameters;
       tree["inputs"]["parameters_fnv1a64"] = s.parameters.empty() ? std::string() : file_hash(s.parameters);
       if (!s.config.empty())
@@ -91,12 +82,13 @@ namespace jointcal
       write_result_tree(s.output, result);
       if (!s.summary.empty())
         write_json_summary(s.summary, tree, outputs);
+      if (!s.report.empty() && write_report(s.output, s.report) == 0)
+        outputs.push_back(s.report);
       print_outputs(outputs);
       return tree["complete"].get<bool>() ? 0 : 3;
     }
-  } // namespace
 
-  void add_sensitivity_command(CLI::App &app, int &status, const std::string &command_line)
+  void add_sensitivity_command(CLI::App &app, int &status)
   {
     auto s = std::make_shared<SensitivitySettings>();
     auto *cmd = app.add_subcommand("sensitivity", "which parameters drive each observable and which the data can "
@@ -127,11 +119,12 @@ namespace jointcal
     cmd->add_option("--reference-km", s->reference_km, "humerus: k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)");
     cmd->add_option("--output", s->output, "HDF5 result (default sensitivity.h5; the journal is OUTPUT.journal)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_option("--report", s->report, "HTML report of the result (as `jointcal report OUTPUT -o F.html`)");
     cmd->add_option("--max-time", s->options.max_seconds, "stop starting evaluations after this many seconds; the "
                                                          "journal keeps the finished ones (exit status 3)");
     cmd->add_flag("--resume", s->resume, "continue from OUTPUT.journal without repeating its finished evaluations "
                                          "(with any number of MPI ranks)");
     cmd->add_flag("--quiet", s->quiet, "no progress");
-    cmd->callback([s, &status, &command_line]() { status = run(*s, command_line); });
+    cmd->callback([s, &status]() { status = run_sensitivity_command(*s); });
   }
 } // namespace jointcal
