@@ -1,6 +1,7 @@
 #include "inverse/EvaluationJournal.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/EvaluationPool.h" // on_root
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -28,6 +29,19 @@ namespace jointcal
   EvaluationJournal::EvaluationJournal(const std::string &path, const nlohmann::json &inputs, const bool resume)
     : path_(path)
   {
+    // Rank 0 opens the file; every rank receives what it read back.
+    const std::string records = on_root([&]() {
+      open_file(inputs, resume);
+      return nlohmann::json(resumed_).dump();
+    });
+    if (fd_ < 0)
+      for (const auto &r : nlohmann::json::parse(records))
+        resumed_.push_back(r);
+  }
+
+  void EvaluationJournal::open_file(const nlohmann::json &inputs, const bool resume)
+  {
+    const std::string &path = path_;
     std::vector<std::string> lines = resume ? complete_lines(path) : std::vector<std::string>{};
     if (!lines.empty())
       {
@@ -74,14 +88,18 @@ namespace jointcal
       ::close(fd_);
   }
 
-  void EvaluationJournal::append(const nlohmann::json &record) { write_line(record.dump() + "\n"); }
+  void EvaluationJournal::append(const nlohmann::json &record)
+  {
+    if (fd_ >= 0)
+      write_line(record.dump() + "\n");
+  }
 
   void EvaluationJournal::append_all(const std::vector<nlohmann::json> &records)
   {
     std::string text;
     for (const auto &r : records)
       text += r.dump() + "\n";
-    if (!text.empty())
+    if (!text.empty() && fd_ >= 0)
       write_line(text);
   }
 

@@ -3,6 +3,8 @@
 // every record, so an interrupted run loses at most the evaluation in progress and a resumed run
 // reads back every finished one. The first line names the inputs the journal belongs to; resuming
 // against different inputs is refused with a message naming the journal.
+// Under MPI, rank 0 alone reads and writes the file: every rank gets the records read back (and
+// any error, on every rank), and append on the other ranks does nothing.
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,7 @@ namespace jointcal
     void append_all(const std::vector<nlohmann::json> &records);           // one write, durable on return
 
   private:
+    void open_file(const nlohmann::json &inputs, bool resume); // rank 0
     void write_line(const std::string &line);
     std::string path_;
     std::vector<nlohmann::json> resumed_;

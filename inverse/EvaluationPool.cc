@@ -50,15 +50,30 @@ namespace jointcal
     return message["result"].get<std::string>();
   }
 
+  std::vector<json> spread_over_ranks(const std::size_t n, const std::function<json(std::size_t)> &f)
+  {
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(world);
+    const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(world);
+    json mine = json::array();
+    for (std::size_t i = rank; i < n; i += ranks)
+      mine.push_back(f(i));
+    std::vector<json> all(n);
+    const std::vector<std::string> parts =
+      ranks > 1 ? dealii::Utilities::MPI::all_gather(world, mine.dump()) : std::vector<std::string>{mine.dump()};
+    for (unsigned int r = 0; r < parts.size(); ++r)
+      {
+        const json part = json::parse(parts[r]);
+        for (std::size_t k = 0; k < part.size(); ++k)
+          all[r + k * ranks] = part[k];
+      }
+    return all;
+  }
+
   EvaluationPool::EvaluationPool(const std::string &journal_path, const nlohmann::json &identity, const bool resume)
     : rank_(dealii::Utilities::MPI::this_mpi_process(world)), ranks_(dealii::Utilities::MPI::n_mpi_processes(world)),
-      journal_path_(journal_path)
+      journal_path_(journal_path), journal_(journal_path, identity, resume)
   {
-    const std::string records = on_root([&]() {
-      journal_ = std::make_unique<EvaluationJournal>(journal_path, identity, resume);
-      return json(journal_->resumed()).dump();
-    });
-    for (const json &r : json::parse(records))
+    for (const json &r : journal_.resumed())
       if (r.contains("key"))
         resumed_[r["key"].dump()] = r;
   }
@@ -139,8 +154,7 @@ namespace jointcal
                   journaled.push_back(records[k++]);
                 }
           }
-        if (journal_)
-          journal_->append_all(journaled);
+        journal_.append_all(journaled);
         finished += journaled.size();
         start += round;
         const double now = timer.wall_time();

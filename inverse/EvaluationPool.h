@@ -15,7 +15,6 @@
 
 #include <functional>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,8 +32,7 @@ namespace jointcal
   class EvaluationPool
   {
   public:
-    // The journal (rank 0 only) at journal_path with the given identity; resume reads it back.
-    // An error on rank 0 (a journal of other inputs) is raised on every rank.
+    // The journal at journal_path with the given identity (written by rank 0); resume reads it back.
     EvaluationPool(const std::string &journal_path, const nlohmann::json &identity, bool resume);
 
     unsigned int rank() const { return rank_; }
@@ -54,9 +52,13 @@ namespace jointcal
   private:
     unsigned int rank_ = 0, ranks_ = 1;
     std::string journal_path_;
-    std::unique_ptr<EvaluationJournal> journal_; // rank 0
+    EvaluationJournal journal_;
     std::map<std::string, nlohmann::json> resumed_; // key dump → record
   };
+
+  // f(i) for every i < n spread over the MPI ranks (rank r does the i with i mod ranks = r); every
+  // rank gets every result, in order. Every rank must call it.
+  std::vector<nlohmann::json> spread_over_ranks(std::size_t n, const std::function<nlohmann::json(std::size_t)> &f);
 
   // Runs f on rank 0; an exception there is raised on every rank with the same message (so that no
   // rank waits for a broadcast that never comes). Returns f's string result on every rank.

@@ -16,6 +16,7 @@
 #include "inverse/tradeoff/TradeoffCommand.h"
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
 
 #include <CLI/CLI.hpp>
 
@@ -51,7 +52,10 @@ namespace
   }
 
   // The commands that spread their evaluations over MPI ranks; any other runs on one.
-  bool distributes_over_ranks(const std::string &command) { return command == "sensitivity"; }
+  bool distributes_over_ranks(const std::string &command)
+  {
+    return command == "sensitivity" || command == "fit-growth" || command == "tradeoff";
+  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -61,6 +65,11 @@ int main(int argc, char **argv)
   app.require_subcommand(1);
   app.set_version_flag("--version", version_string());
 
+  // The commands that spread their evaluations run one thread per rank, so that their results do
+  // not depend on the number of ranks (threads change the order of deal.II's parallel sums; the
+  // humerus cycle gains nothing from a second thread: BENCHMARKS.md).
+  if (argc > 1 && distributes_over_ranks(argv[1]))
+    dealii::MultithreadInfo::set_thread_limit(1);
   // Under mpirun every rank runs the command; rank 0 alone prints and writes.
   const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   if (ranks > 1)
@@ -69,7 +78,7 @@ int main(int argc, char **argv)
         {
           if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
             std::cerr << "jointcal " << (argc < 2 ? "" : argv[1])
-                      << ": runs on one rank; under mpirun only `sensitivity` spreads its evaluations\n";
+                      << ": runs on one rank; under mpirun only `sensitivity`, `fit-growth` and `tradeoff` spread their evaluations\n";
           return 2;
         }
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)

@@ -1,7 +1,7 @@
 #!/bin/bash
 # End-to-end: `jointcal fit-growth` on the idealised humerus with short cycles (Δt = 0.25 s) and
-# small budgets: its summary, a resumed run that solves nothing again, and the one-line messages
-# for bad options.
+# small budgets: its summary, a resumed run that solves nothing again, the same fit with its cycles
+# on 3 MPI ranks, and the one-line messages for bad options.
 set -euo pipefail
 jointcal=$1
 data=$2
@@ -26,6 +26,14 @@ assert g["floor"] > 100, g["floor"]
 assert g["estimates"]["kb"]["unit"] == "1/s" and g["estimates"]["km"]["unit"] == "1/(kPa s)"
 assert r["resumed_evaluations"] == r["evaluations"] - r["failed_evaluations"], r
 assert r["chi2"] == g["chi2"] and r["estimates"]["km"]["value"] == g["estimates"]["km"]["value"]
+PY
+# The three response cycles spread over 3 MPI ranks: the same fit to the last digit.
+mpirun --allow-run-as-root --oversubscribe -np 3 "$jointcal" fit-growth "${fit[@]}" --quiet \
+  --targets "$data/morphometrics/humeri_morphometrics.csv" --output "$out/m.h5" --summary "$out/m.json" > /dev/null
+/usr/bin/python3 - "$out/g.json" "$out/m.json" <<'PY'
+import json, sys
+g, m = (json.load(open(f)) for f in sys.argv[1:])
+assert m["chi2"] == g["chi2"] and m["estimates"] == g["estimates"] and m["terms"] == g["terms"], (m["chi2"], g["chi2"])
 PY
 
 expect_error() { # expected message, then the command's options

@@ -26,7 +26,7 @@ d = sys.argv[1]
 def indices(name):
     j = json.load(open(f"{d}/{name}.json"))
     assert j["complete"], name
-    for k in ("cost", "command_line", "outputs"):
+    for k in ("cost", "command_line", "outputs", "date"):
         j.pop(k)
     return j
 one = indices("n1")
@@ -52,6 +52,6 @@ check "jointcal: option --level: the indentation scene has levels closed-form an
   "$jointcal" sensitivity indentation --level exact --output "$dir/x.h5"
 # (mpirun adds its own lines after the program's)
 out=$( ($mpi -np 2 "$jointcal" stats "$dir/r.csv" 2>&1 || true) | head -1)
-[ "$out" = "jointcal stats: runs on one rank; under mpirun only \`sensitivity\` spreads its evaluations" ] ||
+[ "$out" = "jointcal stats: runs on one rank; under mpirun only \`sensitivity\`, \`fit-growth\` and \`tradeoff\` spread their evaluations" ] ||
   { echo "got: $out"; exit 1; }
 echo "sensitivity CLI: ranks 1, 2, 3 and a resume across ranks agree; bad input named"

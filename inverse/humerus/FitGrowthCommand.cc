@@ -10,6 +10,8 @@
 
 #include "forward/output/Hdf5Probe.h"
 
+#include <deal.II/base/mpi.h>
+
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -99,7 +101,7 @@ namespace jointcal
                   s.scene.mesh.empty() ? "the idealised humerus" : s.scene.mesh.c_str(), c.material.initial_permeability,
                   in.permeability_source.c_str(), journal.resumed().size(), s.resume ? " resumed" : "");
     GrowthResponse response = response_cycles(s.scene, c.material, c.growth, c.solver, s.reference_kb, s.reference_km,
-                                              &journal, !s.quiet, in.cycles);
+                                              &journal, !s.quiet, in.cycles, true);
     const GrowthModel model(std::move(response), s.model, s.scene, c.material, c.growth, c.solver);
     const GrowthFitResult r = fit_growth(model, targets, s.fit, &journal);
 
@@ -114,6 +116,8 @@ namespace jointcal
         in.configuration.assign(std::istreambuf_iterator<char>(config), std::istreambuf_iterator<char>());
       }
     const MapDifference d = map_difference(s.mean_maps, r.best_prediction);
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0) // rank 0 alone writes
+      return 0;
     print_growth_fit(in, r, d, stdout);
 
     std::vector<std::string> outputs = {s.output, journal_file};

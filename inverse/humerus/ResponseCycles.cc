@@ -1,6 +1,9 @@
 #include "inverse/humerus/ResponseCycles.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/EvaluationPool.h"
+
+#include <deal.II/base/mpi.h>
 
 #include <cstdio>
 
@@ -62,14 +65,14 @@ namespace jointcal
   GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
                                  const GrowthParameters &growth, const SolverParameters &solver, const double kb,
                                  const double km, EvaluationJournal *journal, const bool progress,
-                                 std::vector<CycleSummary> &summaries)
+                                 std::vector<CycleSummary> &summaries, const bool over_ranks)
   {
-    std::vector<HumerusCycleResult> results;
-    summaries.clear();
-    for (const CycleSummary &wanted : {CycleSummary{"no growth", 0, 0}, CycleSummary{"biological", kb, 0},
-                                       CycleSummary{"mechanical", 0, km}})
+    summaries = {CycleSummary{"no growth", 0, 0}, CycleSummary{"biological", kb, 0}, CycleSummary{"mechanical", 0, km}};
+    std::vector<HumerusCycleResult> results(3);
+    std::vector<std::size_t> missing;
+    for (std::size_t k = 0; k < 3; ++k)
       {
-        CycleSummary c = wanted;
+        CycleSummary &c = summaries[k];
         const json *done = nullptr;
         if (journal)
           for (const auto &record : journal->resumed())
@@ -77,27 +80,51 @@ namespace jointcal
                 record.at("km").get<double>() == c.km)
               done = &record;
         if (done)
-          results.push_back(cycle_from_record(*done, c));
+          results[k] = cycle_from_record(*done, c);
         else
-          {
-            if (progress)
-              std::printf("cycle %zu/3 (%s: k_b = %.3g 1/s, k_m = %.3g 1/(kPa s)) ...\n", results.size() + 1,
-                          c.name.c_str(), c.kb, c.km), std::fflush(stdout);
-            GrowthParameters g = growth;
-            g.biological_rate = c.kb, g.mechanical_rate = c.km;
-            results.push_back(run_humerus_cycle(scene, material, g, solver));
-            const HumerusCycleResult &r = results.back();
-            c.seconds = r.seconds, c.max_displacement_um = r.max_displacement_um;
-            c.newton_iterations = r.statistics.newton_iterations, c.factorisations = r.statistics.factorisations;
-            if (journal)
-              journal->append(cycle_record(c, r));
-          }
-        if (progress)
-          std::printf("cycle %zu/3 (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n",
-                      results.size(), c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds,
-                      c.newton_iterations, c.factorisations, c.max_displacement_um), std::fflush(stdout);
-        summaries.push_back(c);
+          missing.push_back(k);
       }
+    // The missing cycles are independent: run them (over the ranks), journal them, and take every
+    // one from its record, so that the response is the same wherever a cycle ran.
+    const auto run = [&](const std::size_t i) {
+      CycleSummary c = summaries[missing[i]];
+      if (progress)
+        std::printf("cycle %zu/3 (%s: k_b = %.3g 1/s, k_m = %.3g 1/(kPa s)) ...\n", missing[i] + 1, c.name.c_str(),
+                    c.kb, c.km), std::fflush(stdout);
+      GrowthParameters g = growth;
+      g.biological_rate = c.kb, g.mechanical_rate = c.km;
+      const HumerusCycleResult r = run_humerus_cycle(scene, material, g, solver);
+      c.seconds = r.seconds, c.max_displacement_um = r.max_displacement_um;
+      c.newton_iterations = r.statistics.newton_iterations, c.factorisations = r.statistics.factorisations;
+      return cycle_record(c, r);
+    };
+    const bool spread = over_ranks && dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
+    std::vector<json> records;
+    if (spread)
+      records = spread_over_ranks(missing.size(), run);
+    else // one by one, each journaled as soon as it is done
+      for (std::size_t i = 0; i < missing.size(); ++i)
+        {
+          records.push_back(run(i));
+          if (journal)
+            journal->append(records.back());
+        }
+    for (std::size_t i = 0; i < missing.size(); ++i)
+      {
+        if (journal && spread)
+          journal->append(records[i]);
+        results[missing[i]] = cycle_from_record(records[i], summaries[missing[i]]);
+        summaries[missing[i]].resumed = false;
+      }
+    if (progress)
+      for (std::size_t k = 0; k < 3; ++k)
+        {
+          const CycleSummary &c = summaries[k];
+          std::printf("cycle %zu/3 (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n",
+                      k + 1, c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds, c.newton_iterations,
+                      c.factorisations, c.max_displacement_um);
+        }
+    std::fflush(stdout);
     return growth_response(results[0], results[1], kb, results[2], km, growth_window_seconds(HumerusCycleScene(scene)));
   }
 } // namespace jointcal

@@ -2,6 +2,8 @@
 // The three poroelastic cycles behind the growth response (forward/humerus/GrowthResponse.h):
 // no growth, biological growth only (k_b) and mechanical growth only (k_m), at reference rates.
 // Each finished cycle is journaled, so a resumed fit reads it back instead of solving it again.
+// With over_ranks, the cycles still to run are spread over the MPI ranks (every rank must call)
+// and every rank gets all three; without, this rank runs them all.
 
 #include "forward/humerus/GrowthResponse.h"
 #include "inverse/EvaluationJournal.h"
@@ -25,5 +27,5 @@ namespace jointcal
   GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
                                  const GrowthParameters &growth, const SolverParameters &solver, double reference_kb,
                                  double reference_km, EvaluationJournal *journal, bool progress,
-                                 std::vector<CycleSummary> &summaries);
+                                 std::vector<CycleSummary> &summaries, bool over_ranks = false);
 } // namespace jointcal

@@ -5,10 +5,11 @@
 #include "EmbeddedSensitivityRanges.h"
 #include "inverse/humerus/ResponseCycles.h"
 
+#include <deal.II/base/mpi.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
 
 namespace jointcal
 {
@@ -140,22 +141,38 @@ namespace jointcal
 
   std::string HumerusSensitivity::default_ranges() const { return embedded_sensitivity_humerus_csv; }
 
+  // Every rank r runs the response cycles of the r-th loading, the task the pool gives it first
+  // (EvaluationPool.h: tasks in the order of first appearance, one per rank), and times them.
   std::string HumerusSensitivity::plan(const std::vector<ParameterValues> &points) const
   {
-    std::set<std::string> loadings;
-    for (const auto &p : points)
-      loadings.insert(shared_work(p));
-    if (seconds_per_cycle_ == 0 && !points.empty())
-      {
-        if (progress_)
-          std::printf("  timing the response cycles of the first loading (3 cycles)...\n"), std::fflush(stdout);
-        response(points.front());
-      }
+    std::vector<std::string> loadings;
+    std::vector<std::size_t> first;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if (const std::string key = shared_work(points[k]); std::find(loadings.begin(), loadings.end(), key) == loadings.end())
+        loadings.push_back(key), first.push_back(k);
+    const MPI_Comm world = MPI_COMM_WORLD;
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(world);
+    const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(world);
+    if (progress_ && rank == 0)
+      std::printf("  timing the response cycles of the first %zu loading(s), one per rank...\n",
+                  std::min<std::size_t>(ranks, loadings.size())), std::fflush(stdout);
+    double seconds = 0;
+    if (rank < loadings.size())
+      try
+        {
+          response(points[first[rank]]);
+          seconds = seconds_per_cycle_;
+        }
+      catch (const std::exception &) // the evaluations of that loading will report it
+        {
+        }
+    seconds = dealii::Utilities::MPI::max(seconds, world);
+    const std::size_t rest = loadings.size() > ranks ? loadings.size() - ranks : 0;
     char text[256];
-    std::snprintf(text, sizeof text, "%zu loading(s) x 3 response cycles = %zu cycles, about %.0f s at %.1f s per cycle "
-                  "(on one rank; the first loading's are done)",
-                  loadings.size(), 3 * loadings.size(), 3 * (loadings.size() - 1) * seconds_per_cycle_,
-                  seconds_per_cycle_);
+    std::snprintf(text, sizeof text, "%zu loading(s) x 3 response cycles = %zu cycles at %.1f s per cycle; the first "
+                  "%zu done, the rest about %.0f s on %u rank(s)",
+                  loadings.size(), 3 * loadings.size(), seconds, loadings.size() - rest,
+                  3 * seconds * std::ceil(double(rest) / ranks), ranks);
     return text;
   }
 } // namespace jointcal

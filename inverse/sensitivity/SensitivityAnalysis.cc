@@ -127,17 +127,14 @@ namespace jointcal
         keys.push_back(json(values[k]));
         groups.push_back(scene.shared_work(values[k]));
       }
-    const std::string plan = on_root([&]() { return scene.plan(values); });
     if (o.progress && pool.root())
-      {
-        std::printf("sensitivity of the %s scene (%s level) by %s: %zu evaluations on %u rank(s), %u thread(s) each; "
-                    "%zu journaled\n",
-                    scene.name().c_str(), scene.level().c_str(), o.method.c_str(), run.points.size(), pool.ranks(),
-                    dealii::MultithreadInfo::n_threads(), pool.journaled());
-        if (!plan.empty())
-          std::printf("  cost: %s\n", plan.c_str());
-        std::fflush(stdout);
-      }
+      std::printf("sensitivity of the %s scene (%s level) by %s: %zu evaluations on %u rank(s), %u thread(s) each; "
+                  "%zu journaled\n",
+                  scene.name().c_str(), scene.level().c_str(), o.method.c_str(), run.points.size(), pool.ranks(),
+                  dealii::MultithreadInfo::n_threads(), pool.journaled()), std::fflush(stdout);
+    const std::string plan = scene.plan(values);
+    if (o.progress && pool.root() && !plan.empty())
+      std::printf("  cost: %s\n", plan.c_str()), std::fflush(stdout);
     const auto results = pool.evaluate(keys, groups, [&](std::size_t k) { return scene.evaluate(values[k]); },
                                        o.max_seconds, o.progress);
 

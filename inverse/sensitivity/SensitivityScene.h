@@ -50,7 +50,8 @@ namespace jointcal
     // Points sharing a key share costly work (the humerus scene's response cycles): the pool keeps
     // them on one rank. "" when every point stands alone.
     virtual std::string shared_work(const ParameterValues &) const { return ""; }
-    // What a set of points will cost, said before the run starts ("" when cheap).
+    // What a set of points will cost, said before the run starts ("" when cheap). Called on every
+    // MPI rank; it may do (and time) the shared work of the pool's first round.
     virtual std::string plan(const std::vector<ParameterValues> &) const { return ""; }
     // Exact indices of analytic test functions: {"first_order": {P: v}, "total": {P: v}}, else null.
     virtual nlohmann::json exact_indices() const { return nullptr; }

@@ -7,6 +7,7 @@
 #include "inverse/humerus/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/hdf5.h>
 #include <deal.II/base/timer.h>
 
@@ -26,7 +27,7 @@ namespace jointcal
     dealii::Timer timer;
     std::vector<CycleSummary> cycles;
     const GrowthResponse response = response_cycles(scene, c.material, c.growth, c.solver, c.growth.biological_rate,
-                                                    c.growth.mechanical_rate, nullptr, progress, cycles);
+                                                    c.growth.mechanical_rate, nullptr, progress, cycles, true);
     t.response_seconds = timer.wall_time();
     for (const auto &level : levels)
       {
@@ -108,6 +109,8 @@ namespace jointcal
       std::printf("differences against %s (the last level), in units of the measured SE per %s\n",
                   t.levels.back().level.c_str(), s.se_unit.c_str());
 
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0) // rank 0 alone writes
+        return 0;
       std::vector<std::string> outputs = {s.output};
       {
         using namespace dealii;

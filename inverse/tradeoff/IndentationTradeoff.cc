@@ -1,5 +1,7 @@
 #include "inverse/tradeoff/IndentationTradeoff.h"
 
+#include "inverse/EvaluationPool.h"
+
 #include <Eigen/Dense>
 
 #include <chrono>
@@ -89,20 +91,35 @@ namespace jointcal
     constexpr double step = 0.02;
     MaterialParameters shifted = m;
     shifted.initial_permeability *= std::pow(10.0, step);
-    std::vector<std::vector<double>> sensitivity;
+    // The curves are independent: every level at K0, every level but the reference at the shifted
+    // K0, spread over the MPI ranks.
+    std::vector<std::pair<std::size_t, bool>> curves; // (level, shifted)
     for (std::size_t k = 0; k < levels.size(); ++k)
+      for (const bool s : {false, true})
+        if (!s || k + 1 < levels.size())
+          curves.emplace_back(k, s);
+    const std::vector<nlohmann::json> done = spread_over_ranks(curves.size(), [&](const std::size_t i) {
+      const auto [k, s] = curves[i];
+      const Curve c = curve_at(levels[k], s ? shifted : m, study.history, hold_s, study.time_s);
+      if (progress && !s)
+        std::fprintf(stderr, "  %-13s %8.2f s, %6u dofs\n", levels[k].name.c_str(), c.seconds, c.dofs);
+      return nlohmann::json{{"force_nN", c.force_nN}, {"seconds", c.seconds}, {"dofs", c.dofs}};
+    });
+    std::vector<std::vector<double>> sensitivity;
+    for (std::size_t i = 0; i < curves.size(); ++i)
       {
-        const Curve c = curve_at(levels[k], m, study.history, hold_s, study.time_s);
-        study.levels.push_back({levels[k], c.force_nN, c.seconds, c.dofs, 0, 0, 0});
-        if (progress)
-          std::fprintf(stderr, "  %-13s %8.2f s, %6u dofs\n", levels[k].name.c_str(), c.seconds, c.dofs);
-        if (k + 1 == levels.size())
-          break;
-        const std::vector<double> g = shape(c.force_nN, peak),
-                                  g_shifted = shape(curve_at(levels[k], shifted, study.history, hold_s, study.time_s).force_nN, peak);
-        sensitivity.emplace_back(g.size());
-        for (std::size_t i = 0; i < g.size(); ++i)
-          sensitivity.back()[i] = (g_shifted[i] - g[i]) / step;
+        const auto [k, s] = curves[i];
+        const std::vector<double> force = done[i].at("force_nN").get<std::vector<double>>();
+        if (!s)
+          study.levels.push_back({levels[k], force, done[i].at("seconds").get<double>(),
+                                  done[i].at("dofs").get<unsigned int>(), 0, 0, 0});
+        else
+          {
+            const std::vector<double> g = shape(study.levels[k].force_nN, peak), g_shifted = shape(force, peak);
+            sensitivity.emplace_back(g.size());
+            for (std::size_t j = 0; j < g.size(); ++j)
+              sensitivity.back()[j] = (g_shifted[j] - g[j]) / step;
+          }
       }
 
     const auto &reference = study.levels.back().force_nN;

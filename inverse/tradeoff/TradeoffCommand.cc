@@ -6,6 +6,8 @@
 #include "inverse/tradeoff/HumerusTradeoff.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
 
+
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/hdf5.h>
 
 #include <nlohmann/json.hpp>
@@ -112,6 +114,8 @@ namespace jointcal
       const auto &cheapest = t.cheapest_within(s.tolerance);
       std::printf("cheapest level within a shape error of %g %%: %s\n", 100 * s.tolerance, cheapest.level.name.c_str());
 
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0) // rank 0 alone writes
+        return 0;
       write_result(s.output, t, s.config);
       std::vector<std::string> outputs = {s.output};
       draw_report_figure("tradeoff_indentation.py", s.output, s.figure, outputs);
