@@ -11,6 +11,7 @@ import datetime
 import html
 import os
 import sys
+import warnings
 
 import h5py
 
@@ -170,4 +171,6 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    # A quantity that is undefined everywhere (a feature never found) is drawn as a gap, not a warning.
+    warnings.filterwarnings("ignore", message="All-NaN", category=RuntimeWarning)
     sys.exit(main(sys.argv[1:]))
