@@ -60,6 +60,13 @@ namespace jointcal
       c.resumed = true;
       return r;
     }
+    void print_done(const std::size_t k, const CycleSummary &c)
+    {
+      std::printf("cycle %zu/3 (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n", k + 1,
+                  c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds, c.newton_iterations,
+                  c.factorisations, c.max_displacement_um);
+      std::fflush(stdout);
+    }
   } // namespace
 
   GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
@@ -80,7 +87,11 @@ namespace jointcal
                 record.at("km").get<double>() == c.km)
               done = &record;
         if (done)
-          results[k] = cycle_from_record(*done, c);
+          {
+            results[k] = cycle_from_record(*done, c);
+            if (progress)
+              print_done(k, c);
+          }
         else
           missing.push_back(k);
       }
@@ -96,6 +107,8 @@ namespace jointcal
       const HumerusCycleResult r = run_humerus_cycle(scene, material, g, solver);
       c.seconds = r.seconds, c.max_displacement_um = r.max_displacement_um;
       c.newton_iterations = r.statistics.newton_iterations, c.factorisations = r.statistics.factorisations;
+      if (progress)
+        print_done(missing[i], c);
       return cycle_record(c, r);
     };
     const bool spread = over_ranks && dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
@@ -116,15 +129,6 @@ namespace jointcal
         results[missing[i]] = cycle_from_record(records[i], summaries[missing[i]]);
         summaries[missing[i]].resumed = false;
       }
-    if (progress)
-      for (std::size_t k = 0; k < 3; ++k)
-        {
-          const CycleSummary &c = summaries[k];
-          std::printf("cycle %zu/3 (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n",
-                      k + 1, c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds, c.newton_iterations,
-                      c.factorisations, c.max_displacement_um);
-        }
-    std::fflush(stdout);
     return growth_response(results[0], results[1], kb, results[2], km, growth_window_seconds(HumerusCycleScene(scene)));
   }
 } // namespace jointcal
