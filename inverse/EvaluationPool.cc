@@ -123,9 +123,10 @@ namespace jointcal
       {
         const double round_start = timer.wall_time();
         const std::size_t round = std::min(tasks.size() - start, per_rank * ranks_);
-        json mine = json::array();
-        for (std::size_t t = start + rank_; t < start + round; t += ranks_)
-          for (const std::size_t i : tasks[t])
+        // One task per call: its evaluations' records, on whichever rank spread_over_ranks gives it.
+        const std::vector<json> done = spread_over_ranks(round, [&](const std::size_t t) {
+          json records = json::array();
+          for (const std::size_t i : tasks[start + t])
             {
               dealii::Timer one;
               json record = {{"key", keys[i]}};
@@ -138,22 +139,17 @@ namespace jointcal
                   record["error"] = e.what();
                 }
               record["seconds"] = one.wall_time();
-              mine.push_back(record);
+              records.push_back(record);
             }
-        const std::vector<std::string> all =
-          ranks_ > 1 ? dealii::Utilities::MPI::all_gather(world, mine.dump()) : std::vector<std::string>{mine.dump()};
+          return records;
+        });
         std::vector<json> journaled;
-        for (unsigned int r = 0; r < all.size(); ++r)
-          {
-            const json records = json::parse(all[r]);
-            std::size_t k = 0;
-            for (std::size_t t = start + r; t < start + round; t += ranks_)
-              for (const std::size_t i : tasks[t])
-                {
-                  out[i] = from_record(records[k], false);
-                  journaled.push_back(records[k++]);
-                }
-          }
+        for (std::size_t t = 0; t < round; ++t)
+          for (std::size_t k = 0; k < tasks[start + t].size(); ++k)
+            {
+              out[tasks[start + t][k]] = from_record(done[t][k], false);
+              journaled.push_back(done[t][k]);
+            }
         journal_.append_all(journaled);
         finished += journaled.size();
         start += round;

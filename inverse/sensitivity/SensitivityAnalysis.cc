@@ -220,21 +220,20 @@ namespace jointcal
     // The indices.
     std::vector<ParameterIndices> indices, curve_indices;
     LocalResult local;
+    // One analysis of the reported observables and the curve's times together, then split.
+    std::vector<ReportedObservable> all = reported;
+    all.insert(all.end(), per_time.begin(), per_time.end());
     if (o.method == "local")
       {
-        local = local_sensitivities(ranges, o.step, d, reported, column_names, o.noise);
+        local = local_sensitivities(ranges, o.step, d, all, column_names, o.noise);
         indices = local.elasticity;
-        if (!curve.empty())
-          curve_indices = local_sensitivities(ranges, o.step, d, per_time, column_names, o.noise).elasticity;
         for (const auto &w : local.step_warnings)
           warnings.push_back(w);
       }
     else
-      {
-        indices = run.indices(d, reported);
-        if (!curve.empty())
-          curve_indices = run.indices(d, per_time);
-      }
+      indices = run.indices(d, all);
+    curve_indices.assign(indices.begin() + reported.size(), indices.end());
+    indices.resize(reported.size());
     const std::string rank_by = main_index(o.method);
     for (std::size_t k = 0; k < reported.size(); ++k)
       {
