@@ -99,6 +99,7 @@ namespace jointcal
       Vector<double> rhs;
       std::vector<types::global_dof_index> dofs;
       bool admissible = true;
+      double inadmissible_Je = 1; // Je at the point that made the cell inadmissible
       double surface_force[3] = {0, 0, 0};
       explicit CopyData(unsigned int n) : matrix(n, n), rhs(n), dofs(n) {}
     };
@@ -149,6 +150,7 @@ namespace jointcal
           if (!material_.admissible(Je))
             {
               c.admissible = false;
+              c.inadmissible_Je = Je;
               return;
             }
           const Tensor<2, 3> FinvT = transpose(invert(kin.F));
@@ -295,9 +297,13 @@ namespace jointcal
     };
 
     surface_force_ = 0;
+    smallest_Je_ = 1;
     auto copier = [&](const CopyData &c) {
       if (!c.admissible)
-        admissible = false;
+        {
+          admissible = false;
+          smallest_Je_ = std::isfinite(c.inadmissible_Je) ? std::min(smallest_Je_, c.inadmissible_Je) : c.inadmissible_Je;
+        }
       if (!admissible)
         return;
       for (unsigned int d = 0; d < dim; ++d)
@@ -409,13 +415,31 @@ namespace jointcal
   }
 
   template <int dim>
+  std::string BiphasicSolver<dim>::inadmissible_reason() const
+  {
+    std::ostringstream s;
+    if (!std::isfinite(smallest_Je_))
+      s << "the deformation is not finite";
+    else if (smallest_Je_ <= 0)
+      s << "an element inverts (J/theta^3 = " << smallest_Je_ << " <= 0)";
+    else
+      s << "the compaction point is reached (Je = " << smallest_Je_ << " <= n0S = "
+        << material_.parameters().initial_solid_fraction << ")";
+    return s.str();
+  }
+
+  template <int dim>
   bool BiphasicSolver<dim>::newton(unsigned int &iterations)
   {
     const bool reuse = prm_.reuse_factorisation;
     bool jacobian_here = !factorisation_reusable();
     iterations = 0;
+    failure_.clear();
     if (!assemble(solution_, jacobian_here))
-      return false;
+      {
+        failure_ = "at the start of the step " + inadmissible_reason();
+        return false;
+      }
 
     double ru, rp;
     residual_norms(residual_, ru, rp);
@@ -438,7 +462,13 @@ namespace jointcal
         if (converged(ru, rp))
           return true;
         if (iterations == prm_.max_newton_iterations)
-          return false;
+          {
+            std::ostringstream s;
+            s << "Newton did not converge in " << iterations << " iterations (relative residuals " << ru / scale_u_
+              << " and " << rp / scale_p_ << ", tolerance " << tol << ")";
+            failure_ = s.str();
+            return false;
+          }
 
         bool fresh = false, krylov = false;
         const auto refresh = [&]() {
@@ -483,6 +513,8 @@ namespace jointcal
                 if (fresh || !grew)
                   {
                     accepted = std::isfinite(ru_t) && std::isfinite(rp_t);
+                    if (!accepted)
+                      failure_ = "the residual is not finite (an ill-conditioned or singular system)";
                     jacobian_here = assemble_matrix;
                     break;
                   }
@@ -516,6 +548,13 @@ namespace jointcal
           }
         if (!accepted)
           {
+            if (failure_.empty())
+              {
+                std::ostringstream s;
+                s << "every step length down to " << 2 * alpha << " of the Newton step is inadmissible: "
+                  << inadmissible_reason();
+                failure_ = s.str();
+              }
             if (prm_.verbose)
               std::fprintf(stderr, "    t = %.6g s  it %u  no admissible step (|R_u| = %.3e, |R_p| = %.3e)\n",
                            time_ + dt_, iterations + 1, ru, rp);
@@ -619,7 +658,7 @@ namespace jointcal
                 std::ostringstream msg;
                 msg << "Newton failed at t = " << time_ + length << " s after " << cutbacks_in_step - 1
                     << " time-step cut-backs (step " << length << " s; minimum " << prm_.min_time_step
-                    << " s): the load or growth drives the tissue to its compaction point or beyond what the solver can follow";
+                    << " s): " << failure_;
                 throw SolverFailure(msg.str());
               }
             continue;

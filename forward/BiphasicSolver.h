@@ -92,7 +92,10 @@ namespace jointcal
     dealii::types::global_dof_index n_displacement_dofs() const { return n_u_; }
 
   private:
+    // false leaves the reason in failure_.
     bool newton(unsigned int &iterations);
+    // Why the last assembly found a state inadmissible (an inverted element or the compaction point).
+    std::string inadmissible_reason() const;
     // Modified Newton may keep the factors: they exist and were made with this step length (to
     // round-off: a step that lands on an output time differs from the nominal one in its last bits).
     bool factorisation_reusable() const
@@ -126,6 +129,8 @@ namespace jointcal
     DirectSolver direct_;
     bool factorisation_valid_ = false;
     double factorised_dt_ = 0;
+    double smallest_Je_ = 1;  // of the last assembly, where it stopped at an inadmissible point
+    std::string failure_;     // why the last Newton solve failed
 
     dealii::Vector<double> solution_, solution_old_, residual_, internal_force_, nodal_forces_;
     // Σ|local contributions| per dof: the size of the terms a residual entry sums (its scale).

@@ -6,6 +6,7 @@ add_library(jointcal_forward
   Constraints.cc
   output/FieldOutput.cc
   output/ResultFile.cc
+  output/AtomicFile.cc
   output/RunRecord.cc
   output/Hdf5Probe.cc
   geometry/IdealisedHumerusMesh.cc

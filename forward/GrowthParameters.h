@@ -15,7 +15,9 @@ namespace jointcal
     // false: the paper's convention without the ϑ³ weights.
     bool consistent_volume = true;
 
-    static void declare(dealii::ParameterHandler &prm);
+    // The entries of this section with `defaults` as their defaults (a file then changes only what it sets).
+    static void declare(dealii::ParameterHandler &prm, const GrowthParameters &defaults);
+    static void declare(dealii::ParameterHandler &prm) { declare(prm, GrowthParameters()); }
     void parse(dealii::ParameterHandler &prm);
     void validate() const;
   };

@@ -22,7 +22,9 @@ namespace jointcal
     double poisson_ratio() const { return lame_lambda / (2.0 * (lame_lambda + shear_modulus)); }
     double consolidation_coefficient() const { return hydraulic_permeability() * aggregate_modulus(); }
 
-    static void declare(dealii::ParameterHandler &prm);
+    // The entries of this section with `defaults` as their defaults (a file then changes only what it sets).
+    static void declare(dealii::ParameterHandler &prm, const MaterialParameters &defaults);
+    static void declare(dealii::ParameterHandler &prm) { declare(prm, MaterialParameters()); }
     void parse(dealii::ParameterHandler &prm);
     // Throws std::invalid_argument naming the offending parameter.
     void validate() const;

@@ -25,9 +25,8 @@ namespace jointcal
     }
   } // namespace
 
-  void MaterialParameters::declare(ParameterHandler &prm)
+  void MaterialParameters::declare(ParameterHandler &prm, const MaterialParameters &d)
   {
-    const MaterialParameters d;
     prm.enter_subsection("Material");
     prm.declare_entry("shear modulus [kPa]", number_text(d.shear_modulus), Double(), "neo-Hookean μ");
     prm.declare_entry("Lame lambda [kPa]", number_text(d.lame_lambda), Double(), "first Lamé parameter λ");
@@ -74,16 +73,15 @@ namespace jointcal
     require_nonnegative("Material/permeability exponent", permeability_exponent);
   }
 
-  void GrowthParameters::declare(ParameterHandler &prm)
+  void GrowthParameters::declare(ParameterHandler &prm, const GrowthParameters &d)
   {
-    const GrowthParameters d;
     prm.enter_subsection("Growth");
     prm.declare_entry("law", d.law, Selection("none|constant|pressure|seepage divergence"),
                       "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
     prm.declare_entry("biological rate [1/s]", number_text(d.biological_rate), Double(), "k_b");
     prm.declare_entry("mechanical rate [1/(kPa s)]", number_text(d.mechanical_rate), Double(),
                       "k_m (dimensionless for the seepage-divergence stimulus)");
-    prm.declare_entry("volume convention", "consistent", Selection("consistent|paper"),
+    prm.declare_entry("volume convention", d.consistent_volume ? "consistent" : "paper", Selection("consistent|paper"),
                       "consistent: energy per grown volume (ϑ³ weights); paper: without them");
     prm.leave_subsection();
   }
@@ -105,9 +103,8 @@ namespace jointcal
     require_nonnegative("Growth/mechanical rate [1/(kPa s)]", mechanical_rate);
   }
 
-  void SolverParameters::declare(ParameterHandler &prm)
+  void SolverParameters::declare(ParameterHandler &prm, const SolverParameters &d)
   {
-    const SolverParameters d;
     prm.enter_subsection("Time stepping");
     prm.declare_entry("time step [s]", number_text(d.time_step), Double());
     prm.declare_entry("adaptive", d.adaptive_time_step ? "true" : "false", Bool(),
@@ -116,6 +113,8 @@ namespace jointcal
     prm.declare_entry("max time step [s]", number_text(d.max_time_step), Double());
     prm.declare_entry("step growth factor", number_text(d.step_growth_factor), Double());
     prm.declare_entry("max cutbacks", number_text(d.max_cutbacks), Integer(0, 60));
+    prm.declare_entry("easy iterations", number_text(d.easy_iterations), Integer(1, 1000),
+                      "a step that converged within this many Newton iterations is easy");
     prm.leave_subsection();
     prm.enter_subsection("Newton");
     prm.declare_entry("max iterations", number_text(d.max_newton_iterations), Integer(1, 1000));
@@ -124,6 +123,11 @@ namespace jointcal
     prm.declare_entry("reuse factorisation", d.reuse_factorisation ? "true" : "false", Bool(),
                       "modified Newton: refactorise only when the contraction rate degrades");
     prm.declare_entry("max contraction", number_text(d.max_contraction), Double());
+    prm.declare_entry("residual line search", d.residual_line_search ? "true" : "false", Bool(),
+                      "also halve (up to 4 times) a fresh step that increases the residual");
+    prm.declare_entry("krylov iterations", number_text(d.krylov_iterations), Integer(0, 1000),
+                      "GMRES iterations with the stale factors before refactorising (0: refactorise at once)");
+    prm.declare_entry("krylov tolerance", number_text(d.krylov_tolerance), Double(), "relative to the right-hand side");
     prm.leave_subsection();
     prm.enter_subsection("Discretisation");
     prm.declare_entry("quadrature order", number_text(d.quadrature_order), Integer(2, 10));
@@ -141,6 +145,7 @@ namespace jointcal
     max_time_step = prm.get_double("max time step [s]");
     step_growth_factor = prm.get_double("step growth factor");
     max_cutbacks = prm.get_integer("max cutbacks");
+    easy_iterations = prm.get_integer("easy iterations");
     prm.leave_subsection();
     prm.enter_subsection("Newton");
     max_newton_iterations = prm.get_integer("max iterations");
@@ -148,6 +153,9 @@ namespace jointcal
     max_line_search_halvings = prm.get_integer("max line search halvings");
     reuse_factorisation = prm.get_bool("reuse factorisation");
     max_contraction = prm.get_double("max contraction");
+    residual_line_search = prm.get_bool("residual line search");
+    krylov_iterations = prm.get_integer("krylov iterations");
+    krylov_tolerance = prm.get_double("krylov tolerance");
     prm.leave_subsection();
     prm.enter_subsection("Discretisation");
     quadrature_order = prm.get_integer("quadrature order");
@@ -166,5 +174,9 @@ namespace jointcal
                        " must be at least 1");
     require_positive("Newton/residual tolerance", residual_tolerance);
     require_open_interval("Newton/max contraction", max_contraction, 0.0, 1.0);
+    require_open_interval("Newton/krylov tolerance", krylov_tolerance, 0.0, 1.0);
+    if (!(min_time_step <= max_time_step))
+      throw InputError("parameter 'Time stepping/min time step [s]' = " + number_text(min_time_step) +
+                       " must not exceed 'max time step [s]' = " + number_text(max_time_step));
   }
 } // namespace jointcal

@@ -35,7 +35,9 @@ namespace jointcal
     unsigned int quadrature_order = 3;    // Gauss points per direction (the paper's choice)
     unsigned int displacement_degree = 2; // Q2–Q1 Taylor–Hood
 
-    static void declare(dealii::ParameterHandler &prm);
+    // The entries of this section with `defaults` as their defaults (a file then changes only what it sets).
+    static void declare(dealii::ParameterHandler &prm, const SolverParameters &defaults);
+    static void declare(dealii::ParameterHandler &prm) { declare(prm, SolverParameters()); }
     void parse(dealii::ParameterHandler &prm);
     void validate() const;
   };

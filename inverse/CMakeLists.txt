@@ -1,6 +1,7 @@
 add_library(jointcal_inverse
   FitStatistics.cc
   EvaluationJournal.cc
+  InputIdentity.cc
   EvaluationPool.cc
   ResultTree.cc
   CsvCells.cc

@@ -2,6 +2,8 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/EvaluationPool.h" // on_root
+#include "inverse/InputIdentity.h"
+#include "inverse/Version.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -39,8 +41,13 @@ namespace jointcal
         resumed_.push_back(r);
   }
 
-  void EvaluationJournal::open_file(const nlohmann::json &inputs, const bool resume)
+  void EvaluationJournal::open_file(const nlohmann::json &given_inputs, const bool resume)
   {
+    // The program's version belongs to the identity; the comparison is of what the file holds
+    // (a NaN is written as null).
+    nlohmann::json inputs = given_inputs.is_object() ? given_inputs : nlohmann::json{{"inputs", given_inputs}};
+    inputs["program"] = version_string();
+    inputs = nlohmann::json::parse(inputs.dump());
     const std::string &path = path_;
     std::vector<std::string> lines = resume ? complete_lines(path) : std::vector<std::string>{};
     if (!lines.empty())
@@ -54,9 +61,10 @@ namespace jointcal
           {
             throw InputError(path + ":1: not an evaluation journal");
           }
-        if (header.value("inputs", nlohmann::json()) != inputs)
-          throw InputError(path + ":1: the journal belongs to other inputs (data, configuration or "
-                                  "discretisation differ); start without --resume");
+        const std::string difference = first_difference(header.value("inputs", nlohmann::json()), inputs);
+        if (!difference.empty())
+          throw InputError(path + ":1: the journal belongs to other inputs (" + difference +
+                           "); start without --resume");
         for (std::size_t i = 1; i < lines.size(); ++i)
           try
             {

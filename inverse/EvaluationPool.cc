@@ -167,7 +167,7 @@ namespace jointcal
             std::fflush(stdout);
           }
         // The time limit is rank 0's decision, so that every rank stops after the same round.
-        bool stop = max_seconds > 0 && now > max_seconds && start < tasks.size();
+        bool stop = now > max_seconds && start < tasks.size();
         if (ranks_ > 1)
           stop = dealii::Utilities::MPI::broadcast(world, stop, 0);
         if (stop)

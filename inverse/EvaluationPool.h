@@ -42,7 +42,7 @@ namespace jointcal
     const std::string &journal_path() const { return journal_path_; }
 
     // Evaluates f(i) for every key i not in the journal. groups[i] (may be empty) keeps tasks
-    // together; progress (rank 0) after every round; no round starts after max_seconds (> 0), but the
+    // together; progress (rank 0) after every round; no round starts after max_seconds (may be infinite), but the
     // first always runs.
     std::vector<PooledEvaluation> evaluate(const std::vector<nlohmann::json> &keys,
                                            const std::vector<std::string> &groups,

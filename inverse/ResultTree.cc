@@ -1,6 +1,7 @@
 #include "inverse/ResultTree.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/AtomicFile.h"
 
 #include <hdf5.h>
 
@@ -119,26 +120,26 @@ namespace jointcal
 
   void write_result_tree(const std::string &file, const nlohmann::json &tree)
   {
-    const std::string temporary = file + ".tmp";
-    H5E_auto2_t handler;
-    void *data;
-    H5Eget_auto2(H5E_DEFAULT, &handler, &data);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // the message below says it in one line
-    const hid_t f = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    H5Eset_auto2(H5E_DEFAULT, handler, data);
-    if (f < 0)
-      throw InputError(file + ": cannot write the result");
-    try
-      {
-        write_group(f, tree);
-      }
-    catch (...)
-      {
-        H5Fclose(f);
-        std::remove(temporary.c_str());
-        throw;
-      }
-    if (H5Fclose(f) < 0 || std::rename(temporary.c_str(), file.c_str()) != 0)
-      throw InputError(file + ": cannot write the result");
+    write_atomically(file, [&](const std::string &temporary) {
+      H5E_auto2_t handler;
+      void *data;
+      H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // the message below says it in one line
+      const hid_t f = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+      H5Eset_auto2(H5E_DEFAULT, handler, data);
+      if (f < 0)
+        throw InputError(file + ": cannot write the result");
+      try
+        {
+          write_group(f, tree);
+        }
+      catch (...)
+        {
+          H5Fclose(f);
+          throw;
+        }
+      if (H5Fclose(f) < 0)
+        throw InputError(file + ": cannot write the result");
+    });
   }
 } // namespace jointcal

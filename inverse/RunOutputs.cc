@@ -1,6 +1,7 @@
 #include "inverse/RunOutputs.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/AtomicFile.h"
 
 #include <cmath>
 #include <cstdio>
@@ -26,10 +27,7 @@ namespace jointcal
   void write_json_summary(const std::string &file, nlohmann::json summary, std::vector<std::string> &outputs)
   {
     summary["outputs"] = outputs;
-    std::ofstream out(file);
-    if (!out)
-      throw InputError(file + ": cannot write the summary");
-    out << summary.dump(2) << '\n';
+    write_text_atomically(file, [&](std::ostream &out) { out << summary.dump(2) << '\n'; });
     outputs.push_back(file);
   }
 

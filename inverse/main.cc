@@ -14,6 +14,7 @@
 #include "inverse/Version.h"
 #include "inverse/statistics/StatsCommand.h"
 #include "inverse/tradeoff/TradeoffCommand.h"
+#include "inverse/OptionChecks.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
@@ -114,8 +115,8 @@ int main(int argc, char **argv)
   auto *verify_cmd = forward->add_subcommand("verify", "a verification scene against its exact solution");
   std::string name;
   verify_cmd->add_option("NAME", name, "terzaghi | mow | mandel | free-growth | confined-growth | unconfined | all")->required();
-  verify_cmd->add_option("--refine", options.refinement, "mesh refinement factor (elements x N)")->check(CLI::PositiveNumber);
-  verify_cmd->add_option("--dt-factor", options.time_step_factor, "time step x F")->check(CLI::PositiveNumber);
+  verify_cmd->add_option("--refine", options.refinement, "mesh refinement factor (elements x N)")->check(checks::positive());
+  verify_cmd->add_option("--dt-factor", options.time_step_factor, "time step x F")->check(checks::positive());
   verify_cmd->add_option("--output", options.output_directory,
                          "directory for NAME.h5 (every output time) and NAME-NNNN.vtu (ParaView)")->check(CLI::ExistingDirectory);
   verify_cmd->callback([&]() {
@@ -136,9 +137,9 @@ int main(int argc, char **argv)
     {
       app.parse(argc, argv);
     }
-  catch (const CLI::ParseError &e)
+  catch (const CLI::ParseError &e) // help and version exit 0; a bad option is bad input (2), as below
     {
-      return app.exit(e);
+      return app.exit(e) == 0 ? 0 : 2;
     }
   catch (const InputError &e)
     {

@@ -38,5 +38,7 @@ add_test(NAME cli.fit_growth
 add_test(NAME cli.report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
 set_tests_properties(cli.report PROPERTIES TIMEOUT 600)
+add_test(NAME cli.options
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_options.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli.sensitivity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sensitivity.sh $<TARGET_FILE:jointcal>)

@@ -41,13 +41,18 @@ expect_error() { # expected message, then the command's options
   if "$jointcal" fit-growth "$@" --output "$out/x.h5" > /dev/null 2> "$out/err.txt"; then
     echo "accepted: $*"; exit 1
   fi
-  grep -qF "$message" "$out/err.txt" || { echo "expected '$message', got:"; cat "$out/err.txt"; exit 1; }
+  grep -qF -- "$message" "$out/err.txt" || { echo "expected '$message', got:"; cat "$out/err.txt"; exit 1; }
 }
 expect_error "option --objective: unknown objective 'relative' (known: absolute, treatment-effect)" --objective relative
 expect_error "option --kb-range: give two positive rates, lower,upper" --kb-range 1e-3,1e-5
 expect_error "option --fidelity: 'epochs' (level c) takes 2E cycles per shape" --fidelity epochs
-expect_error "option --horizon: the horizon S must be a positive number of cycles" --horizon -1
+expect_error "--horizon: must be a positive finite number, not '-1'" --horizon -1
+expect_error "--reference-kb: must be a positive finite number, not 'nan'" --reference-kb nan
 expect_error "g.h5: not a permeability-fit result (no /estimates/K0 value)" --permeability-from "$out/g.h5"
 printf 'group,metric,unit,n,mean,sd,se\ncontrol,lateral_epicondyle_area,limb,10,1.4,0.2,x\n' > "$out/t.csv"
 expect_error "t.csv:2: column 'se': 'x' is not a number" --targets "$out/t.csv"
+# An output that cannot be written is refused before the cycles start.
+if "$jointcal" fit-growth --output /nonexistent/x.h5 > /dev/null 2> "$out/err.txt"; then echo "accepted an unwritable output"; exit 1; fi
+[ "$(head -1 "$out/err.txt")" = "jointcal: --output /nonexistent/x.h5: cannot write in /nonexistent (No such file or directory)" ] ||
+  { echo "unwritable output:"; cat "$out/err.txt"; exit 1; }
 echo "cli fit-growth: ok"

@@ -4,6 +4,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
 #include "inverse/EvaluationJournal.h"
+#include "inverse/Version.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
@@ -71,10 +72,26 @@ TEST(EvaluationJournal, RefusesAJournalOfOtherInputs)
     }
   catch (const InputError &e)
     {
-      EXPECT_EQ(std::string(e.what()), file + ":1: the journal belongs to other inputs (data, configuration or "
-                                              "discretisation differ); start without --resume");
+      EXPECT_EQ(std::string(e.what()), file + ":1: the journal belongs to other inputs (data is \"abc\" in the "
+                                              "journal, \"abd\" now); start without --resume");
     }
-  std::ofstream(file) << "{\"journal\": \"jointcal evaluations\", \"inputs\": {\"data\": \"abc\"}}\n{\"x\": \n{}\n";
+  // A journal written by another version of the program is refused too.
+  std::string header = lines_of(file).at(0);
+  const std::string version = version_string();
+  header.replace(header.find(version), version.size(), "jointcal 0.0");
+  std::ofstream(file) << header << "\n";
+  try
+    {
+      EvaluationJournal(file, {{"data", "abc"}}, true);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), file + ":1: the journal belongs to other inputs (program is \"jointcal 0.0\" "
+                                              "in the journal, \"" + version + "\" now); start without --resume");
+    }
+  EvaluationJournal(file, {{"data", "abc"}}, false);
+  std::ofstream(file, std::ios::app) << "{\"x\": \n{}\n";
   try
     {
       EvaluationJournal(file, {{"data", "abc"}}, true);

@@ -3,6 +3,8 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/SolverParameters.h"
+#include "inverse/InputIdentity.h"
+#include "inverse/humerus/HumerusConfiguration.h"
 
 #include <gtest/gtest.h>
 
@@ -107,4 +109,41 @@ TEST(Parameters, ShippedPaperConfigurationParses)
   g.parse(prm);
   EXPECT_NEAR(m.poisson_ratio(), 0.490196, 1e-6);
   EXPECT_EQ(g.law, "pressure");
+}
+
+// A parameter file changes only what it sets: the humerus commands' own defaults (pressure-driven
+// growth, fixed steps, factorisation reuse) stay in force for everything else.
+TEST(Parameters, FileAppliesOnTopOfTheCommandDefaults)
+{
+  const std::string file = testing::TempDir() + "jointcal-material-only.prm";
+  std::ofstream(file) << "subsection Material\n  set shear modulus [kPa] = 3000\nend\n";
+  const HumerusConfiguration c = read_humerus_configuration(file);
+  const HumerusConfiguration d = humerus_defaults();
+  EXPECT_EQ(c.material.shear_modulus, 3000.0);
+  EXPECT_EQ(c.material.lame_lambda, d.material.lame_lambda);
+  EXPECT_EQ(c.growth.law, "pressure");
+  EXPECT_EQ(c.growth.biological_rate, d.growth.biological_rate);
+  EXPECT_FALSE(c.solver.adaptive_time_step);
+  EXPECT_TRUE(c.solver.reuse_factorisation);
+  EXPECT_EQ(identity(read_humerus_configuration("")), identity(d));
+}
+
+// Every solver setting can be set in a file, and is checked there.
+TEST(Parameters, EverySolverSettingIsAParameter)
+{
+  EXPECT_EQ(error_of("subsection Newton\n set krylov tolerance = 2\nend\n"),
+            "parameter 'Newton/krylov tolerance' = 2 must lie in (0, 1)");
+  EXPECT_EQ(error_of("subsection Time stepping\n set min time step [s] = 1\n set max time step [s] = 0.1\nend\n"),
+            "parameter 'Time stepping/min time step [s]' = 1 must not exceed 'max time step [s]' = 0.10000000000000001");
+  EXPECT_EQ(error_of("subsection Growth\n set biological rate [1/s] = -1\nend\n"),
+            "parameter 'Growth/biological rate [1/s]' = -1 must be a non-negative finite number");
+  dealii::ParameterHandler prm;
+  SolverParameters::declare(prm);
+  parse_parameter_text(prm, "subsection Newton\n set residual line search = true\n set krylov iterations = 0\nend\n"
+                            "subsection Time stepping\n set easy iterations = 6\nend\n");
+  SolverParameters s;
+  s.parse(prm);
+  EXPECT_TRUE(s.residual_line_search);
+  EXPECT_EQ(s.krylov_iterations, 0u);
+  EXPECT_EQ(s.easy_iterations, 6u);
 }

@@ -171,6 +171,12 @@ TEST(Sensitivity, BadOptionsAreRefusedByName)
   EXPECT_EQ(message(o), "option --method: 'fast' is not one of local, oat, morris, sobol");
   o = {}, o.samples = 8;
   EXPECT_EQ(message(o), "option --samples: Sobol' indices need at least 16 base samples");
+  o = {}, o.method = "morris", o.samples = 64;
+  EXPECT_EQ(message(o), "option --samples: applies to the sobol and oat methods only, not morris");
+  o = {}, o.bootstrap = 10;
+  EXPECT_EQ(message(o), "option --bootstrap: the 95 % intervals need at least 100 resamples");
+  o = {}, o.max_seconds = 0;
+  EXPECT_EQ(message(o), "option --max-time: must be a positive number of seconds");
   o = {}, o.levels = 5;
   EXPECT_EQ(message(o), "option --levels: the Morris grid needs an even number of levels, at least 2");
   o = {}, o.noise = std::nan("");
@@ -192,14 +198,14 @@ TEST(EvaluationPool, ResumedPoolRepeatsNoEvaluation)
   std::vector<PooledEvaluation> first;
   {
     EvaluationPool pool(journal, {{"model", "sine"}}, false);
-    first = pool.evaluate(keys, {}, f, 0, false);
+    first = pool.evaluate(keys, {}, f, std::numeric_limits<double>::infinity(), false);
   }
   EXPECT_EQ(calls, 10u);
   keys.push_back({{"x", 2.0}});
   keys.push_back({{"x", 0.0}}); // asked twice: evaluated once
   EvaluationPool pool(journal, {{"model", "sine"}}, true);
   EXPECT_EQ(pool.journaled(), 10u);
-  const auto second = pool.evaluate(keys, {}, f, 0, false);
+  const auto second = pool.evaluate(keys, {}, f, std::numeric_limits<double>::infinity(), false);
   EXPECT_EQ(calls, 11u);
   for (int k = 0; k < 10; ++k)
     {
@@ -214,8 +220,8 @@ TEST(EvaluationPool, ResumedPoolRepeatsNoEvaluation)
     }
   catch (const InputError &e)
     {
-      EXPECT_EQ(std::string(e.what()), journal + ":1: the journal belongs to other inputs (data, configuration or "
-                                                 "discretisation differ); start without --resume");
+      EXPECT_EQ(std::string(e.what()), journal + ":1: the journal belongs to other inputs (model is \"sine\" in the "
+                                                 "journal, \"cosine\" now); start without --resume");
     }
 }
 

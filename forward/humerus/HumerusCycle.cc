@@ -2,6 +2,7 @@
 
 #include "forward/Constraints.h"
 #include "forward/ParameterFile.h"
+#include "forward/output/AtomicFile.h"
 
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/timer.h>
@@ -65,25 +66,24 @@ namespace jointcal
 
   void write_surface_vtk(const SurfaceSample &s, const std::string &file)
   {
-    std::ofstream out(file);
-    if (!out)
-      throw InputError(file + ": cannot write the surface file");
     const std::size_t n = s.points.size();
     const std::vector<Quadrilateral> quads = surface_quads(s);
-    out << "# vtk DataFile Version 4.2\njointcal humerus surface (reference positions, um)\nASCII\n"
-           "DATASET UNSTRUCTURED_GRID\nPOINTS " << n << " float\n";
-    out.precision(9);
-    for (const auto &p : s.points)
-      out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    out << "CELLS " << quads.size() << ' ' << 5 * quads.size() << '\n';
-    for (const auto &q : quads)
-      out << "4 " << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
-    out << "CELL_TYPES " << quads.size() << '\n';
-    for (std::size_t k = 0; k < quads.size(); ++k)
-      out << "9\n";
-    out << "POINT_DATA " << n << "\nFIELD FieldData 1\ndisplacement 3 " << n << " float\n";
-    for (const auto &u : s.displacement)
-      out << u[0] << ' ' << u[1] << ' ' << u[2] << '\n';
+    write_text_atomically(file, [&](std::ostream &out) {
+      out << "# vtk DataFile Version 4.2\njointcal humerus surface (reference positions, um)\nASCII\n"
+             "DATASET UNSTRUCTURED_GRID\nPOINTS " << n << " float\n";
+      out.precision(9);
+      for (const auto &p : s.points)
+        out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+      out << "CELLS " << quads.size() << ' ' << 5 * quads.size() << '\n';
+      for (const auto &q : quads)
+        out << "4 " << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
+      out << "CELL_TYPES " << quads.size() << '\n';
+      for (std::size_t k = 0; k < quads.size(); ++k)
+        out << "9\n";
+      out << "POINT_DATA " << n << "\nFIELD FieldData 1\ndisplacement 3 " << n << " float\n";
+      for (const auto &u : s.displacement)
+        out << u[0] << ' ' << u[1] << ' ' << u[2] << '\n';
+    });
   }
 
   StimulusPeak stimulus_peak(const HumerusCycleResult &r, const unsigned int n)

@@ -1,6 +1,7 @@
 #include "forward/output/FieldOutput.h"
 
 #include "forward/Geometry.h"
+#include "forward/output/AtomicFile.h"
 
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_component_interpretation.h>
@@ -68,10 +69,7 @@ namespace jointcal
     for (unsigned int d = 0; d < dim; ++d)
       out.add_data_vector(seepage[d], std::string("seepage_velocity_") + axes[d] + "_um_per_s", DataOut<dim>::type_cell_data);
     out.build_patches(solver.fe().degree);
-    std::ofstream file(filename);
-    if (!file)
-      throw std::runtime_error(filename + ": cannot write VTU output");
-    out.write_vtu(file);
+    write_text_atomically(filename, [&](std::ostream &file) { out.write_vtu(file); });
   }
 
   template void write_vtu(const BiphasicSolver<2> &, const std::string &);

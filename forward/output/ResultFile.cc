@@ -14,7 +14,7 @@ namespace jointcal
                          const std::string &description)
     : filename_(filename)
   {
-    HDF5::File file(filename_, HDF5::File::FileAccessMode::create);
+    HDF5::File file(in_progress(filename_), HDF5::File::FileAccessMode::create);
     write_run_record(file, result_type);
     auto inputs = file.create_group("inputs");
     inputs.set_attribute("scene", scene);
@@ -23,10 +23,16 @@ namespace jointcal
     file.create_group("steps");
   }
 
+  void ResultFile::complete(const std::string &filename)
+  {
+    if (std::rename(in_progress(filename).c_str(), filename.c_str()) != 0)
+      throw std::runtime_error(filename + ": cannot write the result file");
+  }
+
   template <int dim>
   void ResultFile::append(const BiphasicSolver<dim> &solver, const std::map<std::string, double> &scalars)
   {
-    HDF5::File file(filename_, HDF5::File::FileAccessMode::open);
+    HDF5::File file(in_progress(filename_), HDF5::File::FileAccessMode::open);
     char name[16];
     std::snprintf(name, sizeof(name), "%06u", count_);
     auto step = file.open_group("steps").create_group(name);

@@ -1,7 +1,8 @@
 #pragma once
 // The HDF5 result file of a forward run: the run record (RunRecord), the inputs, then one group per output time written as
-// soon as that time is reached (the file is closed after each, so an interrupted run keeps every
-// finished output). Layout: /inputs (attributes), /steps/NNNNNN with attribute time_s and datasets
+// soon as that time is reached. The file grows as FILENAME.partial (closed after each output, so
+// an interrupted run keeps every finished output there) and complete() renames it into place:
+// FILENAME itself is complete or absent. Layout: /inputs (attributes), /steps/NNNNNN with attribute time_s and datasets
 // solution (dofs: u then p), and per quadrature point growth_stretch, elastic_jacobian,
 // pressure_kPa, stimulus_integral; scene scalars as attributes.
 
@@ -21,6 +22,9 @@ namespace jointcal
     template <int dim>
     void append(const BiphasicSolver<dim> &solver, const std::map<std::string, double> &scalars = {});
     unsigned int steps_written() const { return count_; }
+
+    static std::string in_progress(const std::string &filename) { return filename + ".partial"; }
+    static void complete(const std::string &filename); // renames in_progress(filename) to filename
 
   private:
     std::string filename_;

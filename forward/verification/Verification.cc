@@ -68,27 +68,30 @@ namespace jointcal
       std::unique_ptr<ResultFile> file_;
     };
 
-    // The checks of a finished run, appended to its result file: /checks with the run's cost as
-    // attributes and one group NN per check (quantity, error, tolerance, passed).
+    // The checks of a finished run, added to its result file, which is then complete: /checks with
+    // the run's cost as attributes and one group NN per check (quantity, error, tolerance, passed).
     void write_checks(const std::string &file, const VerificationReport &r)
     {
-      HDF5::File h5(file, HDF5::File::FileAccessMode::open);
-      auto g = h5.create_group("checks");
-      g.set_attribute("passed", r.passed() ? 1u : 0u);
-      g.set_attribute("seconds", r.seconds);
-      g.set_attribute("dofs", static_cast<unsigned int>(r.dofs));
-      g.set_attribute("steps", r.statistics.steps);
-      g.set_attribute("newton_iterations", r.statistics.newton_iterations);
-      for (std::size_t k = 0; k < r.checks.size(); ++k)
-        {
-          char name[16];
-          std::snprintf(name, sizeof(name), "%02zu", k);
-          auto c = g.create_group(name);
-          c.set_attribute("quantity", r.checks[k].quantity);
-          c.set_attribute("error", r.checks[k].error);
-          c.set_attribute("tolerance", r.checks[k].tolerance);
-          c.set_attribute("passed", r.checks[k].passed() ? 1u : 0u);
-        }
+      {
+        HDF5::File h5(ResultFile::in_progress(file), HDF5::File::FileAccessMode::open);
+        auto g = h5.create_group("checks");
+        g.set_attribute("passed", r.passed() ? 1u : 0u);
+        g.set_attribute("seconds", r.seconds);
+        g.set_attribute("dofs", static_cast<unsigned int>(r.dofs));
+        g.set_attribute("steps", r.statistics.steps);
+        g.set_attribute("newton_iterations", r.statistics.newton_iterations);
+        for (std::size_t k = 0; k < r.checks.size(); ++k)
+          {
+            char name[16];
+            std::snprintf(name, sizeof(name), "%02zu", k);
+            auto c = g.create_group(name);
+            c.set_attribute("quantity", r.checks[k].quantity);
+            c.set_attribute("error", r.checks[k].error);
+            c.set_attribute("tolerance", r.checks[k].tolerance);
+            c.set_attribute("passed", r.checks[k].passed() ? 1u : 0u);
+          }
+      }
+      ResultFile::complete(file);
     }
 
     // ‖p_h − p‖_L2 and ‖p‖-normalising volume over the whole domain.

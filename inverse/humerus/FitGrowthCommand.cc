@@ -1,6 +1,7 @@
 #include "inverse/humerus/FitGrowthCommand.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/OptionChecks.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/GrowthFitOutput.h"
 #include "inverse/humerus/HumerusConfiguration.h"
@@ -9,6 +10,7 @@
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
 #include "forward/output/Hdf5Probe.h"
+#include "forward/output/AtomicFile.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -43,25 +45,12 @@ namespace jointcal
       lower = std::log10(range[0]), upper = std::log10(range[1]);
     }
 
-    // What a journaled evaluation depends on: the response cycles' set-up and the shape pipeline.
-    nlohmann::json journal_inputs(const FitGrowthSettings &s, const HumerusConfiguration &c)
-    {
-      const auto &p = s.scene;
-      const auto &m = c.material;
-      return {{"fit", "growth"},
-              {"mesh", p.mesh.empty() ? std::string("(idealised)") : file_hash(p.mesh)},
-              {"scene", {p.grid_scale, p.drainage, p.cycles, p.load_end_s, p.time_step_s, p.unload_steps, p.q_max_kPa,
-                         p.q_min_kPa, to_string(p.supports), p.support_offset_um}},
-              {"material", {m.shear_modulus, m.lame_lambda, m.initial_solid_fraction, m.initial_permeability,
-                            m.fluid_viscosity, m.permeability_exponent}},
-              {"growth", {c.growth.law, c.growth.consistent_volume, s.reference_kb, s.reference_km}},
-              {"model", {s.model.fidelity, s.model.horizon_cycles, s.model.lattice, s.model.map.trim_fraction,
-                         s.model.map.shaft_height, s.model.map.cylinder_loss}}};
-    }
   } // namespace
 
   int run_fit_growth(FitGrowthSettings s, const std::string &command_line)
   {
+    require_writable({{"--output", s.output}, {"--output (journal)", s.output + ".journal"},
+                      {"--summary", s.summary}, {"--figure", s.figure}});
     s.scene.validate();
     s.model.validate();
     if (s.model.fidelity == "epochs")
@@ -87,20 +76,23 @@ namespace jointcal
     else
       in.permeability_source = s.config.empty() ? "embedded default" : s.config;
     c.material.validate();
-    s.reference_kb = s.reference_kb > 0 ? s.reference_kb : c.growth.biological_rate;
-    s.reference_km = s.reference_km > 0 ? s.reference_km : c.growth.mechanical_rate;
-    if (!(s.reference_kb > 0) || !(s.reference_km > 0))
-      throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");
+    const double reference_kb = s.reference_kb.value_or(c.growth.biological_rate);
+    const double reference_km = s.reference_km.value_or(c.growth.mechanical_rate);
+    if (!(reference_kb > 0) || !(reference_km > 0))
+      throw InputError("Growth/biological rate, mechanical rate: the response cycles need positive rates (or give "
+                       "--reference-kb and --reference-km)");
     c.solver.time_step = s.scene.time_step_s;
     c.growth.validate();
 
     const std::string journal_file = s.output + ".journal";
-    EvaluationJournal journal(journal_file, journal_inputs(s, c), s.resume);
+    nlohmann::json inputs = identity(s.model, s.scene, c, reference_kb, reference_km);
+    inputs["fit"] = "growth";
+    EvaluationJournal journal(journal_file, inputs, s.resume);
     if (!s.quiet)
       std::printf("growth fit on %s: K0 = %.4g um^2 (%s); %zu journaled records%s\n",
                   s.scene.mesh.empty() ? "the idealised humerus" : s.scene.mesh.c_str(), c.material.initial_permeability,
                   in.permeability_source.c_str(), journal.resumed().size(), s.resume ? " resumed" : "");
-    GrowthResponse response = response_cycles(s.scene, c.material, c.growth, c.solver, s.reference_kb, s.reference_km,
+    GrowthResponse response = response_cycles(s.scene, c.material, c.growth, c.solver, reference_kb, reference_km,
                                               &journal, !s.quiet, in.cycles, true);
     const GrowthModel model(std::move(response), s.model, s.scene, c.material, c.growth, c.solver);
     const GrowthFitResult r = fit_growth(model, targets, s.fit, &journal);
@@ -108,7 +100,7 @@ namespace jointcal
     in.command_line = command_line, in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
     in.supports = to_string(s.scene.supports), in.drainage = s.scene.drainage;
     in.targets = targets, in.model = s.model, in.options = s.fit;
-    in.reference_kb = s.reference_kb, in.reference_km = s.reference_km;
+    in.reference_kb = reference_kb, in.reference_km = reference_km;
     in.permeability_um2 = c.material.initial_permeability;
     if (!s.config.empty())
       {
@@ -144,15 +136,22 @@ namespace jointcal
     cmd->add_option("--permeability-from", s->permeability_from, "K0 from a fit-permeability result file (HDF5)");
     cmd->add_option("--fidelity", s->model.fidelity, "extrapolated (level a, default) | equilibrium (level b); "
                                                      "level c (epochs) checks an optimum in `tradeoff humerus`");
-    cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] of the grown shape (default 3600)");
-    cmd->add_option("--reference-kb", s->reference_kb, "k_b of the biological response cycle [1/s] (default 2e-5)");
-    cmd->add_option("--reference-km", s->reference_km, "k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)");
-    cmd->add_option("--kb-range", s->kb_range, "bounds of k_b [1/s] (default 1e-7,1e-3)")->delimiter(',')->expected(2);
-    cmd->add_option("--km-range", s->km_range, "bounds of k_m [1/(kPa s)] (default 1e-8,1e-4)")->delimiter(',')->expected(2);
+    cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] of the grown shape (default 3600)")
+      ->check(checks::positive());
+    cmd->add_option("--reference-kb", s->reference_kb, "k_b of the biological response cycle [1/s] (default: the "
+                                                       "configuration's, 2e-5)")->check(checks::positive());
+    cmd->add_option("--reference-km", s->reference_km, "k_m of the mechanical response cycle [1/(kPa s)] (default: "
+                                                       "the configuration's, 1e-5)")->check(checks::positive());
+    cmd->add_option("--kb-range", s->kb_range, "bounds of k_b [1/s] (default 1e-7,1e-3)")
+      ->delimiter(',')->expected(2)->check(checks::positive());
+    cmd->add_option("--km-range", s->km_range, "bounds of k_m [1/(kPa s)] (default 1e-8,1e-4)")
+      ->delimiter(',')->expected(2)->check(checks::positive());
     cmd->add_option("--global-evaluations", s->fit.global_evaluations, "DIRECT-L evaluations (default 60)");
     cmd->add_option("--local-evaluations", s->fit.local_evaluations, "BOBYQA evaluations (default 60)");
-    cmd->add_option("--tolerance", s->fit.tolerance_decades, "stop when steps are below this [decades] (default 1e-3)");
-    cmd->add_option("--max-time", s->fit.max_seconds, "time limit of the search [s] (default 0: none)");
+    cmd->add_option("--tolerance", s->fit.tolerance_decades, "stop when steps are below this [decades] (default 1e-3)")
+      ->check(checks::positive());
+    cmd->add_option("--max-time", s->fit.max_seconds, "time limit of the search [s] (default: none)")
+      ->check(checks::positive());
     cmd->add_option("--map-points", s->fit.map_points, "chi2 map points per axis (0: none; default 15)");
     cmd->add_option("--profile-points", s->fit.profile_points, "profile points per parameter (0: none; default 15)");
     cmd->add_option("--mean-maps", s->mean_maps, "measured mean maps (heatmap_means.h5) to compare the predicted maps "

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 namespace jointcal
@@ -18,7 +19,7 @@ namespace jointcal
     GrowthFitOptions fit;
     std::string targets, se_unit = "limb", config, permeability_from, mean_maps;
     std::vector<double> kb_range, km_range;           // [1/s], [1/(kPa·s)]; empty: the defaults
-    double reference_kb = -1, reference_km = -1;      // rates of the response cycles; < 0: the configuration's
+    std::optional<double> reference_kb, reference_km; // rates of the response cycles; unset: the configuration's
     std::string output = "growth-fit.h5", summary, figure = "growth-fit.png";
     bool resume = false, quiet = false;
   };

@@ -1,10 +1,12 @@
 #include "inverse/humerus/ForwardHumerusCommand.h"
 #include "inverse/humerus/HumerusConfiguration.h"
 #include "inverse/humerus/HumerusSceneOptions.h"
+#include "inverse/OptionChecks.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
 #include "forward/output/FieldOutput.h"
+#include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 
 #include <deal.II/base/hdf5.h>
@@ -12,6 +14,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace jointcal
 {
@@ -21,7 +24,7 @@ namespace jointcal
     {
       std::string config, output = "humerus-cycle.h5", vtu, surface_vtk;
       HumerusCycleParameters scene;
-      double kb = -1, km = -1; // < 0: the configuration's
+      std::optional<double> kb, km; // unset: the configuration's
       bool verbose = false;
     };
 
@@ -37,61 +40,62 @@ namespace jointcal
                       const HumerusCycleResult &r)
     {
       using namespace dealii;
-      HDF5::File h5(file, HDF5::File::FileAccessMode::create);
-      write_run_record(h5, "forward humerus");
-      auto in = h5.create_group("inputs");
-      in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
-      write_file_hash(in, "mesh", s.scene.mesh);
-      in.set_attribute("configuration", s.config.empty() ? std::string("(embedded defaults)") : s.config);
-      write_file_hash(in, "configuration", s.config);
-      in.set_attribute("grid_scale", s.scene.grid_scale);
-      in.set_attribute("drainage", s.scene.drainage);
-      in.set_attribute("supports", to_string(s.scene.supports));
-      in.set_attribute("growth_law", g.law);
-      in.set_attribute("biological_rate_per_s", g.biological_rate);
-      in.set_attribute("mechanical_rate_per_kPa_s", g.mechanical_rate);
-      in.set_attribute("units", std::string("um, s, kPa"));
-      auto surface = h5.create_group("surface");
-      surface.set_attribute("layout", std::string("per boundary face its 3 x 3 Q2 node lattice, index i + 3 j"));
-      surface.write_dataset("reference_um", flatten(r.surface.points));
-      std::vector<double> u, part;
-      for (std::size_t i = 0; i < r.surface.points.size(); ++i)
-        {
-          u.insert(u.end(), {r.surface.displacement[i][0], r.surface.displacement[i][1], r.surface.displacement[i][2]});
-          part.push_back(r.surface.part[i]);
-        }
-      surface.write_dataset("displacement_um", u);
-      surface.write_dataset("boundary_part", part);
-      auto growth = h5.create_group("growth");
-      growth.write_dataset("theta", r.theta);
-      growth.write_dataset("stimulus_integral_kPa_s", r.stimulus_integral);
-      growth.write_dataset("quadrature_points_um", flatten(r.quadrature_points));
-      auto tracked = h5.create_group("tracked");
-      tracked.set_attribute("points", std::string("cap centre, distal tip, start of the radius patch, start of the ulna patch"));
-      tracked.write_dataset("reference_um", flatten(r.tracked_points));
-      tracked.write_dataset("time_s", r.times);
-      for (std::size_t k = 0; k < r.tracked_pressure.size(); ++k)
-        {
-          tracked.write_dataset("pressure_kPa_" + std::to_string(k), r.tracked_pressure[k]);
-          tracked.write_dataset("displacement_norm_um_" + std::to_string(k), r.tracked_displacement[k]);
-        }
-      auto stats = h5.create_group("statistics");
-      stats.set_attribute("seconds", r.seconds);
-      stats.set_attribute("dofs", r.dofs);
-      stats.set_attribute("newton_iterations", r.statistics.newton_iterations);
-      stats.set_attribute("factorisations", r.statistics.factorisations);
+      write_atomically(file, [&](const std::string &temporary) {
+        HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
+        write_run_record(h5, "forward humerus");
+        auto in = h5.create_group("inputs");
+        in.set_attribute("mesh", s.scene.mesh.empty() ? std::string("(idealised humerus)") : s.scene.mesh);
+        write_file_hash(in, "mesh", s.scene.mesh);
+        in.set_attribute("configuration", s.config.empty() ? std::string("(embedded defaults)") : s.config);
+        write_file_hash(in, "configuration", s.config);
+        in.set_attribute("grid_scale", s.scene.grid_scale);
+        in.set_attribute("drainage", s.scene.drainage);
+        in.set_attribute("supports", to_string(s.scene.supports));
+        in.set_attribute("growth_law", g.law);
+        in.set_attribute("biological_rate_per_s", g.biological_rate);
+        in.set_attribute("mechanical_rate_per_kPa_s", g.mechanical_rate);
+        in.set_attribute("units", std::string("um, s, kPa"));
+        auto surface = h5.create_group("surface");
+        surface.set_attribute("layout", std::string("per boundary face its 3 x 3 Q2 node lattice, index i + 3 j"));
+        surface.write_dataset("reference_um", flatten(r.surface.points));
+        std::vector<double> u, part;
+        for (std::size_t i = 0; i < r.surface.points.size(); ++i)
+          {
+            u.insert(u.end(), {r.surface.displacement[i][0], r.surface.displacement[i][1], r.surface.displacement[i][2]});
+            part.push_back(r.surface.part[i]);
+          }
+        surface.write_dataset("displacement_um", u);
+        surface.write_dataset("boundary_part", part);
+        auto growth = h5.create_group("growth");
+        growth.write_dataset("theta", r.theta);
+        growth.write_dataset("stimulus_integral_kPa_s", r.stimulus_integral);
+        growth.write_dataset("quadrature_points_um", flatten(r.quadrature_points));
+        auto tracked = h5.create_group("tracked");
+        tracked.set_attribute("points", std::string("cap centre, distal tip, start of the radius patch, start of the ulna patch"));
+        tracked.write_dataset("reference_um", flatten(r.tracked_points));
+        tracked.write_dataset("time_s", r.times);
+        for (std::size_t k = 0; k < r.tracked_pressure.size(); ++k)
+          {
+            tracked.write_dataset("pressure_kPa_" + std::to_string(k), r.tracked_pressure[k]);
+            tracked.write_dataset("displacement_norm_um_" + std::to_string(k), r.tracked_displacement[k]);
+          }
+        auto stats = h5.create_group("statistics");
+        stats.set_attribute("seconds", r.seconds);
+        stats.set_attribute("dofs", r.dofs);
+        stats.set_attribute("newton_iterations", r.statistics.newton_iterations);
+        stats.set_attribute("factorisations", r.statistics.factorisations);
+      });
     }
 
     int run_forward_humerus(ForwardHumerusSettings s)
     {
+      require_writable({{"--output", s.output}, {"--vtu", s.vtu}, {"--surface-vtk", s.surface_vtk}});
       HumerusConfiguration c = read_humerus_configuration(s.config);
       const MaterialParameters &m = c.material;
       GrowthParameters &g = c.growth;
       SolverParameters &sp = c.solver;
-      if (s.kb >= 0)
-        g.biological_rate = s.kb;
-      if (s.km >= 0)
-        g.mechanical_rate = s.km;
+      g.biological_rate = s.kb.value_or(g.biological_rate);
+      g.mechanical_rate = s.km.value_or(g.mechanical_rate);
       g.validate();
       sp.time_step = s.scene.time_step_s;
       sp.verbose = s.verbose;
@@ -136,8 +140,10 @@ namespace jointcal
     add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth, time stepping, Newton")
       ->check(CLI::ExistingFile);
-    cmd->add_option("--kb", s->kb, "biological growth rate k_b [1/s] (default 2e-5)");
-    cmd->add_option("--km", s->km, "mechanical growth rate k_m [1/(kPa s)] (default 1e-5)");
+    cmd->add_option("--kb", s->kb, "biological growth rate k_b [1/s] (default: the configuration's, 2e-5)")
+      ->check(checks::nonnegative());
+    cmd->add_option("--km", s->km, "mechanical growth rate k_m [1/(kPa s)] (default: the configuration's, 1e-5)")
+      ->check(checks::nonnegative());
     cmd->add_option("--output", s->output, "HDF5 result (default humerus-cycle.h5)");
     cmd->add_option("--vtu", s->vtu, "ParaView file of the end of the cycle");
     cmd->add_option("--surface-vtk", s->surface_vtk, "legacy-VTK boundary surface with the displacement "

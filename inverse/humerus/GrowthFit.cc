@@ -208,8 +208,8 @@ namespace jointcal
       throw InputError("options --global-evaluations/--local-evaluations: the search needs at least one evaluation");
     if (!(tolerance_decades > 0))
       throw InputError("option --tolerance: must be positive (decades of k_b and k_m)");
-    if (max_seconds < 0)
-      throw InputError("option --max-time: must be 0 (no limit) or positive seconds");
+    if (!(max_seconds > 0))
+      throw InputError("option --max-time: must be a positive number of seconds");
     if (map_points == 1 || profile_points == 1)
       throw InputError("options --map-points/--profile-points: 0 (none) or at least 2");
   }
@@ -237,7 +237,10 @@ namespace jointcal
           b = k;
       return b;
     };
-    const auto remaining = [&]() { return o.max_seconds > 0 ? std::max(1e-3, o.max_seconds - timer.wall_time()) : 0.0; };
+    // NLopt's time limit of a stage (0: none)
+    const auto remaining = [&]() {
+      return std::isfinite(o.max_seconds) ? std::max(1e-3, o.max_seconds - timer.wall_time()) : 0.0;
+    };
 
     // Global stage over the whole box, then the local one from its best point.
     std::vector<double> x{0.5 * (lower[0] + upper[0]), 0.5 * (lower[1] + upper[1])};
@@ -254,7 +257,7 @@ namespace jointcal
           std::printf("global stage (DIRECT-L): %u evaluations, %s; best chi2 = %.5g\n", r.global_evaluations,
                       r.global_termination.c_str(), r.evaluations[best_index()].chi2);
       }
-    if (o.local_evaluations > 0 && (o.max_seconds == 0 || timer.wall_time() < o.max_seconds))
+    if (o.local_evaluations > 0 && timer.wall_time() < o.max_seconds)
       {
         if (!r.evaluations.empty())
           x = {r.evaluations[best_index()].log10_kb, r.evaluations[best_index()].log10_km};

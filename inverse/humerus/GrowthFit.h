@@ -23,7 +23,7 @@ namespace jointcal
     unsigned int global_evaluations = 60;          // DIRECT-L
     unsigned int local_evaluations = 60;           // BOBYQA
     double tolerance_decades = 1e-3;               // both stages stop when steps are below this in log10
-    double max_seconds = 0;                        // of the search (both stages); 0: no limit
+    double max_seconds = std::numeric_limits<double>::infinity(); // of the search (both stages)
     unsigned int map_points = 15;                  // per axis of the χ² map; 0: no map
     unsigned int profile_points = 15;              // per parameter profile; 0: no profiles
     bool progress = true;

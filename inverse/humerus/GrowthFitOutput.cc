@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/output/Hdf5Probe.h"
+#include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
@@ -107,142 +108,144 @@ namespace jointcal
                                const MapDifference &d)
   {
     using namespace dealii;
-    HDF5::File h5(file, HDF5::File::FileAccessMode::create);
-    write_run_record(h5, "fit-growth");
-    auto g = h5.create_group("inputs");
-    g.set_attribute("command_line", in.command_line);
-    g.set_attribute("mesh", in.mesh.empty() ? std::string("(idealised humerus)") : in.mesh);
-    write_file_hash(g, "mesh", in.mesh);
-    write_file_hash(g, "targets", in.targets.source);
-    write_file_hash(g, "mean_maps", in.mean_maps);
-    write_file_hash(g, "permeability_source", in.permeability_source);
-    g.set_attribute("supports", in.supports);
-    g.set_attribute("drainage", in.drainage);
-    g.set_attribute("configuration", in.configuration.empty() ? std::string("(embedded defaults)") : in.configuration);
-    g.set_attribute("targets", in.targets.source);
-    g.set_attribute("se_unit", in.targets.unit);
-    g.set_attribute("objective", r.objective);
-    g.set_attribute("fidelity", in.model.fidelity);
-    g.set_attribute("horizon_cycles", in.model.horizon_cycles);
-    g.set_attribute("lattice", in.model.lattice);
-    g.set_attribute("reference_kb_per_s", in.reference_kb);
-    g.set_attribute("reference_km_per_kPa_s", in.reference_km);
-    g.set_attribute("permeability_K0_um2", in.permeability_um2);
-    g.set_attribute("permeability_source", in.permeability_source);
-    g.set_attribute("mean_maps", in.mean_maps);
-    g.set_attribute("log10_kb_lower", in.options.log10_kb_min), g.set_attribute("log10_kb_upper", in.options.log10_kb_max);
-    g.set_attribute("log10_km_lower", in.options.log10_km_min), g.set_attribute("log10_km_upper", in.options.log10_km_max);
-    g.set_attribute("units", std::string("k_b 1/s, k_m 1/(kPa s), areas R^2, volumes R^3, times s"));
+    write_atomically(file, [&](const std::string &temporary) {
+      HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "fit-growth");
+      auto g = h5.create_group("inputs");
+      g.set_attribute("command_line", in.command_line);
+      g.set_attribute("mesh", in.mesh.empty() ? std::string("(idealised humerus)") : in.mesh);
+      write_file_hash(g, "mesh", in.mesh);
+      write_file_hash(g, "targets", in.targets.source);
+      write_file_hash(g, "mean_maps", in.mean_maps);
+      write_file_hash(g, "permeability_source", in.permeability_source);
+      g.set_attribute("supports", in.supports);
+      g.set_attribute("drainage", in.drainage);
+      g.set_attribute("configuration", in.configuration.empty() ? std::string("(embedded defaults)") : in.configuration);
+      g.set_attribute("targets", in.targets.source);
+      g.set_attribute("se_unit", in.targets.unit);
+      g.set_attribute("objective", r.objective);
+      g.set_attribute("fidelity", in.model.fidelity);
+      g.set_attribute("horizon_cycles", in.model.horizon_cycles);
+      g.set_attribute("lattice", in.model.lattice);
+      g.set_attribute("reference_kb_per_s", in.reference_kb);
+      g.set_attribute("reference_km_per_kPa_s", in.reference_km);
+      g.set_attribute("permeability_K0_um2", in.permeability_um2);
+      g.set_attribute("permeability_source", in.permeability_source);
+      g.set_attribute("mean_maps", in.mean_maps);
+      g.set_attribute("log10_kb_lower", in.options.log10_kb_min), g.set_attribute("log10_kb_upper", in.options.log10_kb_max);
+      g.set_attribute("log10_km_lower", in.options.log10_km_min), g.set_attribute("log10_km_upper", in.options.log10_km_max);
+      g.set_attribute("units", std::string("k_b 1/s, k_m 1/(kPa s), areas R^2, volumes R^3, times s"));
 
-    auto t = h5.create_group("targets");
-    std::vector<double> cm, cs, gm, gs;
-    std::string names;
-    for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
-      {
-        cm.push_back(in.targets.control[k].mean), cs.push_back(in.targets.control[k].se);
-        gm.push_back(in.targets.gsk101[k].mean), gs.push_back(in.targets.gsk101[k].se);
-        names += (k ? "," : "") + GrowthTargets::metrics[k];
-      }
-    t.set_attribute("metrics", names);
-    t.write_dataset("control_mean", cm), t.write_dataset("control_se", cs);
-    t.write_dataset("gsk101_mean", gm), t.write_dataset("gsk101_se", gs);
+      auto t = h5.create_group("targets");
+      std::vector<double> cm, cs, gm, gs;
+      std::string names;
+      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+        {
+          cm.push_back(in.targets.control[k].mean), cs.push_back(in.targets.control[k].se);
+          gm.push_back(in.targets.gsk101[k].mean), gs.push_back(in.targets.gsk101[k].se);
+          names += (k ? "," : "") + GrowthTargets::metrics[k];
+        }
+      t.set_attribute("metrics", names);
+      t.write_dataset("control_mean", cm), t.write_dataset("control_se", cs);
+      t.write_dataset("gsk101_mean", gm), t.write_dataset("gsk101_se", gs);
 
-    auto c = h5.create_group("cycles");
-    for (const auto &cycle : in.cycles)
-      {
-        auto k = c.create_group(cycle.name);
-        k.set_attribute("kb_per_s", cycle.kb), k.set_attribute("km_per_kPa_s", cycle.km);
-        k.set_attribute("seconds", cycle.seconds), k.set_attribute("max_displacement_um", cycle.max_displacement_um);
-        k.set_attribute("newton_iterations", cycle.newton_iterations);
-        k.set_attribute("factorisations", cycle.factorisations);
-        k.set_attribute("resumed_from_journal", cycle.resumed ? 1u : 0u);
-      }
+      auto c = h5.create_group("cycles");
+      for (const auto &cycle : in.cycles)
+        {
+          auto k = c.create_group(cycle.name);
+          k.set_attribute("kb_per_s", cycle.kb), k.set_attribute("km_per_kPa_s", cycle.km);
+          k.set_attribute("seconds", cycle.seconds), k.set_attribute("max_displacement_um", cycle.max_displacement_um);
+          k.set_attribute("newton_iterations", cycle.newton_iterations);
+          k.set_attribute("factorisations", cycle.factorisations);
+          k.set_attribute("resumed_from_journal", cycle.resumed ? 1u : 0u);
+        }
 
-    auto e = h5.create_group("evaluations");
-    std::vector<double> lkb, lkm, chi2, seconds, control, gsk101;
-    std::vector<unsigned int> stage, resumed, failed;
-    for (const auto &x : r.evaluations)
-      {
-        lkb.push_back(x.log10_kb), lkm.push_back(x.log10_km), chi2.push_back(x.chi2), seconds.push_back(x.seconds);
-        control.insert(control.end(), x.control.begin(), x.control.end());
-        gsk101.insert(gsk101.end(), x.gsk101.begin(), x.gsk101.end());
-        stage.push_back(stage_code(x.stage)), resumed.push_back(x.resumed), failed.push_back(!x.error.empty());
-        if (!x.error.empty())
-          e.set_attribute("error_" + std::to_string(lkb.size() - 1), x.error);
-      }
-    e.set_attribute("stage_codes", std::string("0 global, 1 local, 2 map, 3 profile k_b, 4 profile k_m"));
-    e.set_attribute("metrics_layout", std::string("[evaluation * 4 + metric], metrics in /targets order"));
-    e.write_dataset("log10_kb", lkb), e.write_dataset("log10_km", lkm), e.write_dataset("chi2", chi2);
-    e.write_dataset("seconds", seconds), e.write_dataset("stage", stage);
-    e.write_dataset("resumed", resumed), e.write_dataset("failed", failed);
-    e.write_dataset("control_metrics", control), e.write_dataset("gsk101_metrics", gsk101);
+      auto e = h5.create_group("evaluations");
+      std::vector<double> lkb, lkm, chi2, seconds, control, gsk101;
+      std::vector<unsigned int> stage, resumed, failed;
+      for (const auto &x : r.evaluations)
+        {
+          lkb.push_back(x.log10_kb), lkm.push_back(x.log10_km), chi2.push_back(x.chi2), seconds.push_back(x.seconds);
+          control.insert(control.end(), x.control.begin(), x.control.end());
+          gsk101.insert(gsk101.end(), x.gsk101.begin(), x.gsk101.end());
+          stage.push_back(stage_code(x.stage)), resumed.push_back(x.resumed), failed.push_back(!x.error.empty());
+          if (!x.error.empty())
+            e.set_attribute("error_" + std::to_string(lkb.size() - 1), x.error);
+        }
+      e.set_attribute("stage_codes", std::string("0 global, 1 local, 2 map, 3 profile k_b, 4 profile k_m"));
+      e.set_attribute("metrics_layout", std::string("[evaluation * 4 + metric], metrics in /targets order"));
+      e.write_dataset("log10_kb", lkb), e.write_dataset("log10_km", lkm), e.write_dataset("chi2", chi2);
+      e.write_dataset("seconds", seconds), e.write_dataset("stage", stage);
+      e.write_dataset("resumed", resumed), e.write_dataset("failed", failed);
+      e.write_dataset("control_metrics", control), e.write_dataset("gsk101_metrics", gsk101);
 
-    const GrowthEvaluation &b = r.evaluations[r.best];
-    auto s = h5.create_group("estimates");
-    s.set_attribute("kb_per_s", std::pow(10.0, b.log10_kb));
-    s.set_attribute("km_per_kPa_s", std::pow(10.0, b.log10_km));
-    s.set_attribute("chi2", b.chi2);
-    s.set_attribute("degrees_of_freedom", r.degrees_of_freedom);
-    s.set_attribute("p_value", r.p_value);
-    s.set_attribute("combination_per_kPa_s", r.combination);
-    s.set_attribute("combination_lower_per_kPa_s", r.combination_lower);
-    s.set_attribute("combination_upper_per_kPa_s", r.combination_upper);
-    s.set_attribute("floor", r.floor);
-    for (const auto &[name, i] : {std::pair<std::string, ProfileInterval>{"kb", r.kb}, {"km", r.km}})
-      {
-        s.set_attribute("log10_" + name + "_lower95", i.lower), s.set_attribute("log10_" + name + "_upper95", i.upper);
-        s.set_attribute(name + "_open_below", i.open_below ? 1u : 0u);
-        s.set_attribute(name + "_open_above", i.open_above ? 1u : 0u);
-      }
-    std::string terms, findings;
-    std::vector<double> predicted, measured, se;
-    for (const auto &x : r.terms)
-      {
-        terms += (terms.empty() ? "" : ",") + x.name;
-        predicted.push_back(x.predicted), measured.push_back(x.measured), se.push_back(x.se);
-      }
-    for (const auto &f : r.findings)
-      findings += f + "\n";
-    s.set_attribute("terms", terms);
-    s.set_attribute("findings", findings);
-    s.write_dataset("term_predicted", predicted), s.write_dataset("term_measured", measured);
-    s.write_dataset("term_se", se);
+      const GrowthEvaluation &b = r.evaluations[r.best];
+      auto s = h5.create_group("estimates");
+      s.set_attribute("kb_per_s", std::pow(10.0, b.log10_kb));
+      s.set_attribute("km_per_kPa_s", std::pow(10.0, b.log10_km));
+      s.set_attribute("chi2", b.chi2);
+      s.set_attribute("degrees_of_freedom", r.degrees_of_freedom);
+      s.set_attribute("p_value", r.p_value);
+      s.set_attribute("combination_per_kPa_s", r.combination);
+      s.set_attribute("combination_lower_per_kPa_s", r.combination_lower);
+      s.set_attribute("combination_upper_per_kPa_s", r.combination_upper);
+      s.set_attribute("floor", r.floor);
+      for (const auto &[name, i] : {std::pair<std::string, ProfileInterval>{"kb", r.kb}, {"km", r.km}})
+        {
+          s.set_attribute("log10_" + name + "_lower95", i.lower), s.set_attribute("log10_" + name + "_upper95", i.upper);
+          s.set_attribute(name + "_open_below", i.open_below ? 1u : 0u);
+          s.set_attribute(name + "_open_above", i.open_above ? 1u : 0u);
+        }
+      std::string terms, findings;
+      std::vector<double> predicted, measured, se;
+      for (const auto &x : r.terms)
+        {
+          terms += (terms.empty() ? "" : ",") + x.name;
+          predicted.push_back(x.predicted), measured.push_back(x.measured), se.push_back(x.se);
+        }
+      for (const auto &f : r.findings)
+        findings += f + "\n";
+      s.set_attribute("terms", terms);
+      s.set_attribute("findings", findings);
+      s.write_dataset("term_predicted", predicted), s.write_dataset("term_measured", measured);
+      s.write_dataset("term_se", se);
 
-    if (!r.map_chi2.empty())
-      {
-        auto m = h5.create_group("chi2_map");
-        m.set_attribute("layout", std::string("chi2[i * n_km + j] at (log10_kb[i], log10_km[j])"));
-        m.write_dataset("log10_kb", r.map_log10_kb), m.write_dataset("log10_km", r.map_log10_km);
-        m.write_dataset("chi2", r.map_chi2);
-      }
-    auto p = h5.create_group("profiles");
-    for (int k = 0; k < 2; ++k)
-      {
-        const auto &profile = k == 0 ? r.profile_kb : r.profile_km;
-        if (profile.empty())
-          continue;
-        std::vector<double> x, y, other;
-        for (const auto &q : profile)
-          x.push_back(q.log10_value), y.push_back(q.chi2), other.push_back(q.log10_other);
-        auto q = p.create_group(k == 0 ? "kb" : "km");
-        q.write_dataset("log10_value", x), q.write_dataset("chi2", y), q.write_dataset("log10_other", other);
-      }
+      if (!r.map_chi2.empty())
+        {
+          auto m = h5.create_group("chi2_map");
+          m.set_attribute("layout", std::string("chi2[i * n_km + j] at (log10_kb[i], log10_km[j])"));
+          m.write_dataset("log10_kb", r.map_log10_kb), m.write_dataset("log10_km", r.map_log10_km);
+          m.write_dataset("chi2", r.map_chi2);
+        }
+      auto p = h5.create_group("profiles");
+      for (int k = 0; k < 2; ++k)
+        {
+          const auto &profile = k == 0 ? r.profile_kb : r.profile_km;
+          if (profile.empty())
+            continue;
+          std::vector<double> x, y, other;
+          for (const auto &q : profile)
+            x.push_back(q.log10_value), y.push_back(q.chi2), other.push_back(q.log10_other);
+          auto q = p.create_group(k == 0 ? "kb" : "km");
+          q.write_dataset("log10_value", x), q.write_dataset("chi2", y), q.write_dataset("log10_other", other);
+        }
 
-    auto maps = h5.create_group("predicted_maps");
-    maps.set_attribute("layout", std::string("h[i * 152 + j]: azimuth bin i (theta = -pi + (i + 1) 2pi/209), "
-                                             "height bin j (Y = j 2pi/209); NaN = empty; at the estimate"));
-    maps.write_dataset("control", r.best_prediction.control.map.h);
-    maps.write_dataset("gsk101", r.best_prediction.gsk101.map.h);
-    maps.set_attribute("rms_difference_control", d.control);
-    maps.set_attribute("rms_difference_gsk101", d.gsk101);
-    if (!d.measured_control.empty())
-      {
-        auto measured = h5.create_group("measured_maps");
-        measured.set_attribute("layout", std::string("as /predicted_maps; DMSO_HeatmapMean and GSK_HeatmapMean of "
-                                                     "/inputs/mean_maps"));
-        measured.write_dataset("control", d.measured_control);
-        measured.write_dataset("gsk101", d.measured_gsk101);
-      }
+      auto maps = h5.create_group("predicted_maps");
+      maps.set_attribute("layout", std::string("h[i * 152 + j]: azimuth bin i (theta = -pi + (i + 1) 2pi/209), "
+                                               "height bin j (Y = j 2pi/209); NaN = empty; at the estimate"));
+      maps.write_dataset("control", r.best_prediction.control.map.h);
+      maps.write_dataset("gsk101", r.best_prediction.gsk101.map.h);
+      maps.set_attribute("rms_difference_control", d.control);
+      maps.set_attribute("rms_difference_gsk101", d.gsk101);
+      if (!d.measured_control.empty())
+        {
+          auto measured = h5.create_group("measured_maps");
+          measured.set_attribute("layout", std::string("as /predicted_maps; DMSO_HeatmapMean and GSK_HeatmapMean of "
+                                                       "/inputs/mean_maps"));
+          measured.write_dataset("control", d.measured_control);
+          measured.write_dataset("gsk101", d.measured_gsk101);
+        }
+    });
   }
 
   nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d)

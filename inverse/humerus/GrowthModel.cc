@@ -1,6 +1,7 @@
 #include "inverse/humerus/GrowthModel.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/InputIdentity.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceInput.h"
 
@@ -20,6 +21,23 @@ namespace jointcal
       throw InputError("option --horizon: the horizon S must be a positive number of cycles");
     if (lattice < 2)
       throw InputError("option --lattice: at least 2 samples per quadrilateral edge");
+  }
+
+  nlohmann::json identity(const GrowthModelSettings &model, const HumerusCycleParameters &scene,
+                          const HumerusConfiguration &c, const double reference_kb, const double reference_km)
+  {
+    const auto &map = model.map;
+    return {{"scene", identity(scene)},
+            {"configuration", identity(c)},
+            {"reference_rates", {{"kb_per_s", reference_kb}, {"km_per_kPa_s", reference_km}}},
+            {"model", {{"fidelity", model.fidelity},
+                       {"horizon_cycles", model.horizon_cycles},
+                       {"epochs", model.epochs},
+                       {"lattice", model.lattice},
+                       {"map", {{"trim_fraction", map.trim_fraction},
+                                {"shaft_height", map.shaft_height},
+                                {"cylinder_loss", map.cylinder_loss},
+                                {"frame_radius", map.frame.radius}}}}}};
   }
 
   ShapePrediction shape_metrics(const SurfaceSample &surface, const GrowthModelSettings &s)

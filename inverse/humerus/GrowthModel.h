@@ -9,6 +9,9 @@
 #include "forward/humerus/GrownEquilibrium.h"
 #include "forward/morphometrics/SurfaceMap.h"
 #include "inverse/humerus/GrowthTargets.h"
+#include "inverse/humerus/HumerusConfiguration.h"
+
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <map>
@@ -48,6 +51,11 @@ namespace jointcal
   {
     ShapePrediction control, gsk101;
   };
+
+  // Everything the response cycles and the grown shapes depend on besides (k_b, k_m): the
+  // identity of a journal of cycles and shapes.
+  nlohmann::json identity(const GrowthModelSettings &model, const HumerusCycleParameters &scene,
+                          const HumerusConfiguration &c, double reference_kb, double reference_km);
 
   // The metrics of a surface in the FE frame.
   ShapePrediction shape_metrics(const SurfaceSample &surface, const GrowthModelSettings &settings);

@@ -1,6 +1,6 @@
 #pragma once
-// The material, growth and solver parameters of a humerus run: from a parameter file, or the
-// embedded defaults (the paper's parameters, pressure-driven growth, fixed steps, factorisation reuse).
+// The material, growth and solver parameters of a humerus run: the embedded defaults, and a
+// parameter file on top of them.
 
 #include "forward/GrowthParameters.h"
 #include "forward/MaterialParameters.h"
@@ -19,7 +19,11 @@ namespace jointcal
     SolverParameters solver;
   };
 
-  HumerusConfiguration read_humerus_configuration(const std::string &config); // empty: the embedded defaults
+  // The humerus commands' defaults: the paper's parameters, pressure-driven growth, fixed steps and
+  // factorisation reuse.
+  HumerusConfiguration humerus_defaults();
+  // The defaults with what the parameter file CONFIG sets on top (empty: the defaults alone).
+  HumerusConfiguration read_humerus_configuration(const std::string &config);
 
   // Every value of the configuration that changes a result, for a journal's identity.
   nlohmann::json identity(const HumerusConfiguration &c);

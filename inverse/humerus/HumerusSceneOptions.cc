@@ -1,4 +1,5 @@
 #include "inverse/humerus/HumerusSceneOptions.h"
+#include "inverse/OptionChecks.h"
 
 #include <map>
 
@@ -9,7 +10,7 @@ namespace jointcal
     cmd.add_option("--mesh", scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus), e.g. "
                                          "../shared/data/humerus/humerus_mesh_17dpa_coarse.inp")
       ->check(CLI::ExistingFile);
-    cmd.add_option("--grid-scale", scene.grid_scale, "mesh coordinates x this (default 2.5)");
+    cmd.add_option("--grid-scale", scene.grid_scale, "mesh coordinates x this (default 2.5)")->check(checks::positive());
     cmd.add_option("--drainage", scene.drainage, "faces with p = 0: 'shaft and head' (default) | everywhere | bottom");
     std::map<std::string, HumerusSupports> supports;
     for (const HumerusSupports s : {HumerusSupports::averaged, HumerusSupports::pinned})
@@ -18,6 +19,7 @@ namespace jointcal
                    "in-plane supports of the bottom face: averaged (default; rigid motions removed on average) | "
                    "pinned (two vertices; the lateral load through one vertex)")
       ->transform(CLI::CheckedTransformer(supports));
-    cmd.add_option("--time-step", scene.time_step_s, "time step of the cycles [s] (default 0.01)");
+    cmd.add_option("--time-step", scene.time_step_s, "time step of the cycles [s] (default 0.01)")
+      ->check(checks::positive());
   }
 } // namespace jointcal

@@ -1,4 +1,5 @@
 #include "inverse/indentation/FeResidual.h"
+#include "inverse/InputIdentity.h"
 
 #include <cmath>
 #include <cstdio>
@@ -16,13 +17,7 @@ namespace jointcal
                    {"hold_s", curve.time_s.back() - curve.peak_time_s},
                    {"indenter_radius_um", curve.metadata.indenter_radius_um},
                    {"sample_thickness_um", curve.metadata.sample_thickness_um}});
-    const auto &g = o.geometry;
-    return {{"model", "fe-indentation"},
-            {"curves", c},
-            {"material", {m.shear_modulus, m.lame_lambda, m.initial_solid_fraction, m.initial_permeability,
-                          m.fluid_viscosity, m.permeability_exponent}},
-            {"discretisation", {g.sample_radius_um, g.sample_thickness_um, g.contact_element_um, g.grading,
-                                o.time_step, o.max_time_step, o.ramp_outputs, o.hold_outputs, o.contact_penalty}}};
+    return {{"model", "fe-indentation"}, {"curves", c}, {"material", identity(m)}, {"discretisation", identity(o)}};
   }
 
   FeCurveCache::FeCurveCache(const IndentationCurve &curve, const MaterialParameters &base,

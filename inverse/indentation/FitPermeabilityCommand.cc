@@ -5,6 +5,8 @@
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
+#include "inverse/OptionChecks.h"
+#include "forward/output/AtomicFile.h"
 
 #include <fstream>
 #include <map>
@@ -40,6 +42,7 @@ namespace jointcal
 
   int run_fit_permeability(const FitPermeabilitySettings &s, const std::string &command_line)
   {
+    require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
     PermeabilityFitOptions o = s.options;
     o.free = split_list(s.free);
     if (o.model == "fe" && !s.scan_given)
@@ -54,12 +57,11 @@ namespace jointcal
       std::fprintf(stderr, "note: --resume applies to FE fits only; a closed-form fit is not journaled\n");
     o.validate();
     o.fe.validate();
-    require_nonnegative("option --thickness [um]", s.thickness);
 
     std::vector<IndentationCurve> curves;
     CurveMetadata defaults;
     defaults.indenter_radius_um = s.radius;
-    defaults.sample_thickness_um = s.thickness;
+    defaults.sample_thickness_um = s.thickness.value_or(0); // 0: not stated
     for (const auto &f : s.files)
       {
         auto c = read_indentation_curves(f, defaults);
@@ -105,11 +107,13 @@ namespace jointcal
     cmd->add_option("--free", s->free, "parameters to fit, comma-separated: K0, mu, lambda (default K0)");
     cmd->add_flag("--absolute", s->options.absolute_force, "fit absolute forces instead of peak-normalised curves");
     cmd->add_option("--loss", s->options.loss, "none | huber | cauchy (robust loss)");
-    cmd->add_option("--loss-scale", s->options.loss_scale, "robust-loss scale [fraction of the peak force]");
+    cmd->add_option("--loss-scale", s->options.loss_scale, "robust-loss scale [fraction of the peak force]")
+      ->check(checks::positive());
     cmd->add_option("--metadata", s->metadata, "JSON sidecar with per-curve radius, thickness, contact point, baseline")
       ->check(CLI::ExistingFile);
-    cmd->add_option("--radius", s->radius, "indenter radius [um] (default 25)")->check(CLI::PositiveNumber);
-    cmd->add_option("--thickness", s->thickness, "sample thickness [um] (default: not stated, half-space)");
+    cmd->add_option("--radius", s->radius, "indenter radius [um] (default 25)")->check(checks::positive());
+    cmd->add_option("--thickness", s->thickness, "sample thickness [um] (default: not stated, half-space)")
+      ->check(checks::positive());
     const std::map<std::string, ContactPointMethod> contact = {{"detect", ContactPointMethod::detect},
                                                                {"depth", ContactPointMethod::depth}};
     cmd->add_option("--contact-point", s->corrections.contact_point,
@@ -126,10 +130,14 @@ namespace jointcal
     cmd->add_option("--profile-points", s->options.profile_points,
                     "points of the profile over log10 K0 (0: none; default 101, fe 11)");
     cmd->add_option("--scan-points", s->options.scan_points, "start scan over log10 K0 (0: none; default 21, fe 6)");
-    cmd->add_option("--element", s->options.fe.geometry.contact_element_um, "fe: element size over the contact [um] (default 2)");
-    cmd->add_option("--penalty", s->options.fe.contact_penalty, "fe: contact penalty, x (lambda + 2 mu)/element (default 30)");
-    cmd->add_option("--sample-radius", s->options.fe.geometry.sample_radius_um, "fe: sample radius [um] (default 800)");
-    cmd->add_option("--fd-step", s->options.fd_step_log10, "fe: forward-difference step in log10 units (default 0.02)");
+    cmd->add_option("--element", s->options.fe.geometry.contact_element_um, "fe: element size over the contact [um] (default 2)")
+      ->check(checks::positive());
+    cmd->add_option("--penalty", s->options.fe.contact_penalty, "fe: contact penalty, x (lambda + 2 mu)/element (default 30)")
+      ->check(checks::positive());
+    cmd->add_option("--sample-radius", s->options.fe.geometry.sample_radius_um, "fe: sample radius [um] (default 800)")
+      ->check(checks::positive());
+    cmd->add_option("--fd-step", s->options.fd_step_log10, "fe: forward-difference step in log10 units (default 0.02)")
+      ->check(checks::positive());
     cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the fit and the profile (PNG; empty: none)");

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace jointcal
@@ -16,7 +17,8 @@ namespace jointcal
     std::vector<std::string> files;
     std::string metadata, config, output = "permeability-fit.h5", summary, figure = "permeability-fit.png";
     std::string free = "K0";
-    double radius = 25, thickness = 0;
+    double radius = 25;                 // [µm]
+    std::optional<double> thickness;    // [µm]; unset: not stated (a half-space)
     std::size_t min_hold = 10;
     CurveCorrections corrections;
     PermeabilityFitOptions options;

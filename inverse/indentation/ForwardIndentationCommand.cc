@@ -3,8 +3,10 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
+#include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/indentation/SyntheticCurve.h"
+#include "inverse/OptionChecks.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -18,29 +20,32 @@ namespace jointcal
                       const std::string &settings, const IndentationCurve &c)
     {
       using namespace dealii;
-      HDF5::File h5(file, HDF5::File::FileAccessMode::create);
-      write_run_record(h5, "forward indentation");
-      auto in = h5.create_group("inputs");
-      in.set_attribute("command_line", command_line);
-      in.set_attribute("model", s.model);
-      in.set_attribute("settings", settings);
-      in.set_attribute("curve_file", s.csv);
-      in.set_attribute("curve_format", s.format);
-      write_file_hash(in, "curve_file", s.csv);
-      in.set_attribute("units", std::string("um, s, kPa; force uN"));
-      auto g = h5.create_group("curve");
-      g.set_attribute("name", c.name);
-      g.write_dataset("time_s", c.time_s);
-      g.write_dataset("depth_um", c.depth_um);
-      std::vector<double> force(c.force_nN);
-      for (double &v : force)
-        v *= 1e-3;
-      g.write_dataset("force_uN", force);
+      write_atomically(file, [&](const std::string &temporary) {
+        HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
+        write_run_record(h5, "forward indentation");
+        auto in = h5.create_group("inputs");
+        in.set_attribute("command_line", command_line);
+        in.set_attribute("model", s.model);
+        in.set_attribute("settings", settings);
+        in.set_attribute("curve_file", s.csv);
+        in.set_attribute("curve_format", s.format);
+        write_file_hash(in, "curve_file", s.csv);
+        in.set_attribute("units", std::string("um, s, kPa; force uN"));
+        auto g = h5.create_group("curve");
+        g.set_attribute("name", c.name);
+        g.write_dataset("time_s", c.time_s);
+        g.write_dataset("depth_um", c.depth_um);
+        std::vector<double> force(c.force_nN);
+        for (double &v : force)
+          v *= 1e-3;
+        g.write_dataset("force_uN", force);
+      });
     }
   } // namespace
 
   int run_forward_indentation(ForwardIndentationSettings s, const std::string &command_line)
   {
+    require_writable({{"--output", s.csv}, {"--result", s.result}});
     s.sampling.baseline_nN = 1e3 * s.baseline_uN;
     s.sampling.drift_nN_per_s = 1e3 * s.drift_uN_per_s;
     s.material.validate();
@@ -112,31 +117,53 @@ namespace jointcal
     cmd->add_option("--result", s->result, "HDF5 result: the run record, the settings and the curve");
     cmd->add_option("--format", s->format, "csv (the project CSV, default) | triboscan (a TriboScan text export)");
     cmd->add_option("--name", s->name, "curve name (the `curve` column)");
-    cmd->add_option("--K0", s->material.initial_permeability, "permeability K0 [um^2]");
-    cmd->add_option("--mu", s->material.shear_modulus, "shear modulus [kPa]");
-    cmd->add_option("--lambda", s->material.lame_lambda, "Lame lambda [kPa]");
-    cmd->add_option("--viscosity", s->material.fluid_viscosity, "fluid viscosity mu_f [kPa s]");
-    cmd->add_option("--radius", s->radius, "indenter radius [um]");
-    cmd->add_option("--depth", s->sampling.hold_depth_um, "hold depth [um]");
-    cmd->add_option("--ramp-rate", s->sampling.ramp_rate_um_per_s, "ramp rate [um/s]");
-    cmd->add_option("--hold", s->sampling.hold_s, "hold duration [s]");
-    cmd->add_option("--rate-hz", s->sampling.rate_hz, "sampling rate [Hz]");
-    cmd->add_option("--approach", s->sampling.approach_s, "samples before contact [s] (default 5)");
+    cmd->add_option("--K0", s->material.initial_permeability, "permeability K0 [um^2]")
+      ->check(checks::positive());
+    cmd->add_option("--mu", s->material.shear_modulus, "shear modulus [kPa]")
+      ->check(checks::positive());
+    cmd->add_option("--lambda", s->material.lame_lambda, "Lame lambda [kPa]")
+      ->check(checks::nonnegative());
+    cmd->add_option("--viscosity", s->material.fluid_viscosity, "fluid viscosity mu_f [kPa s]")
+      ->check(checks::positive());
+    cmd->add_option("--radius", s->radius, "indenter radius [um]")
+      ->check(checks::positive());
+    cmd->add_option("--depth", s->sampling.hold_depth_um, "hold depth [um]")
+      ->check(checks::positive());
+    cmd->add_option("--ramp-rate", s->sampling.ramp_rate_um_per_s, "ramp rate [um/s]")
+      ->check(checks::positive());
+    cmd->add_option("--hold", s->sampling.hold_s, "hold duration [s]")
+      ->check(checks::positive());
+    cmd->add_option("--rate-hz", s->sampling.rate_hz, "sampling rate [Hz]")
+      ->check(checks::positive());
+    cmd->add_option("--approach", s->sampling.approach_s, "samples before contact [s] (default 5)")
+      ->check(checks::nonnegative());
     cmd->add_option("--approach-from", s->sampling.approach_start_depth_um,
-                    "true depth at the first sample [um] (< 0: the tip approaches the surface; default 0)");
-    cmd->add_option("--unload", s->sampling.unload_s, "unloading at the ramp rate after the hold [s] (default 0)");
-    cmd->add_option("--depth-noise", s->sampling.depth_noise_um, "depth noise SD [um] (default 0)");
-    cmd->add_option("--baseline", s->baseline_uN, "force reading at zero load [uN] (default 0)");
-    cmd->add_option("--drift", s->drift_uN_per_s, "drift of the force baseline [uN/s] (default 0)");
+                    "true depth at the first sample [um] (< 0: the tip approaches the surface; default 0)")
+      ->check(checks::finite());
+    cmd->add_option("--unload", s->sampling.unload_s, "unloading at the ramp rate after the hold [s] (default 0)")
+      ->check(checks::nonnegative());
+    cmd->add_option("--depth-noise", s->sampling.depth_noise_um, "depth noise SD [um] (default 0)")
+      ->check(checks::nonnegative());
+    cmd->add_option("--baseline", s->baseline_uN, "force reading at zero load [uN] (default 0)")
+      ->check(checks::finite());
+    cmd->add_option("--drift", s->drift_uN_per_s, "drift of the force baseline [uN/s] (default 0)")
+      ->check(checks::finite());
     cmd->add_option("--depth-offset", s->sampling.depth_offset_um,
-                    "recorded depth minus true depth [um] (the instrument's zero off contact; default 0)");
-    cmd->add_option("--noise", s->sampling.noise, "force noise SD [fraction of the peak force]");
+                    "recorded depth minus true depth [um] (the instrument's zero off contact; default 0)")
+      ->check(checks::finite());
+    cmd->add_option("--noise", s->sampling.noise, "force noise SD [fraction of the peak force]")
+      ->check(checks::nonnegative());
     cmd->add_option("--seed", s->sampling.seed, "noise seed");
-    cmd->add_option("--sample-radius", s->fe.geometry.sample_radius_um, "FE: sample radius [um]");
-    cmd->add_option("--thickness", s->fe.geometry.sample_thickness_um, "FE: sample thickness [um]");
-    cmd->add_option("--element", s->fe.geometry.contact_element_um, "FE: element size over the contact [um]");
-    cmd->add_option("--first-step", s->fe.time_step, "FE: first time step [s]");
-    cmd->add_option("--penalty", s->fe.contact_penalty, "FE: contact penalty, in units of (lambda + 2 mu)/(element size)");
+    cmd->add_option("--sample-radius", s->fe.geometry.sample_radius_um, "FE: sample radius [um]")
+      ->check(checks::positive());
+    cmd->add_option("--thickness", s->fe.geometry.sample_thickness_um, "FE: sample thickness [um]")
+      ->check(checks::positive());
+    cmd->add_option("--element", s->fe.geometry.contact_element_um, "FE: element size over the contact [um]")
+      ->check(checks::positive());
+    cmd->add_option("--first-step", s->fe.time_step, "FE: first time step [s]")
+      ->check(checks::positive());
+    cmd->add_option("--penalty", s->fe.contact_penalty, "FE: contact penalty, in units of (lambda + 2 mu)/(element size)")
+      ->check(checks::positive());
     cmd->add_flag("--verbose", s->fe.verbose, "FE: print every Newton iteration");
     cmd->callback([s, &status]() {
       std::string line = "jointcal forward indentation --model " + s->model + " --format " + s->format + " --csv " + s->csv;

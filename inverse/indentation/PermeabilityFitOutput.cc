@@ -1,6 +1,7 @@
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
@@ -97,146 +98,148 @@ namespace jointcal
                                      const PermeabilityFitResult &r)
   {
     using namespace dealii;
-    HDF5::File h5(file, HDF5::File::FileAccessMode::create);
-    write_run_record(h5, "fit-permeability");
-    auto in = h5.create_group("inputs");
-    in.set_attribute("command_line", inputs.command_line);
-    in.set_attribute("configuration", inputs.configuration.empty() ? std::string("(embedded defaults)") : inputs.configuration);
-    if (!inputs.configuration_file.empty())
-      {
-        in.set_attribute("configuration_file", inputs.configuration_file);
-        write_file_hash(in, "configuration_file", inputs.configuration_file);
-      }
-    in.set_attribute("model", o.model);
-    in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
-    in.set_attribute("loss", o.loss);
-    in.set_attribute("units", std::string("um, s, kPa, nN; curves in units of the measured peak force"));
-    for (std::size_t i = 0; i < inputs.files.size(); ++i)
-      {
-        auto f = in.create_group("file" + std::to_string(i));
-        f.set_attribute("path", inputs.files[i]);
-        f.set_attribute("fnv1a64", file_hash(inputs.files[i]));
-      }
+    write_atomically(file, [&](const std::string &temporary) {
+      HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "fit-permeability");
+      auto in = h5.create_group("inputs");
+      in.set_attribute("command_line", inputs.command_line);
+      in.set_attribute("configuration", inputs.configuration.empty() ? std::string("(embedded defaults)") : inputs.configuration);
+      if (!inputs.configuration_file.empty())
+        {
+          in.set_attribute("configuration_file", inputs.configuration_file);
+          write_file_hash(in, "configuration_file", inputs.configuration_file);
+        }
+      in.set_attribute("model", o.model);
+      in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
+      in.set_attribute("loss", o.loss);
+      in.set_attribute("units", std::string("um, s, kPa, nN; curves in units of the measured peak force"));
+      for (std::size_t i = 0; i < inputs.files.size(); ++i)
+        {
+          auto f = in.create_group("file" + std::to_string(i));
+          f.set_attribute("path", inputs.files[i]);
+          f.set_attribute("fnv1a64", file_hash(inputs.files[i]));
+        }
 
-    auto it = h5.create_group("iterations");
-    std::vector<double> cost, seconds, K0, mu, lambda;
-    for (const auto &i : r.iterations)
-      {
-        cost.push_back(2 * i.cost), seconds.push_back(i.seconds);
-        K0.push_back(i.log10_parameters[0]), mu.push_back(i.log10_parameters[1]), lambda.push_back(i.log10_parameters[2]);
-      }
-    it.write_dataset("objective", cost);
-    it.write_dataset("seconds", seconds);
-    it.write_dataset("log10_K0_um2", K0);
-    it.write_dataset("log10_mu_kPa", mu);
-    it.write_dataset("log10_lambda_kPa", lambda);
+      auto it = h5.create_group("iterations");
+      std::vector<double> cost, seconds, K0, mu, lambda;
+      for (const auto &i : r.iterations)
+        {
+          cost.push_back(2 * i.cost), seconds.push_back(i.seconds);
+          K0.push_back(i.log10_parameters[0]), mu.push_back(i.log10_parameters[1]), lambda.push_back(i.log10_parameters[2]);
+        }
+      it.write_dataset("objective", cost);
+      it.write_dataset("seconds", seconds);
+      it.write_dataset("log10_K0_um2", K0);
+      it.write_dataset("log10_mu_kPa", mu);
+      it.write_dataset("log10_lambda_kPa", lambda);
 
-    if (!r.fe_solves.empty())
-      {
-        // Every FE solve: log10 K0, log10 μ, log10 λ, wall time [s] (row-major, 4 per solve).
-        std::vector<double> rows;
-        for (const auto &e : r.fe_solves)
-          rows.insert(rows.end(), e.begin(), e.end());
-        auto ev = h5.create_group("fe_solves");
-        ev.write_dataset("log10_K0_mu_lambda_seconds", rows);
-        ev.set_attribute("count", static_cast<unsigned int>(r.fe_solves.size()));
-        ev.set_attribute("resumed_from_journal", r.resumed_solves);
-      }
+      if (!r.fe_solves.empty())
+        {
+          // Every FE solve: log10 K0, log10 μ, log10 λ, wall time [s] (row-major, 4 per solve).
+          std::vector<double> rows;
+          for (const auto &e : r.fe_solves)
+            rows.insert(rows.end(), e.begin(), e.end());
+          auto ev = h5.create_group("fe_solves");
+          ev.write_dataset("log10_K0_mu_lambda_seconds", rows);
+          ev.set_attribute("count", static_cast<unsigned int>(r.fe_solves.size()));
+          ev.set_attribute("resumed_from_journal", r.resumed_solves);
+        }
 
-    auto est = h5.create_group("estimates");
-    est.set_attribute("converged", r.converged ? 1u : 0u);
-    est.set_attribute("termination", r.termination);
-    est.set_attribute("rms_residual", r.rms_residual);
-    est.set_attribute("residual_variance", r.statistics.residual_variance);
-    est.set_attribute("rank", r.statistics.rank);
-    est.set_attribute("fluid_viscosity_kPa_s", r.material.fluid_viscosity);
-    for (const auto &e : r.estimates)
-      {
-        std::string key = e.name; // '/' would nest HDF5 groups
-        std::replace(key.begin(), key.end(), '/', '|');
-        auto g = est.create_group(key);
-        g.set_attribute("unit", e.unit);
-        g.set_attribute("value", e.value);
-        g.set_attribute("lower95", e.lower);
-        g.set_attribute("upper95", e.upper);
-        g.set_attribute("interval", e.interval);
-        if (e.upper_with_model > 0)
-          {
-            g.set_attribute("lower95_with_model_accuracy", e.lower_with_model);
-            g.set_attribute("upper95_with_model_accuracy", e.upper_with_model);
-          }
-        g.set_attribute("determined", e.determined ? 1u : 0u);
-      }
-    const auto &s = r.statistics;
-    if (!s.names.empty())
-      {
-        std::vector<double> cov(s.covariance.data(), s.covariance.data() + s.covariance.size());
-        est.write_dataset("covariance_log10", cov);
-        est.write_dataset("estimate_log10", std::vector<double>(s.estimate.data(), s.estimate.data() + s.estimate.size()));
-        std::string names;
-        for (const auto &n : s.names)
-          names += (names.empty() ? "" : ",") + n;
-        est.set_attribute("parameters", names);
-      }
-    std::string warnings;
-    for (const auto &w : r.warnings)
-      warnings += w + "\n";
-    est.set_attribute("warnings", warnings);
+      auto est = h5.create_group("estimates");
+      est.set_attribute("converged", r.converged ? 1u : 0u);
+      est.set_attribute("termination", r.termination);
+      est.set_attribute("rms_residual", r.rms_residual);
+      est.set_attribute("residual_variance", r.statistics.residual_variance);
+      est.set_attribute("rank", r.statistics.rank);
+      est.set_attribute("fluid_viscosity_kPa_s", r.material.fluid_viscosity);
+      for (const auto &e : r.estimates)
+        {
+          std::string key = e.name; // '/' would nest HDF5 groups
+          std::replace(key.begin(), key.end(), '/', '|');
+          auto g = est.create_group(key);
+          g.set_attribute("unit", e.unit);
+          g.set_attribute("value", e.value);
+          g.set_attribute("lower95", e.lower);
+          g.set_attribute("upper95", e.upper);
+          g.set_attribute("interval", e.interval);
+          if (e.upper_with_model > 0)
+            {
+              g.set_attribute("lower95_with_model_accuracy", e.lower_with_model);
+              g.set_attribute("upper95_with_model_accuracy", e.upper_with_model);
+            }
+          g.set_attribute("determined", e.determined ? 1u : 0u);
+        }
+      const auto &s = r.statistics;
+      if (!s.names.empty())
+        {
+          std::vector<double> cov(s.covariance.data(), s.covariance.data() + s.covariance.size());
+          est.write_dataset("covariance_log10", cov);
+          est.write_dataset("estimate_log10", std::vector<double>(s.estimate.data(), s.estimate.data() + s.estimate.size()));
+          std::string names;
+          for (const auto &n : s.names)
+            names += (names.empty() ? "" : ",") + n;
+          est.set_attribute("parameters", names);
+        }
+      std::string warnings;
+      for (const auto &w : r.warnings)
+        warnings += w + "\n";
+      est.set_attribute("warnings", warnings);
 
-    auto curves = h5.create_group("curves");
-    for (std::size_t c = 0; c < r.curves.size(); ++c)
-      {
-        auto g = curves.create_group(std::to_string(c));
-        g.set_attribute("name", r.curves[c].name);
-        g.set_attribute("hold_relaxation", r.curves[c].hold_relaxation);
-        const CurveFit &f = r.curves[c];
-        g.set_attribute("source", f.source);
-        g.set_attribute("format", f.format);
-        for (unsigned int k = 0; k < 4; ++k)
-          {
-            const Segment &s = segment(f.prepared.segments, k);
-            g.set_attribute(std::string(segment_names[k]) + "_start_s", s.start_s);
-            g.set_attribute(std::string(segment_names[k]) + "_end_s", s.end_s);
-            g.set_attribute(std::string(segment_names[k]) + "_samples", unsigned(s.samples()));
-          }
-        g.set_attribute("contact_point_method", to_string(f.prepared.contact_source));
-        g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
-        if (f.prepared.contact_estimate)
-          g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
-        g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
-        g.set_attribute("baseline_source", to_string(f.prepared.baseline_source));
-        std::string notes;
-        for (const auto &n : f.prepared.notes)
-          notes += n + "\n";
-        g.set_attribute("notes", notes);
-        if (!f.contact_effect_log10.empty())
-          g.write_dataset("contact_point_uncertainty95_of_log10_parameters", f.contact_effect_log10);
-        if (!f.prepared.recorded_time_s.empty())
-          {
-            auto recorded = g.create_group("recorded");
-            recorded.write_dataset("time_s", f.prepared.recorded_time_s);
-            recorded.write_dataset("depth_um", f.prepared.recorded_depth_um);
-            std::vector<double> force(f.prepared.recorded_force_nN);
-            for (double &v : force)
-              v *= 1e-3;
-            recorded.write_dataset("force_uN", force);
-          }
-        g.write_dataset("time_s", r.curves[c].time_s);
-        g.write_dataset("data", r.curves[c].data);
-        g.write_dataset("model", r.curves[c].model);
-      }
-    if (!r.profile_rss.empty())
-      {
-        auto p = h5.create_group("profile");
-        p.write_dataset("log10_K0_um2", r.profile_log10_K0);
-        p.write_dataset("rss", r.profile_rss);
-        p.set_attribute("threshold", r.profile_threshold);
-        std::vector<double> pieces;
-        for (const auto &[a, b] : r.profile_set)
-          pieces.push_back(a), pieces.push_back(b);
-        p.write_dataset("confidence_set", pieces);
-        p.set_attribute("shape", r.profile_shape);
-      }
+      auto curves = h5.create_group("curves");
+      for (std::size_t c = 0; c < r.curves.size(); ++c)
+        {
+          auto g = curves.create_group(std::to_string(c));
+          g.set_attribute("name", r.curves[c].name);
+          g.set_attribute("hold_relaxation", r.curves[c].hold_relaxation);
+          const CurveFit &f = r.curves[c];
+          g.set_attribute("source", f.source);
+          g.set_attribute("format", f.format);
+          for (unsigned int k = 0; k < 4; ++k)
+            {
+              const Segment &s = segment(f.prepared.segments, k);
+              g.set_attribute(std::string(segment_names[k]) + "_start_s", s.start_s);
+              g.set_attribute(std::string(segment_names[k]) + "_end_s", s.end_s);
+              g.set_attribute(std::string(segment_names[k]) + "_samples", unsigned(s.samples()));
+            }
+          g.set_attribute("contact_point_method", to_string(f.prepared.contact_source));
+          g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
+          if (f.prepared.contact_estimate)
+            g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
+          g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
+          g.set_attribute("baseline_source", to_string(f.prepared.baseline_source));
+          std::string notes;
+          for (const auto &n : f.prepared.notes)
+            notes += n + "\n";
+          g.set_attribute("notes", notes);
+          if (!f.contact_effect_log10.empty())
+            g.write_dataset("contact_point_uncertainty95_of_log10_parameters", f.contact_effect_log10);
+          if (!f.prepared.recorded_time_s.empty())
+            {
+              auto recorded = g.create_group("recorded");
+              recorded.write_dataset("time_s", f.prepared.recorded_time_s);
+              recorded.write_dataset("depth_um", f.prepared.recorded_depth_um);
+              std::vector<double> force(f.prepared.recorded_force_nN);
+              for (double &v : force)
+                v *= 1e-3;
+              recorded.write_dataset("force_uN", force);
+            }
+          g.write_dataset("time_s", r.curves[c].time_s);
+          g.write_dataset("data", r.curves[c].data);
+          g.write_dataset("model", r.curves[c].model);
+        }
+      if (!r.profile_rss.empty())
+        {
+          auto p = h5.create_group("profile");
+          p.write_dataset("log10_K0_um2", r.profile_log10_K0);
+          p.write_dataset("rss", r.profile_rss);
+          p.set_attribute("threshold", r.profile_threshold);
+          std::vector<double> pieces;
+          for (const auto &[a, b] : r.profile_set)
+            pieces.push_back(a), pieces.push_back(b);
+          p.write_dataset("confidence_set", pieces);
+          p.set_attribute("shape", r.profile_shape);
+        }
+    });
   }
 
   nlohmann::json permeability_fit_summary(const PermeabilityFitResult &r)

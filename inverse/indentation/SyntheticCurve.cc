@@ -1,6 +1,7 @@
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/AtomicFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -71,27 +72,28 @@ namespace jointcal
   void write_indentation_csv(const std::string &file, const std::vector<IndentationCurve> &curves,
                              const std::vector<std::string> &comments)
   {
-    std::ofstream out(file);
-    if (!out)
-      throw InputError(file + ": cannot write the file");
-    for (const auto &c : comments)
-      out << "# " << c << '\n';
-    out << "time_s,depth_um,force_uN,curve\n";
-    out.precision(10);
-    for (const auto &c : curves)
-      for (std::size_t i = 0; i < c.time_s.size(); ++i)
-        out << c.time_s[i] << ',' << c.depth_um[i] << ',' << 1e-3 * c.force_nN[i] << ',' << c.name << '\n';
+    write_text_atomically(file, [&](std::ostream &out) {
+      for (const auto &c : comments)
+        out << "# " << c << '\n';
+      out << "time_s,depth_um,force_uN,curve\n";
+      out.precision(10);
+      for (const auto &c : curves)
+        for (std::size_t i = 0; i < c.time_s.size(); ++i)
+          out << c.time_s[i] << ',' << c.depth_um[i] << ',' << 1e-3 * c.force_nN[i] << ',' << c.name << '\n';
+    });
   }
 
   void write_triboscan_export(const std::string &file, const IndentationCurve &c)
   {
-    std::ofstream out(file, std::ios::binary);
-    if (!out)
-      throw InputError(file + ": cannot write the file");
-    out << "12/15/2026 10:00:00 AM\r\n\r\nNumber of Points = " << c.time_s.size() << "\r\n"
-        << "Depth (nm)\tLoad (\xB5N)\tTime (s)\r\n";
-    out.precision(8);
-    for (std::size_t i = 0; i < c.time_s.size(); ++i)
-      out << "\r\n" << 1e3 * c.depth_um[i] << '\t' << 1e-3 * c.force_nN[i] << '\t' << c.time_s[i] << "\r\n";
+    write_text_atomically(
+      file,
+      [&](std::ostream &out) {
+        out << "12/15/2026 10:00:00 AM\r\n\r\nNumber of Points = " << c.time_s.size() << "\r\n"
+            << "Depth (nm)\tLoad (\xB5N)\tTime (s)\r\n";
+        out.precision(8);
+        for (std::size_t i = 0; i < c.time_s.size(); ++i)
+          out << "\r\n" << 1e3 * c.depth_um[i] << '\t' << 1e-3 * c.force_nN[i] << '\t' << c.time_s[i] << "\r\n";
+      },
+      true);
   }
 } // namespace jointcal

@@ -3,8 +3,10 @@
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceInput.h"
+#include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
+#include "inverse/OptionChecks.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -25,8 +27,7 @@ namespace jointcal
       SurfaceMapOptions o = s.map;
       if (s.frame == "given")
         o.frame = map_frame(o.shaft_height), o.trim_fraction = 0;
-      if (!std::isnan(s.trim_fraction))
-        o.trim_fraction = s.trim_fraction;
+      o.trim_fraction = s.trim_fraction.value_or(o.trim_fraction);
       return o;
     }
 
@@ -100,69 +101,71 @@ namespace jointcal
       using namespace dealii;
       const double nan = std::numeric_limits<double>::quiet_NaN();
       const bool framed = map.frame.radius > 0; // not with --map
-      HDF5::File h5(file, HDF5::File::FileAccessMode::create);
-      write_run_record(h5, "morphometrics");
-      auto in = h5.create_group("inputs");
-      in.set_attribute("surface", s.surface);
-      write_file_hash(in, "surface", s.surface);
-      in.set_attribute("frame", s.map_dataset.empty() ? s.frame : std::string("(a given map)"));
-      in.set_attribute("dataset", s.dataset);
-      in.set_attribute("map", s.map_dataset);
-      in.set_attribute("displacement_scale", s.displacement_scale);
-      in.set_attribute("trim_fraction", framed ? map_options(s).trim_fraction : nan);
-      auto g = h5.create_group("map");
-      g.set_attribute("layout", std::string("h[i * 152 + j]: azimuth bin i (theta = -pi + (i + 1) 2pi/209), "
-                                            "height bin j (Y = j 2pi/209); NaN = empty"));
-      g.write_dataset("h", map.h);
-      std::vector<double> azimuth, height;
-      for (unsigned int i = 0; i < SurfaceMap::n_azimuth; ++i)
-        azimuth.push_back(SurfaceMap::azimuth(i));
-      for (unsigned int j = 0; j < SurfaceMap::n_height; ++j)
-        height.push_back(SurfaceMap::height(j));
-      g.write_dataset("azimuth_rad", azimuth);
-      g.write_dataset("height", height);
-      auto f = h5.create_group("frame");
-      f.set_attribute("radius", framed ? map.frame.radius : nan);
-      f.set_attribute("axis_x", framed ? map.frame.axis_x : nan);
-      f.set_attribute("axis_y", framed ? map.frame.axis_y : nan);
-      f.set_attribute("cap_centre_z", framed ? map.frame.cap_centre_z : nan);
-      f.set_attribute("tilt_deg", framed ? map.tilt_deg : nan);
-      auto features = h5.create_group("features");
-      for (const auto &feature : m.features)
-        {
-          auto k = features.create_group(feature.name);
-          k.set_attribute("found", feature.found ? 1u : 0u);
-          k.set_attribute("area", feature.region.area);
-          k.set_attribute("volume", feature.region.volume);
-          k.set_attribute("level", feature.region.level);
-          k.set_attribute("centroid_azimuth_deg", feature.found ? feature.region.centroid_azimuth_deg : nan);
-          k.set_attribute("centroid_height", feature.found ? feature.region.centroid_height : nan);
-        }
-      auto r = h5.create_group("regions");
-      r.set_attribute("count", unsigned(m.regions.size()));
-      std::string names;
-      for (const auto &feature : m.features)
-        names += (names.empty() ? "" : ", ") + feature.name;
-      r.set_attribute("chosen_as", "index of the feature (" + names + "), -1 for none");
-      if (m.regions.empty())
-        return;
-      std::vector<double> level, area, volume, centroid_azimuth, centroid_height;
-      std::vector<int> candidate, proximal_edge, chosen_as;
-      for (const auto &c : m.regions)
-        {
-          level.push_back(c.region.level), area.push_back(c.region.area), volume.push_back(c.region.volume);
-          centroid_azimuth.push_back(c.region.centroid_azimuth_deg), centroid_height.push_back(c.region.centroid_height);
-          candidate.push_back(c.candidate), proximal_edge.push_back(c.region.touches_proximal_edge);
-          chosen_as.push_back(feature_index(m, c));
-        }
-      r.write_dataset("level", level);
-      r.write_dataset("area", area);
-      r.write_dataset("volume", volume);
-      r.write_dataset("centroid_azimuth_deg", centroid_azimuth);
-      r.write_dataset("centroid_height", centroid_height);
-      r.write_dataset("candidate", candidate);
-      r.write_dataset("touches_proximal_edge", proximal_edge);
-      r.write_dataset("chosen_as", chosen_as);
+      write_atomically(file, [&](const std::string &temporary) {
+        HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
+        write_run_record(h5, "morphometrics");
+        auto in = h5.create_group("inputs");
+        in.set_attribute("surface", s.surface);
+        write_file_hash(in, "surface", s.surface);
+        in.set_attribute("frame", s.map_dataset.empty() ? s.frame : std::string("(a given map)"));
+        in.set_attribute("dataset", s.dataset);
+        in.set_attribute("map", s.map_dataset);
+        in.set_attribute("displacement_scale", s.displacement_scale);
+        in.set_attribute("trim_fraction", framed ? map_options(s).trim_fraction : nan);
+        auto g = h5.create_group("map");
+        g.set_attribute("layout", std::string("h[i * 152 + j]: azimuth bin i (theta = -pi + (i + 1) 2pi/209), "
+                                              "height bin j (Y = j 2pi/209); NaN = empty"));
+        g.write_dataset("h", map.h);
+        std::vector<double> azimuth, height;
+        for (unsigned int i = 0; i < SurfaceMap::n_azimuth; ++i)
+          azimuth.push_back(SurfaceMap::azimuth(i));
+        for (unsigned int j = 0; j < SurfaceMap::n_height; ++j)
+          height.push_back(SurfaceMap::height(j));
+        g.write_dataset("azimuth_rad", azimuth);
+        g.write_dataset("height", height);
+        auto f = h5.create_group("frame");
+        f.set_attribute("radius", framed ? map.frame.radius : nan);
+        f.set_attribute("axis_x", framed ? map.frame.axis_x : nan);
+        f.set_attribute("axis_y", framed ? map.frame.axis_y : nan);
+        f.set_attribute("cap_centre_z", framed ? map.frame.cap_centre_z : nan);
+        f.set_attribute("tilt_deg", framed ? map.tilt_deg : nan);
+        auto features = h5.create_group("features");
+        for (const auto &feature : m.features)
+          {
+            auto k = features.create_group(feature.name);
+            k.set_attribute("found", feature.found ? 1u : 0u);
+            k.set_attribute("area", feature.region.area);
+            k.set_attribute("volume", feature.region.volume);
+            k.set_attribute("level", feature.region.level);
+            k.set_attribute("centroid_azimuth_deg", feature.found ? feature.region.centroid_azimuth_deg : nan);
+            k.set_attribute("centroid_height", feature.found ? feature.region.centroid_height : nan);
+          }
+        auto r = h5.create_group("regions");
+        r.set_attribute("count", unsigned(m.regions.size()));
+        std::string names;
+        for (const auto &feature : m.features)
+          names += (names.empty() ? "" : ", ") + feature.name;
+        r.set_attribute("chosen_as", "index of the feature (" + names + "), -1 for none");
+        if (m.regions.empty())
+          return;
+        std::vector<double> level, area, volume, centroid_azimuth, centroid_height;
+        std::vector<int> candidate, proximal_edge, chosen_as;
+        for (const auto &c : m.regions)
+          {
+            level.push_back(c.region.level), area.push_back(c.region.area), volume.push_back(c.region.volume);
+            centroid_azimuth.push_back(c.region.centroid_azimuth_deg), centroid_height.push_back(c.region.centroid_height);
+            candidate.push_back(c.candidate), proximal_edge.push_back(c.region.touches_proximal_edge);
+            chosen_as.push_back(feature_index(m, c));
+          }
+        r.write_dataset("level", level);
+        r.write_dataset("area", area);
+        r.write_dataset("volume", volume);
+        r.write_dataset("centroid_azimuth_deg", centroid_azimuth);
+        r.write_dataset("centroid_height", centroid_height);
+        r.write_dataset("candidate", candidate);
+        r.write_dataset("touches_proximal_edge", proximal_edge);
+        r.write_dataset("chosen_as", chosen_as);
+      });
     }
 
     nlohmann::json summary(const MorphometricsSettings &s, const SurfaceMap &map, const EpicondyleMetrics &m)
@@ -201,6 +204,7 @@ namespace jointcal
 
   int run_morphometrics(const MorphometricsSettings &s)
   {
+    require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
     if (s.frame != "aligned" && s.frame != "fe" && s.frame != "given")
       throw InputError("option --frame: unknown frame '" + s.frame + "' (known: aligned, fe, given)");
     std::size_t points_read = 0;
@@ -232,10 +236,12 @@ namespace jointcal
                                   "about z first) | given (already in the map's frame: axis z, radius 1, cap centre "
                                   "at z = 3; no cylinder refit, no trim)");
     auto *scale = cmd->add_option("--displacement-scale", s->displacement_scale,
-                                  "VTK: shape = X + S u (e.g. 3600 cycles of a cycle's displacement; default 0)");
+                                  "VTK: shape = X + S u (e.g. 3600 cycles of a cycle's displacement; default 0)")
+      ->check(checks::finite());
     auto *trim = cmd->add_option("--trim", s->trim_fraction,
                                  "proximal fraction of the z-extent cut (default 0.02 as for FE surfaces, 0 with "
-                                 "--frame given; segmented surfaces 0.2)");
+                                 "--frame given; segmented surfaces 0.2)")
+      ->check(checks::closed_interval(0, 0.9));
     auto *loss = cmd->add_option("--cylinder-loss", s->map.cylinder_loss, "none | huber: loss of the cylinder fit");
     cmd->add_option("--map", s->map_dataset, "HDF5 dataset of an existing 209 x 152 map (the layout of "
                                              "heatmap_means.h5, e.g. /DMSO_HeatmapMean): its metrics, steps 8-10 only")

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace jointcal
@@ -17,7 +18,7 @@ namespace jointcal
     std::string surface, dataset, map_dataset, frame = "aligned", output = "morphometrics.h5", summary,
                                                figure = "morphometrics.png";
     double displacement_scale = 0;
-    double trim_fraction = NAN;   // NaN: the frame's (0.02; 0 in the given frame, whose map begins at Y = 0)
+    std::optional<double> trim_fraction; // unset: the frame's (0.02; 0 in the given frame, whose map begins at Y = 0)
     SurfaceMapOptions map;
   };
 

@@ -125,17 +125,8 @@ namespace jointcal
 
   nlohmann::json HumerusSensitivity::inputs() const
   {
-    const auto &s = scene_;
-    nlohmann::json j = identity(configuration_);
-    j.update({{"scene", "humerus"},
-              {"mesh", s.mesh.empty() ? std::string("(idealised)") : s.mesh},
-              {"mesh_fnv1a64", s.mesh.empty() ? std::string() : file_hash(s.mesh)},
-              {"cycle", {s.grid_scale, s.drainage, s.cycles, s.load_end_s, s.time_step_s, s.unload_steps, s.q_max_kPa,
-                         s.q_min_kPa, s.radius_patch.angular_radius, s.ulna_patch.angular_radius,
-                         to_string(s.supports), s.support_offset_um}},
-              {"reference_rates", {reference_kb_, reference_km_}},
-              {"model", {model_.fidelity, model_.horizon_cycles, model_.lattice, model_.map.trim_fraction,
-                         model_.map.shaft_height, model_.map.cylinder_loss}}});
+    nlohmann::json j = identity(model_, scene_, configuration_, reference_kb_, reference_km_);
+    j["scene_name"] = "humerus";
     return j;
   }
 

@@ -1,6 +1,7 @@
 #include "inverse/sensitivity/IndentationSensitivity.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/InputIdentity.h"
 #include "EmbeddedSensitivityRanges.h"
 
 #include <cmath>
@@ -109,15 +110,7 @@ namespace jointcal
     nlohmann::json j = {{"scene", "indentation"}, {"level", level_}, {"hold_s", hold_s_}, {"times_s", times_s_},
                         {"quadrature_points", 48}};
     if (level_ == "fe")
-      j["fe"] = {{"sample_radius_um", fe_.geometry.sample_radius_um},
-                 {"sample_thickness_um", fe_.geometry.sample_thickness_um},
-                 {"contact_element_um", fe_.geometry.contact_element_um},
-                 {"grading", fe_.geometry.grading},
-                 {"time_step_s", fe_.time_step},
-                 {"max_time_step_s", fe_.max_time_step},
-                 {"ramp_outputs", fe_.ramp_outputs},
-                 {"hold_outputs", fe_.hold_outputs},
-                 {"contact_penalty", fe_.contact_penalty}};
+      j["fe"] = identity(fe_);
     return j;
   }
 

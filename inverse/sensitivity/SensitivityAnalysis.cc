@@ -80,10 +80,14 @@ namespace jointcal
   {
     if (method != "local" && method != "oat" && method != "morris" && method != "sobol")
       throw InputError("option --method: '" + method + "' is not one of local, oat, morris, sobol");
-    if (method == "sobol" && samples != 0 && samples < 16)
+    if (samples && method != "sobol" && method != "oat")
+      throw InputError("option --samples: applies to the sobol and oat methods only, not " + method);
+    if (method == "sobol" && base_samples() < 16)
       throw InputError("option --samples: Sobol' indices need at least 16 base samples");
-    if (method == "oat" && samples == 1)
+    if (method == "oat" && base_samples() < 2)
       throw InputError("option --samples: a one-at-a-time sweep needs at least 2 points per parameter");
+    if (bootstrap < 100)
+      throw InputError("option --bootstrap: the 95 % intervals need at least 100 resamples");
     if (trajectories < 2)
       throw InputError("option --trajectories: Morris screening needs at least 2 trajectories");
     if (levels < 2 || levels % 2 != 0)
@@ -92,13 +96,13 @@ namespace jointcal
       throw InputError("option --step: the relative step must lie in (0, 0.5]");
     if (!(noise > 0) || !std::isfinite(noise))
       throw InputError("option --noise: the relative noise must be positive");
-    if (!(max_seconds >= 0) || !std::isfinite(max_seconds))
-      throw InputError("option --max-time: give a non-negative number of seconds");
+    if (!(max_seconds > 0))
+      throw InputError("option --max-time: must be a positive number of seconds");
   }
 
   unsigned int SensitivityOptions::base_samples() const
   {
-    return samples ? samples : method == "sobol" ? 1024 : method == "oat" ? 9 : 0;
+    return samples.value_or(method == "sobol" ? 1024 : method == "oat" ? 9 : 0);
   }
 
   json run_sensitivity(const SensitivityScene &scene, const std::vector<ParameterRange> &ranges,

@@ -9,20 +9,22 @@
 #include "inverse/sensitivity/SensitivityScene.h"
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 
 namespace jointcal
 {
   struct SensitivityOptions
   {
     std::string method = "sobol";  // local | oat | morris | sobol
-    unsigned int samples = 0;      // sobol: base samples N (default 1024); oat: points per parameter (default 9)
+    std::optional<unsigned int> samples; // sobol: base samples N (default 1024); oat: points per parameter (default 9)
     unsigned int trajectories = 20; // morris: R
     unsigned int levels = 4;        // morris: grid levels p
     std::uint64_t seed = 1;         // morris trajectories and every bootstrap
     unsigned int bootstrap = 1000;  // resamples of the 95 % intervals
     double step = 0.02;             // local: the relative step h in ln θ (and h/2)
     double noise = 0.01;            // local: relative noise of every observation, for the Fisher information
-    double max_seconds = 0;         // stop starting evaluations after this; 0: no limit
+    double max_seconds = std::numeric_limits<double>::infinity(); // stop starting evaluations after this
     bool progress = true;
 
     void validate() const;          // InputError naming the option

@@ -13,6 +13,8 @@
 #include "inverse/sensitivity/HumerusSensitivity.h"
 #include "inverse/sensitivity/IndentationSensitivity.h"
 #include "inverse/sensitivity/SensitivityAnalysis.h"
+#include "inverse/OptionChecks.h"
+#include "forward/output/AtomicFile.h"
 
 #include <cmath>
 #include <memory>
@@ -53,6 +55,8 @@ namespace jointcal
 
   int run_sensitivity_command(SensitivitySettings s)
     {
+      require_writable({{"--output", s.output}, {"--output (journal)", s.output + ".journal"},
+                        {"--summary", s.summary}, {"--report", s.report}});
       s.options.progress = !s.quiet;
       s.options.validate();
       const std::unique_ptr<SensitivityScene> scene = make_scene(s);
@@ -105,23 +109,30 @@ namespace jointcal
     cmd->add_option("--levels", s->options.levels, "morris: grid levels (even; default 4)");
     cmd->add_option("--seed", s->options.seed, "seed of the Morris trajectories and the bootstrap (default 1)");
     cmd->add_option("--bootstrap", s->options.bootstrap, "bootstrap resamples of the 95 % intervals (default 1000)");
-    cmd->add_option("--step", s->options.step, "local: relative step h in ln(parameter), checked against h/2 (default 0.02)");
+    cmd->add_option("--step", s->options.step, "local: relative step h in ln(parameter), checked against h/2 (default 0.02)")
+      ->check(checks::positive());
     cmd->add_option("--noise", s->options.noise, "local: relative noise of each observation for the Fisher "
-                                                 "information (default 0.01)");
+                                                 "information (default 0.01)")
+      ->check(checks::positive());
     cmd->add_option("--level", s->level, "indentation: closed-form (default) | fe; humerus: extrapolated (level a, "
                                          "default) | equilibrium (level b)");
-    cmd->add_option("--hold", s->hold_s, "indentation: hold time [s] (default 60)");
-    cmd->add_option("--element", s->fe.geometry.contact_element_um, "indentation fe: element size under the contact [um] (default 2)");
+    cmd->add_option("--hold", s->hold_s, "indentation: hold time [s] (default 60)")
+      ->check(checks::positive());
+    cmd->add_option("--element", s->fe.geometry.contact_element_um, "indentation fe: element size under the contact [um] (default 2)")
+      ->check(checks::positive());
     add_humerus_scene_options(*cmd, s->humerus);
     cmd->add_option("--config", s->config, "humerus: parameter file (.prm) of material, growth law and Newton")
       ->check(CLI::ExistingFile);
-    cmd->add_option("--reference-kb", s->reference_kb, "humerus: k_b of the biological response cycle [1/s] (default 2e-5)");
-    cmd->add_option("--reference-km", s->reference_km, "humerus: k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)");
+    cmd->add_option("--reference-kb", s->reference_kb, "humerus: k_b of the biological response cycle [1/s] (default 2e-5)")
+      ->check(checks::positive());
+    cmd->add_option("--reference-km", s->reference_km, "humerus: k_m of the mechanical response cycle [1/(kPa s)] (default 1e-5)")
+      ->check(checks::positive());
     cmd->add_option("--output", s->output, "HDF5 result (default sensitivity.h5; the journal is OUTPUT.journal)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--report", s->report, "HTML report of the result (as `jointcal report OUTPUT -o F.html`)");
     cmd->add_option("--max-time", s->options.max_seconds, "stop starting evaluations after this many seconds; the "
-                                                         "journal keeps the finished ones (exit status 3)");
+                                                         "journal keeps the finished ones (exit status 3)")
+      ->check(checks::positive());
     cmd->add_flag("--resume", s->resume, "continue from OUTPUT.journal without repeating its finished evaluations "
                                          "(with any number of MPI ranks)");
     cmd->add_flag("--quiet", s->quiet, "no progress");

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/statistics/GroupStatistics.h"
+#include "forward/output/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
 
@@ -61,6 +62,7 @@ namespace jointcal
 
     int run_stats(const StatsSettings &s)
     {
+      require_writable("--summary", s.summary);
       if (s.unit != "limb" && s.unit != "animal" && s.unit != "both")
         throw InputError("option --unit: unknown unit '" + s.unit + "' (known: limb, animal, both)");
       const MorphometricsTable limbs = read_morphometrics_csv(s.csv);

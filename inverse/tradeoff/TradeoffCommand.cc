@@ -1,10 +1,12 @@
 #include "inverse/tradeoff/TradeoffCommand.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/tradeoff/HumerusTradeoff.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
+#include "inverse/OptionChecks.h"
 
 
 #include <deal.II/base/mpi.h>
@@ -52,35 +54,38 @@ namespace jointcal
     void write_result(const std::string &file, const IndentationTradeoff &t, const std::string &config)
     {
       using namespace dealii;
-      HDF5::File h5(file, HDF5::File::FileAccessMode::create);
-      write_run_record(h5, "tradeoff indentation");
-      auto in = h5.create_group("inputs");
-      in.set_attribute("configuration", config);
-      write_file_hash(in, "configuration", config);
-      in.set_attribute("units", std::string("um, s, kPa, nN; errors as fractions of the reference peak force"));
-      in.set_attribute("indenter_radius_um", t.history.indenter_radius_um);
-      in.set_attribute("hold_depth_um", t.history.hold_depth_um);
-      in.set_attribute("ramp_rate_um_per_s", t.history.ramp_rate_um_per_s);
-      in.set_attribute("hold_s", t.hold_s);
-      h5.write_dataset("time_s", t.time_s);
-      auto levels = h5.create_group("levels");
-      for (std::size_t k = 0; k < t.levels.size(); ++k)
-        {
-          const auto &l = t.levels[k];
-          auto g = levels.create_group(l.level.name);
-          g.set_attribute("order", unsigned(k));
-          g.set_attribute("description", l.level.description);
-          g.set_attribute("seconds", l.seconds);
-          g.set_attribute("dofs", l.dofs);
-          g.set_attribute("force_error", l.force_error);
-          g.set_attribute("shape_error", l.shape_error);
-          g.set_attribute("log10_K0_bias", l.log10_K0_bias);
-          g.write_dataset("force_nN", l.force_nN);
-        }
+      write_atomically(file, [&](const std::string &temporary) {
+        HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
+        write_run_record(h5, "tradeoff indentation");
+        auto in = h5.create_group("inputs");
+        in.set_attribute("configuration", config);
+        write_file_hash(in, "configuration", config);
+        in.set_attribute("units", std::string("um, s, kPa, nN; errors as fractions of the reference peak force"));
+        in.set_attribute("indenter_radius_um", t.history.indenter_radius_um);
+        in.set_attribute("hold_depth_um", t.history.hold_depth_um);
+        in.set_attribute("ramp_rate_um_per_s", t.history.ramp_rate_um_per_s);
+        in.set_attribute("hold_s", t.hold_s);
+        h5.write_dataset("time_s", t.time_s);
+        auto levels = h5.create_group("levels");
+        for (std::size_t k = 0; k < t.levels.size(); ++k)
+          {
+            const auto &l = t.levels[k];
+            auto g = levels.create_group(l.level.name);
+            g.set_attribute("order", unsigned(k));
+            g.set_attribute("description", l.level.description);
+            g.set_attribute("seconds", l.seconds);
+            g.set_attribute("dofs", l.dofs);
+            g.set_attribute("force_error", l.force_error);
+            g.set_attribute("shape_error", l.shape_error);
+            g.set_attribute("log10_K0_bias", l.log10_K0_bias);
+            g.write_dataset("force_nN", l.force_nN);
+          }
+      });
     }
 
     int run_indentation_tradeoff(const IndentationTradeoffSettings &s)
     {
+      require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
       require_positive("option --radius [um]", s.radius);
       require_positive("option --depth [um]", s.depth);
       require_positive("option --ramp-rate [um/s]", s.ramp_rate);
@@ -150,11 +155,16 @@ namespace jointcal
       ->check(CLI::ExistingFile);
     cmd->add_option("--levels", s->levels, "comma-separated subset of closed-form, fe-coarse, fe-default, fe-fine, "
                                            "fe-reference; the last is the reference (default all)");
-    cmd->add_option("--radius", s->radius, "indenter radius [um] (default 25)");
-    cmd->add_option("--depth", s->depth, "hold depth [um] (default 5)");
-    cmd->add_option("--ramp-rate", s->ramp_rate, "ramp rate [um/s] (default 0.1)");
-    cmd->add_option("--hold", s->hold, "hold duration [s] (default 180)");
-    cmd->add_option("--tolerance", s->tolerance, "shape error a level may have [fraction of the peak] (default 0.005)");
+    cmd->add_option("--radius", s->radius, "indenter radius [um] (default 25)")
+      ->check(checks::positive());
+    cmd->add_option("--depth", s->depth, "hold depth [um] (default 5)")
+      ->check(checks::positive());
+    cmd->add_option("--ramp-rate", s->ramp_rate, "ramp rate [um/s] (default 0.1)")
+      ->check(checks::positive());
+    cmd->add_option("--hold", s->hold, "hold duration [s] (default 180)")
+      ->check(checks::positive());
+    cmd->add_option("--tolerance", s->tolerance, "shape error a level may have [fraction of the peak] (default 0.005)")
+      ->check(checks::positive());
     cmd->add_option("--output", s->output, "HDF5 result (default tradeoff-indentation.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the curves and errors (PNG; empty: none)");

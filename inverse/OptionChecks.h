@@ -1,0 +1,58 @@
+#pragma once
+// Checks of numeric command-line options, applied where an option is declared: every number must
+// be finite and in its range, or the command is refused with a message naming the option
+// ("--kb: must be a non-negative finite number, not 'nan'"). CLI11's own PositiveNumber and Range
+// let NaN through, hence these.
+
+#include "forward/ParameterFile.h" // parse_number
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <string>
+
+namespace jointcal::checks
+{
+  // A finite number for which `ok` holds; `rule` says which ("a positive finite number"), `tag`
+  // shows it in the help ("FLOAT:>0").
+  inline CLI::Validator number(const std::string &rule, const std::string &tag, const std::function<bool(double)> &ok)
+  {
+    return CLI::Validator(
+      [rule, ok](std::string &text) -> std::string {
+        double value = 0;
+        if (!parse_number(text, value) || !std::isfinite(value) || !ok(value))
+          return "must be " + rule + ", not '" + text + "'";
+        return {};
+      },
+      tag, rule);
+  }
+
+  inline CLI::Validator finite() { return number("a finite number", "finite", [](double) { return true; }); }
+  inline CLI::Validator positive() { return number("a positive finite number", ">0", [](double x) { return x > 0; }); }
+  inline CLI::Validator nonnegative()
+  {
+    return number("a non-negative finite number", ">=0", [](double x) { return x >= 0; });
+  }
+  // low < x < high
+  inline CLI::Validator open_interval(double low, double high)
+  {
+    std::ostringstream range;
+    range << "(" << low << "," << high << ")";
+    return number("a number in " + range.str(), range.str(), [low, high](double x) { return x > low && x < high; });
+  }
+  // low <= x <= high
+  inline CLI::Validator closed_interval(double low, double high)
+  {
+    std::ostringstream range;
+    range << "[" << low << "," << high << "]";
+    return number("a number in " + range.str(), range.str(), [low, high](double x) { return x >= low && x <= high; });
+  }
+  inline CLI::Validator at_least(double low)
+  {
+    std::ostringstream bound;
+    bound << low;
+    return number("a finite number of at least " + bound.str(), ">=" + bound.str(), [low](double x) { return x >= low; });
+  }
+} // namespace jointcal::checks
