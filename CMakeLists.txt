@@ -25,10 +25,22 @@ if(NOT DEAL_II_WITH_UMFPACK OR NOT DEAL_II_WITH_HDF5)
   message(FATAL_ERROR "jointcal needs a deal.II built with UMFPACK (SuiteSparse) and HDF5")
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer on every jointcal target (deal.II, Ceres and the
+# other libraries stay as Debian built them), with debug information. deal.II accepts only Debug and
+# Release (it turns RelWithDebInfo into Debug, -O0): configure a Release build of its own, e.g.
+#   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DJOINTCAL_SANITIZE=ON
+option(JOINTCAL_SANITIZE "Build the jointcal targets with -fsanitize=address,undefined" OFF)
+set(JOINTCAL_SANITIZE_FLAGS -g -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+
 # Warnings-clean with -Wall -Wextra on the project's own code.
 function(jointcal_target target)
   deal_ii_setup_target(${target})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(JOINTCAL_SANITIZE)
+    target_compile_options(${target} PRIVATE ${JOINTCAL_SANITIZE_FLAGS})
+    target_link_options(${target} PRIVATE ${JOINTCAL_SANITIZE_FLAGS})
+  endif()
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 

@@ -2,11 +2,35 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace jointcal
 {
+  namespace
+  {
+    std::string without_control_characters(const std::string &text)
+    {
+      std::string out;
+      for (const char c : text)
+        if (c == '\n')
+          out += "\\n";
+        else if (c == '\r')
+          out += "\\r";
+        else if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == '\x7f')
+          {
+            static const char hex[] = "0123456789abcdef";
+            out += "\\x";
+            out += hex[static_cast<unsigned char>(c) >> 4];
+            out += hex[static_cast<unsigned char>(c) & 0xf];
+          }
+        else
+          out += c;
+      return out;
+    }
+  } // namespace
+
+  InputError::InputError(const std::string &what) : std::runtime_error(without_control_characters(what)) {}
+
   namespace
   {
     // deal.II's parser messages run over several lines; keep the informative part on one.
@@ -36,12 +60,19 @@ namespace jointcal
           space = false;
           out += c;
         }
-      // "Line <N> of file <F>: what" → "F:N: what"
-      static const std::regex located(R"(^Line <(\d+)> of file <(.*?)>: (.*)$)");
-      std::smatch m;
-      if (std::regex_match(out, m, located))
-        return m[2].str() + ":" + m[1].str() + ": " + m[3].str();
-      return out;
+      // "Line <N> of file <F>: what" → "F:N: what" (read without std::regex, which recurses once per
+      // character and overflows the stack on the long values a message quotes)
+      const std::string line_mark = "Line <", file_mark = "> of file <", what_mark = ">: ";
+      if (out.rfind(line_mark, 0) != 0)
+        return out;
+      const auto line_end = out.find(file_mark, line_mark.size());
+      const auto file_end = line_end == std::string::npos ? line_end : out.find(what_mark, line_end + file_mark.size());
+      if (file_end == std::string::npos || line_end == line_mark.size() ||
+          out.find_first_not_of("0123456789", line_mark.size()) != line_end)
+        return out;
+      const std::size_t file_begin = line_end + file_mark.size();
+      return out.substr(file_begin, file_end - file_begin) + ":" + out.substr(line_mark.size(), line_end - line_mark.size()) +
+             ": " + out.substr(file_end + what_mark.size());
     }
 
     void parse_stream(dealii::ParameterHandler &prm, std::istream &in, const std::string &name)

@@ -7,10 +7,12 @@
 
 namespace jointcal
 {
-  // Bad input reported to the user: one line, naming what is wrong and where.
+  // Bad input reported to the user: one line, naming what is wrong and where. Control characters
+  // the message quotes from the input (a carriage return or NUL inside a cell) are written as
+  // escapes (\r, \x00), so that the message stays one line.
   struct InputError : std::runtime_error
   {
-    using std::runtime_error::runtime_error;
+    explicit InputError(const std::string &what);
   };
 
   // Parses FILE into prm; malformed lines or values become an InputError "FILE:LINE: ...".

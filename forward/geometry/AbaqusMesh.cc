@@ -42,8 +42,8 @@ namespace jointcal
 
     bool integer(const std::string &s, long &v)
     {
-      if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
-        return false;
+      if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string::npos)
+        return false; // (18 digits always fit a long)
       v = std::stol(s);
       return true;
     }

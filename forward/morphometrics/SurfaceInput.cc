@@ -53,6 +53,14 @@ namespace jointcal
           throw InputError(where() + "'" + t + "' is not a finite number (" + what + ")");
         return v;
       }
+      // A count of items that follow (a non-negative integer).
+      std::size_t count(const char *what)
+      {
+        const double v = number(what);
+        if (v < 0 || v != std::floor(v) || v > 4e9)
+          throw InputError(where() + std::to_string(v) + " is not a count (" + what + ")");
+        return std::size_t(v);
+      }
       std::string where() const { return file_ + ":" + std::to_string(line_) + ": "; }
 
     private:
@@ -131,18 +139,22 @@ namespace jointcal
     for (std::string token; t.next(token);)
       if (token == "POINTS")
         {
-          const double n = t.number("the number of points");
+          const std::size_t n = t.count("the number of points");
           t.word("the point type");
-          x.resize(std::size_t(n));
-          for (auto &p : x)
-            for (unsigned int d = 0; d < 3; ++d)
-              p[d] = t.number("a coordinate");
+          x.clear(); // read one by one: a count larger than the file ends at its end, not in an allocation
+          for (std::size_t k = 0; k < n; ++k)
+            {
+              Point<3> p;
+              for (unsigned int d = 0; d < 3; ++d)
+                p[d] = t.number("a coordinate");
+              x.push_back(p);
+            }
         }
       else if (token == "CELLS")
         {
-          const double n = t.number("the number of cells");
-          t.number("the size of the cell list");
-          for (std::size_t c = 0; c < std::size_t(n); ++c)
+          const std::size_t n = t.count("the number of cells");
+          t.count("the size of the cell list");
+          for (std::size_t c = 0; c < n; ++c)
             {
               if (t.number("a cell's vertex count") != 4)
                 throw InputError(t.where() + "only quadrilateral cells (4 vertices) are supported");
@@ -162,9 +174,9 @@ namespace jointcal
         {
           if (t.number("the displacement's components") != 3)
             throw InputError(t.where() + "the displacement field must have 3 components");
-          const double n = t.number("the displacement's length");
-          if (std::size_t(n) != x.size())
-            throw InputError(t.where() + "the displacement has " + std::to_string(std::size_t(n)) + " values for " +
+          const std::size_t n = t.count("the displacement's length");
+          if (n != x.size())
+            throw InputError(t.where() + "the displacement has " + std::to_string(n) + " values for " +
                              std::to_string(x.size()) + " points");
           t.word("the displacement's type");
           u.resize(x.size());

@@ -18,7 +18,7 @@ namespace jointcal
       {
         in >> j;
       }
-    catch (const nlohmann::json::parse_error &e)
+    catch (const nlohmann::json::exception &e)
       {
         throw InputError(file + ": not valid JSON (" + std::string(e.what()) + ")");
       }

@@ -4,6 +4,7 @@
 #include "inverse/CsvCells.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 
@@ -86,7 +87,13 @@ namespace jointcal
         if (row.group.empty() || row.animal.empty())
           throw InputError(at + "empty group or animal");
         for (const std::size_t c : metric_columns)
-          row.values.push_back(csv_number(cells[r][c], header[c], at));
+          {
+            // The statistics square and sum the values: beyond 1e100 they would overflow to inf.
+            const double v = csv_number(cells[r][c], header[c], at);
+            if (std::abs(v) > 1e100)
+              throw InputError(at + "column '" + header[c] + "': '" + cells[r][c] + "' is out of range (|value| > 1e100)");
+            row.values.push_back(v);
+          }
         t.rows.push_back(std::move(row));
       }
     if (t.rows.empty())
