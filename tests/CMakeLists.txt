@@ -42,3 +42,4 @@ add_test(NAME cli.options
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_options.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli.sensitivity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sensitivity.sh $<TARGET_FILE:jointcal>)
+add_subdirectory(fuzz)
