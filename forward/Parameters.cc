@@ -59,7 +59,14 @@ namespace jointcal
     SolverParameters::declare(prm);
     parse_parameter_file(prm, file);
     MaterialParameters m;
-    m.parse(prm);
+    try
+      {
+        m.parse(prm);
+      }
+    catch (const InputError &e) // a value out of range: name the file too
+      {
+        throw InputError(file + ": " + e.what());
+      }
     return m;
   }
 

@@ -49,6 +49,25 @@ namespace jointcal
     }
 
     bool real(const std::string &s, double &v) { return parse_number(s, v) && std::isfinite(v); }
+
+    // What a deal.II exception says, on one line: its additional information, else its name.
+    std::string reason(const dealii::ExceptionBase &e)
+    {
+      const std::string what = e.what(), mark = "Additional information:";
+      const auto from = what.find(mark);
+      std::string text = from == std::string::npos ? e.get_exc_name() : what.substr(from + mark.size());
+      text = text.substr(0, text.find("Stacktrace:"));
+      std::string out;
+      for (const char c : text)
+        if (std::isspace(static_cast<unsigned char>(c)))
+          {
+            if (!out.empty() && out.back() != ' ')
+              out += ' ';
+          }
+        else
+          out += c;
+      return trimmed(out);
+    }
   } // namespace
 
   AbaqusMeshInfo read_abaqus_mesh(const std::string &file, const double scale, dealii::Triangulation<3> &tria)
@@ -122,9 +141,17 @@ namespace jointcal
     if (cells.empty())
       throw InputError(file + ": no *ELEMENT, TYPE=C3D8 section");
 
-    dealii::GridTools::invert_all_negative_measure_cells(vertices, cells);
-    dealii::GridTools::consistently_order_cells(cells);
-    tria.create_triangulation(vertices, cells, dealii::SubCellData());
+    try
+      {
+        dealii::GridTools::invert_all_negative_measure_cells(vertices, cells);
+        dealii::GridTools::consistently_order_cells(cells);
+        tria.create_triangulation(vertices, cells, dealii::SubCellData());
+      }
+    catch (const dealii::ExceptionBase &e) // a twisted or degenerate element, faces that do not match
+      {
+        tria.clear();
+        throw InputError(file + ": the elements do not make a valid hexahedral mesh (" + reason(e) + ")");
+      }
     return {unsigned(vertices.size()), unsigned(cells.size())};
   }
 } // namespace jointcal

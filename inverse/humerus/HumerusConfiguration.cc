@@ -24,9 +24,16 @@ namespace jointcal
     if (!config.empty())
       parse_parameter_file(prm, config);
     HumerusConfiguration c;
-    c.material.parse(prm);
-    c.growth.parse(prm);
-    c.solver.parse(prm);
+    try
+      {
+        c.material.parse(prm);
+        c.growth.parse(prm);
+        c.solver.parse(prm);
+      }
+    catch (const InputError &e) // a value out of range: name the file too
+      {
+        throw InputError(config.empty() ? e.what() : config + ": " + e.what());
+      }
     return c;
   }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 
 namespace jointcal
@@ -36,8 +37,10 @@ namespace jointcal
             m.sample_thickness_um = v;
           else if (key == "contact_point_um")
             m.contact_point_um = v;
-          else if (key == "baseline_force_uN")
+          else if (key == "baseline_force_uN" && std::isfinite(1e3 * v))
             m.baseline_force_nN = 1e3 * v;
+          else if (key == "baseline_force_uN") // finite in uN, beyond a double in nN
+            throw InputError(file + ": " + context + "'" + key + "' = " + value.dump() + " is out of range");
           else if (key == "indenter_radius_um" || key == "sample_thickness_um")
             throw InputError(file + ": " + context + "'" + key + "' = " + value.dump() + " must be positive");
           else

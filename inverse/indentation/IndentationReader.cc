@@ -5,6 +5,7 @@
 #include "inverse/indentation/CurveColumns.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -73,7 +74,10 @@ namespace jointcal
     {
       if (h.delimiter != ',' && cell.find(',') != std::string::npos && cell.find('.') == std::string::npos)
         std::replace(cell.begin(), cell.end(), ',', '.');
-      return h.factor[q] * csv_number(cell, h.cells[h.column[q]], at);
+      const double v = h.factor[q] * csv_number(cell, h.cells[h.column[q]], at);
+      if (!std::isfinite(v)) // finite in the file's unit, beyond a double in the project's (e.g. 1e308 uN in nN)
+        throw InputError(at + "column '" + h.cells[h.column[q]] + "': '" + cell + "' is out of range");
+      return v;
     }
 
     void read_columns(Header &h, const std::string &at)

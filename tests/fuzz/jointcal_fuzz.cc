@@ -137,6 +137,21 @@ namespace
     return s.substr(0, s.find('\n'));
   }
 
+  // A multi-line message (deal.II's) with its lines joined and blanks squeezed.
+  std::string one_line(const std::string &s)
+  {
+    std::string out;
+    for (const char c : s)
+      if (c == '\n' || c == ' ' || c == '\t' || c == '-')
+        {
+          if (!out.empty() && out.back() != ' ')
+            out += ' ';
+        }
+      else
+        out += c;
+    return out;
+  }
+
   std::string shortened(const std::string &s)
   {
     return s.size() <= 400 ? s : s.substr(0, 400) + "... (" + std::to_string(s.size()) + " characters)";
@@ -160,6 +175,7 @@ namespace
     const FuzzTarget &target;
     std::string input_file; // the temporary file the reader is given
     std::string finding;    // what went wrong, when the outcome is a finding
+    std::string message;    // the InputError's, when the input is rejected
 
     // Runs one input; crash_name and hang_name: where the input goes if the process dies on it.
     Outcome run(const std::string &input, const std::string &crash_name, const std::string &hang_name)
@@ -182,7 +198,8 @@ namespace
         }
       catch (const InputError &e)
         {
-          finding = message_problem(e.what(), input_file);
+          message = e.what();
+          finding = message_problem(message, input_file);
           if (finding.empty())
             outcome = Outcome::rejected;
           else
@@ -190,7 +207,7 @@ namespace
         }
       catch (const dealii::ExceptionBase &e)
         {
-          finding = "deal.II exception: " + first_line(e.what());
+          finding = "deal.II exception: " + one_line(e.what());
         }
       catch (const nlohmann::json::exception &e)
         {
@@ -244,7 +261,7 @@ namespace
         const Outcome o = runner.run(read_bytes(f), "", "");
         std::cout << f << ": "
                   << (o == Outcome::accepted   ? "accepted"
-                      : o == Outcome::rejected ? "rejected (InputError)"
+                      : o == Outcome::rejected ? "rejected: " + shortened(runner.message)
                                                : "FINDING: " + shortened(runner.finding))
                   << std::endl;
         failed += o == Outcome::finding;
