@@ -188,6 +188,15 @@ namespace jointcal
       throw InputError(file + ": no POINTS or no CELLS section (a legacy-VTK quadrilateral surface is expected)");
     if (displacement_scale != 0 && u.empty())
       throw InputError(file + ": a displacement scale is given but the file has no 'displacement' field");
+    // A POINTS section given again after the cells or the displacement must still match them.
+    if (!u.empty() && u.size() != x.size())
+      throw InputError(file + ": the displacement has " + std::to_string(u.size()) + " values for the " +
+                       std::to_string(x.size()) + " points of the last POINTS section");
+    for (const auto &q : quads)
+      for (const unsigned int v : q)
+        if (v >= x.size())
+          throw InputError(file + ": a cell uses vertex " + std::to_string(v) + ", beyond the " +
+                           std::to_string(x.size()) + " points of the last POINTS section");
     for (std::size_t k = 0; k < u.size(); ++k)
       x[k] += displacement_scale * u[k];
 
