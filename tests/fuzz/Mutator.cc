@@ -167,8 +167,8 @@ namespace jointcal
     std::size_t end = at + 1;
     while (end < s.size() && number_char(s[end]))
       ++end;
-    static const std::array<const char *, 13> values = {"nan", "inf", "-inf", "1e308", "-1", "0", "1e-320", "",
-                                                         "NaN", "-0", "1e999", "4294967296", "18446744073709551617"};
+    static const std::array<const char *, 13> values = {{"nan", "inf", "-inf", "1e308", "-1", "0", "1e-320", "",
+                                                          "NaN", "-0", "1e999", "4294967296", "18446744073709551617"}};
     std::string replacement;
     switch (below(4))
       {
@@ -181,7 +181,7 @@ namespace jointcal
 
   void Mutator::change_delimiter(std::string &s)
   {
-    static const std::array<char, 5> delimiters = {',', ';', '\t', ' ', '|'};
+    static const std::array<char, 5> delimiters = {{',', ';', '\t', ' ', '|'}};
     const char from = delimiters[below(delimiters.size())];
     const char to = delimiters[below(delimiters.size())];
     if (below(2) == 0)
@@ -232,8 +232,8 @@ namespace jointcal
 
   void Mutator::insert_special_bytes(std::string &s)
   {
-    static const std::array<std::string, 7> bytes = {std::string(1, '\0'), std::string(4, '\0'), "\xff", "\xfe\xff",
-                                                     "\xc0\x80", "\xed\xa0\x80", "\x80\x80\x80"};
+    static const std::array<std::string, 7> bytes = {{std::string(1, '\0'), std::string(4, '\0'), "\xff", "\xfe\xff",
+                                                      "\xc0\x80", "\xed\xa0\x80", "\x80\x80\x80"}};
     const std::string &b = bytes[below(bytes.size())];
     const std::size_t at = below(s.size() + 1);
     if (below(2) == 0 || s.empty())

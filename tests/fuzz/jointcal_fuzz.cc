@@ -361,7 +361,7 @@ int main(int argc, char **argv)
       std::cerr << "jointcal_fuzz: cannot make a temporary directory\n";
       return 2;
     }
-  Runner runner{*target, std::string(tmp) + "/input" + target->extension, ""};
+  Runner runner{*target, std::string(tmp) + "/input" + target->extension, "", ""};
   install_handlers();
   const int status = replaying ? replay(runner, replay_files) : fuzz(runner, seconds, seed, regressions);
   std::error_code ignored;
