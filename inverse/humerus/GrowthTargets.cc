@@ -8,6 +8,7 @@
 #include "EmbeddedGrowthTargets.h" // generated from configs/growth-targets.csv
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -57,8 +58,10 @@ namespace jointcal
           const auto k = std::find(GrowthTargets::metrics.begin(), GrowthTargets::metrics.end(), cells[m]);
           if (k == GrowthTargets::metrics.end() || (group != "control" && group != "gsk101"))
             continue;
-          MetricTarget target{unsigned(csv_number(cells[n], "n", at)), csv_number(cells[mean], "mean", at),
-                              csv_number(cells[se], "se", at)};
+          const double count = csv_number(cells[n], "n", at);
+          if (!(count >= 2 && count <= 1e9 && count == std::floor(count)))
+            throw InputError(at + "column 'n': '" + cells[n] + "' is not a sample count (a whole number, at least 2)");
+          MetricTarget target{unsigned(count), csv_number(cells[mean], "mean", at), csv_number(cells[se], "se", at)};
           if (!(target.se > 0))
             throw InputError(at + "column 'se': the standard error must be positive");
           (group == "control" ? t.control : t.gsk101)[std::size_t(k - GrowthTargets::metrics.begin())] = target;
@@ -77,6 +80,15 @@ namespace jointcal
       MorphometricsTable table = read_morphometrics_csv(file);
       if (unit == "animal")
         table = table.per_animal();
+      // The group tests below need two samples of each group (else they throw, not naming the file).
+      for (const char *group : {"control", "gsk101"})
+        {
+          const auto n = std::count_if(table.rows.begin(), table.rows.end(),
+                                       [&](const MorphometricsTable::Row &r) { return lower(r.group) == group; });
+          if (n < 2)
+            throw InputError(file + ": group '" + group + "' has " + std::to_string(n) + " " + unit +
+                             "(s); a standard error needs 2");
+        }
       const auto stats = group_statistics(table);
       GrowthTargets t;
       t.source = file, t.unit = unit;

@@ -63,6 +63,9 @@ namespace jointcal
             throw InputError(at + "column 'upper': " + r.name + " needs lower < upper");
           if (r.log_scale && !(r.lower > 0))
             throw InputError(at + "column 'lower': " + r.name + " on a log scale needs lower > 0");
+          if (!std::isfinite(r.log_scale ? r.upper / r.lower : r.upper - r.lower))
+            throw InputError(at + "column 'upper': the range of " + r.name + " is too wide for a double (" +
+                             (r.log_scale ? "upper / lower" : "upper - lower") + " overflows)");
           if (!(r.nominal >= r.lower && r.nominal <= r.upper))
             throw InputError(at + "column 'nominal': " + r.name + " = " + cells[2] + " lies outside [lower, upper]");
           if (r.reason.empty())

@@ -169,10 +169,14 @@ namespace jointcal
           const GrowthTargets g = read_growth_targets(file, unit);
           for (std::size_t m = 0; m < GrowthTargets::n_metrics; ++m)
             for (const auto *t : {&g.control[m], &g.gsk101[m]})
-              for (const std::string &p : {not_finite(GrowthTargets::metrics[m] + " mean", t->mean),
-                                           not_finite(GrowthTargets::metrics[m] + " se", t->se)})
-                if (!p.empty())
-                  return std::string(unit) + ": " + p;
+              {
+                if (t->n < 2)
+                  return std::string(unit) + ": " + GrowthTargets::metrics[m] + " from " + std::to_string(t->n) + " samples";
+                for (const std::string &p : {not_finite(GrowthTargets::metrics[m] + " mean", t->mean),
+                                             not_finite(GrowthTargets::metrics[m] + " se", t->se)})
+                  if (!p.empty())
+                    return std::string(unit) + ": " + p;
+              }
         }
       return "";
     }
