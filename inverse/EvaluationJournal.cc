@@ -61,6 +61,8 @@ namespace jointcal
           {
             throw InputError(path + ":1: not an evaluation journal");
           }
+        if (!header.is_object()) // valid JSON, but not the header object (value() below would throw)
+          throw InputError(path + ":1: not an evaluation journal");
         const std::string difference = first_difference(header.value("inputs", nlohmann::json()), inputs);
         if (!difference.empty())
           throw InputError(path + ":1: the journal belongs to other inputs (" + difference +
