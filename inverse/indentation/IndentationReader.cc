@@ -9,7 +9,6 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <regex>
 
 namespace jointcal
 {
@@ -45,6 +44,26 @@ namespace jointcal
             best = {d, named};
         }
       return best;
+    }
+
+    // The N of a TriboScan preamble line `Number of Points = N`, if the line is one. Read by hand:
+    // std::regex recurses once per character and overflows the stack on a long line.
+    std::optional<std::string> declared_count(const std::string &t)
+    {
+      const char *blanks = " \t\n\v\f\r";
+      const std::string key = "Number of Points";
+      std::size_t i = t.find_first_not_of(blanks);
+      if (i == std::string::npos || t.compare(i, key.size(), key) != 0)
+        return std::nullopt;
+      i = t.find_first_not_of(blanks, i + key.size());
+      if (i == std::string::npos || t[i] != '=')
+        return std::nullopt;
+      const std::size_t begin = t.find_first_not_of(blanks, i + 1);
+      const std::size_t end = begin == std::string::npos ? begin : t.find_first_not_of("0123456789", begin);
+      if (begin == std::string::npos || end == begin ||
+          (end != std::string::npos && t.find_first_not_of(blanks, end) != std::string::npos))
+        return std::nullopt;
+      return t.substr(begin, end - begin);
     }
 
     bool all_numbers(const std::string &line)
@@ -119,7 +138,6 @@ namespace jointcal
     std::string text;
     std::size_t line_no = 0, points_line = 0;
     std::optional<std::size_t> declared_points;
-    const std::regex points_declaration(R"(^\s*Number of Points\s*=\s*(\d+)\s*$)");
     while (true)
       {
         if (!std::getline(in, text))
@@ -135,11 +153,10 @@ namespace jointcal
         const std::string t = csv_trim(text);
         if (t.empty() || t[0] == '#')
           continue;
-        std::smatch m;
-        if (std::regex_match(t, m, points_declaration))
+        if (const std::optional<std::string> declared = declared_count(t))
           {
             double count = 0;
-            if (!parse_number(m[1], count) || count > 1e12)
+            if (!parse_number(*declared, count) || count > 1e12)
               throw InputError(csv_where(file, line_no) + "'" + t + "' is not a count of rows");
             declared_points = std::size_t(count);
             points_line = line_no;
