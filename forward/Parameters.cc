@@ -23,6 +23,16 @@ namespace jointcal
       s << std::setprecision(17) << v;
       return s.str();
     }
+
+    // prm.get_double, refusing by name a value that the pattern lets through but a double cannot
+    // hold (1e-320, below the smallest normal double, makes deal.II's conversion throw).
+    double get_number(ParameterHandler &prm, const std::string &section, const std::string &name)
+    {
+      double v = 0;
+      if (!parse_number(prm.get(name), v))
+        throw InputError("parameter '" + section + "/" + name + "' = " + prm.get(name) + " is not a number a double holds");
+      return prm.get_double(name);
+    }
   } // namespace
 
   void MaterialParameters::declare(ParameterHandler &prm, const MaterialParameters &d)
@@ -41,12 +51,12 @@ namespace jointcal
   void MaterialParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
-    shear_modulus = prm.get_double("shear modulus [kPa]");
-    lame_lambda = prm.get_double("Lame lambda [kPa]");
-    initial_solid_fraction = prm.get_double("initial solid fraction");
-    initial_permeability = prm.get_double("initial permeability [um^2]");
-    fluid_viscosity = prm.get_double("fluid viscosity [kPa s]");
-    permeability_exponent = prm.get_double("permeability exponent");
+    shear_modulus = get_number(prm, "Material", "shear modulus [kPa]");
+    lame_lambda = get_number(prm, "Material", "Lame lambda [kPa]");
+    initial_solid_fraction = get_number(prm, "Material", "initial solid fraction");
+    initial_permeability = get_number(prm, "Material", "initial permeability [um^2]");
+    fluid_viscosity = get_number(prm, "Material", "fluid viscosity [kPa s]");
+    permeability_exponent = get_number(prm, "Material", "permeability exponent");
     prm.leave_subsection();
     validate();
   }
@@ -97,8 +107,8 @@ namespace jointcal
   {
     prm.enter_subsection("Growth");
     law = prm.get("law");
-    biological_rate = prm.get_double("biological rate [1/s]");
-    mechanical_rate = prm.get_double("mechanical rate [1/(kPa s)]");
+    biological_rate = get_number(prm, "Growth", "biological rate [1/s]");
+    mechanical_rate = get_number(prm, "Growth", "mechanical rate [1/(kPa s)]");
     consistent_volume = prm.get("volume convention") == "consistent";
     prm.leave_subsection();
     validate();
@@ -146,23 +156,23 @@ namespace jointcal
   void SolverParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Time stepping");
-    time_step = prm.get_double("time step [s]");
+    time_step = get_number(prm, "Time stepping", "time step [s]");
     adaptive_time_step = prm.get_bool("adaptive");
-    min_time_step = prm.get_double("min time step [s]");
-    max_time_step = prm.get_double("max time step [s]");
-    step_growth_factor = prm.get_double("step growth factor");
+    min_time_step = get_number(prm, "Time stepping", "min time step [s]");
+    max_time_step = get_number(prm, "Time stepping", "max time step [s]");
+    step_growth_factor = get_number(prm, "Time stepping", "step growth factor");
     max_cutbacks = prm.get_integer("max cutbacks");
     easy_iterations = prm.get_integer("easy iterations");
     prm.leave_subsection();
     prm.enter_subsection("Newton");
     max_newton_iterations = prm.get_integer("max iterations");
-    residual_tolerance = prm.get_double("residual tolerance");
+    residual_tolerance = get_number(prm, "Newton", "residual tolerance");
     max_line_search_halvings = prm.get_integer("max line search halvings");
     reuse_factorisation = prm.get_bool("reuse factorisation");
-    max_contraction = prm.get_double("max contraction");
+    max_contraction = get_number(prm, "Newton", "max contraction");
     residual_line_search = prm.get_bool("residual line search");
     krylov_iterations = prm.get_integer("krylov iterations");
-    krylov_tolerance = prm.get_double("krylov tolerance");
+    krylov_tolerance = get_number(prm, "Newton", "krylov tolerance");
     prm.leave_subsection();
     prm.enter_subsection("Discretisation");
     quadrature_order = prm.get_integer("quadrature order");

@@ -114,7 +114,11 @@ namespace jointcal
               throw InputError(at + "a node line must be 'id, x, y, z' (got '" + t + "')");
             if (!node_index.emplace(id, unsigned(vertices.size())).second)
               throw InputError(at + "node " + std::to_string(id) + " is defined twice");
-            vertices.push_back(scale * x);
+            x *= scale;
+            if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+              throw InputError(at + "node " + std::to_string(id) + " lies beyond a double after the scale " +
+                               std::to_string(scale) + " (got '" + t + "')");
+            vertices.push_back(x);
           }
         else if (section == Section::hexahedra)
           {
