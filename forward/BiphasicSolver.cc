@@ -297,7 +297,6 @@ namespace jointcal
     };
 
     surface_force_ = 0;
-    smallest_Je_ = 1;
     auto copier = [&](const CopyData &c) {
       if (!c.admissible)
         {
@@ -435,9 +434,14 @@ namespace jointcal
     bool jacobian_here = !factorisation_reusable();
     iterations = 0;
     failure_.clear();
+    failed_at_start_ = false;
+    smallest_Je_ = 1;
+    unsigned int short_steps = 0; // consecutive iterations whose admissible step was under 1/32
+    std::vector<double> residual_history;   // max of the block residuals relative to their scales
     if (!assemble(solution_, jacobian_here))
       {
-        failure_ = "at the start of the step " + inadmissible_reason();
+        failure_ = "at the start of the step (after the growth of the last one) " + inadmissible_reason();
+        failed_at_start_ = true;
         return false;
       }
 
@@ -561,6 +565,27 @@ namespace jointcal
             return false;
           }
 
+        // Newton steps that keep crossing the limit and are cut to a sliver make no headway: a
+        // shorter time step is the better remedy, and sooner.
+        short_steps = alpha < 1.0 / 32 ? short_steps + 1 : 0;
+        if (short_steps == 3)
+          {
+            std::ostringstream s;
+            s << "three Newton steps in a row had to be cut below 1/32 of their length: " << inadmissible_reason();
+            failure_ = s.str();
+            return false;
+          }
+        // A residual no smaller than eight iterations ago: Newton is not converging from here.
+        residual_history.push_back(std::max(ru_t / scale_u_, rp_t / scale_p_));
+        const std::size_t k = residual_history.size();
+        if (k > 8 && !(residual_history[k - 1] < residual_history[k - 9]))
+          {
+            std::ostringstream s;
+            s << "Newton stagnates: the residual is no smaller after 8 more iterations (relative " << residual_history[k - 1]
+              << ")";
+            failure_ = s.str();
+            return false;
+          }
         const double rate = contraction(ru_t, rp_t);
         if (prm_.verbose)
           std::fprintf(stderr, "    t = %.6g s  it %u  |R_u| = %.3e  |R_p| = %.3e  step %.3g  contraction %.3g%s\n",
@@ -653,10 +678,13 @@ namespace jointcal
         if (!step(length, scene_.growth_active(time_, time_ + length), iterations))
           {
             dt = 0.5 * length;
-            if (++cutbacks_in_step > prm_.max_cutbacks || dt < prm_.min_time_step)
+            // A state inadmissible before the step's Newton begins is no nearer admissible in a shorter step.
+            if (!failed_at_start_)
+              ++cutbacks_in_step;
+            if (failed_at_start_ || cutbacks_in_step > prm_.max_cutbacks || dt < prm_.min_time_step)
               {
                 std::ostringstream msg;
-                msg << "Newton failed at t = " << time_ + length << " s after " << cutbacks_in_step - 1
+                msg << "Newton failed at t = " << time_ + length << " s after " << (cutbacks_in_step > 0 ? cutbacks_in_step - 1 : 0)
                     << " time-step cut-backs (step " << length << " s; minimum " << prm_.min_time_step
                     << " s): " << failure_;
                 throw SolverFailure(msg.str());

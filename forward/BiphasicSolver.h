@@ -131,6 +131,7 @@ namespace jointcal
     double factorised_dt_ = 0;
     double smallest_Je_ = 1;  // of the last assembly, where it stopped at an inadmissible point
     std::string failure_;     // why the last Newton solve failed
+    bool failed_at_start_ = false; // the last failure was the state the step began from
 
     dealii::Vector<double> solution_, solution_old_, residual_, internal_force_, nodal_forces_;
     // Σ|local contributions| per dof: the size of the terms a residual entry sums (its scale).

@@ -22,11 +22,19 @@ jointcal_target(jointcal_tests)
 target_link_libraries(jointcal_tests jointcal_inverse GTest::gtest)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
 
+# The extremes matrix (`ctest -L extremes`): one ctest test per case, each bounded in time.
+add_executable(jointcal_extremes test_extremes.cc test_main.cc)
+jointcal_target(jointcal_extremes)
+target_link_libraries(jointcal_extremes jointcal_forward GTest::gtest)
+gtest_discover_tests(jointcal_extremes DISCOVERY_TIMEOUT 120 PROPERTIES LABELS extremes TIMEOUT 150)
+
 add_subdirectory(bench)
 # The shared reference data (meshes, measured morphometrics, maps), read in place, never copied.
 set(JOINTCAL_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "the shared reference data directory")
-target_compile_definitions(jointcal_tests PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           JOINTCAL_SHARED_DATA="${JOINTCAL_SHARED_DATA}")
+foreach(target jointcal_tests jointcal_extremes)
+  target_compile_definitions(${target} PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             JOINTCAL_SHARED_DATA="${JOINTCAL_SHARED_DATA}")
+endforeach()
 
 # Command-line end-to-end runs.
 add_test(NAME cli.fit_permeability
@@ -42,4 +50,8 @@ add_test(NAME cli.options
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_options.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli.sensitivity
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sensitivity.sh $<TARGET_FILE:jointcal>)
+add_test(NAME cli.kill_resume
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_resume.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT 900)
 add_subdirectory(fuzz)

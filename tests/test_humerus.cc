@@ -8,6 +8,7 @@
 #include "forward/geometry/AbaqusMesh.h"
 #include "forward/humerus/GrownEquilibrium.h"
 #include "forward/humerus/HumerusCycle.h"
+#include "tests/ExactDilation.h"
 
 #include <gtest/gtest.h>
 
@@ -29,54 +30,6 @@ namespace
     return p;
   }
 
-  // The area centroid of the bottom face (Gauss quadrature on its bilinear faces).
-  dealii::Point<3> bottom_centroid(const dealii::Triangulation<3> &tria)
-  {
-    const dealii::FE_Q<3> fe(1);
-    dealii::FEFaceValues<3> fv(fe, dealii::QGauss<2>(3), dealii::update_quadrature_points | dealii::update_JxW_values);
-    dealii::Point<3> moment;
-    double area = 0;
-    for (const auto &cell : tria.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == humerus_boundary::bottom)
-          {
-            fv.reinit(cell, f);
-            for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-              moment += fv.JxW(q) * fv.quadrature_point(q), area += fv.JxW(q);
-          }
-    return moment / area;
-  }
-
-  // Largest distance of a surface's displacement from the stress-free growth x = X0 + ϑ R_z(ω)(X − X0),
-  // and the largest exact displacement. Averaged supports: X0 the bottom centroid, ω = 0 (the mean
-  // in-plane motion and rotation of the bottom vanish); pinned: X0 the fixed vertex, ω from u_x = 0
-  // at the anti-rotation vertex.
-  std::pair<double, double> distance_from_dilation(const HumerusCycleParameters &p, const SurfaceSample &surface,
-                                                   const double growth)
-  {
-    dealii::Triangulation<3> tria;
-    const HumerusCycleScene scene(p);
-    scene.make_mesh(tria);
-    dealii::Point<3> X0 = bottom_centroid(tria);
-    double omega = 0;
-    if (p.supports == HumerusSupports::pinned)
-      {
-        const auto [centre, A] = scene.support_vertices(tria);
-        X0 = centre;
-        const double ax = A[0] - X0[0], ay = A[1] - X0[1], alpha = std::atan2(ay, ax);
-        omega = std::acos(ax / ((1 + growth) * std::hypot(ax, ay))) - alpha;
-      }
-    const double c = (1 + growth) * std::cos(omega), sn = (1 + growth) * std::sin(omega);
-    double worst = 0, largest = 0;
-    for (std::size_t i = 0; i < surface.points.size(); ++i)
-      {
-        const dealii::Tensor<1, 3> d = surface.points[i] - X0;
-        const dealii::Tensor<1, 3> exact({c * d[0] - sn * d[1] - d[0], sn * d[0] + c * d[1] - d[1], growth * d[2]});
-        worst = std::max(worst, (surface.displacement[i] - exact).norm());
-        largest = std::max(largest, exact.norm());
-      }
-    return {worst, largest};
-  }
 } // namespace
 
 TEST(Humerus, ReadsTheCoarseMeshAndFindsItsParts)
@@ -141,7 +94,7 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
       const double growth = 4e-4;
       for (const double theta : r.theta)
         EXPECT_NEAR(theta - 1, growth, 1e-15);
-      const auto [worst, largest] = distance_from_dilation(p, r.surface, growth);
+      const auto [worst, largest] = exact::distance_from_dilation(p, r.surface, growth);
       std::printf("%s: distance from the dilation %.2g of the largest displacement\n", to_string(supports).c_str(),
                   worst / largest);
       // Newton stops at 1e-13 of the residual scale (the λ-sized terms): measured 1.4e-13 (averaged)
@@ -209,7 +162,7 @@ TEST(Humerus, GrownEquilibriumOfUniformGrowthIsTheExactFiniteDilation)
   const GrownEquilibriumResult r = grown_equilibrium(p, MaterialParameters{}, g, s, increment, 1000);
   EXPECT_NEAR(r.max_theta, 1.1, 1e-12);
   EXPECT_EQ(r.halvings, 0u);
-  const auto [worst, largest] = distance_from_dilation(p, r.surface, 0.1);
+  const auto [worst, largest] = exact::distance_from_dilation(p, r.surface, 0.1);
   std::printf("distance from the finite dilation %.2g of the largest displacement\n", worst / largest);
   EXPECT_GT(largest, 100.0); // um: ϑ − 1 = 0.1 over ≈ 1270 um
   EXPECT_LT(worst, 1e-9 * largest) << "largest displacement " << largest << " um"; // measured 2.3e-11
