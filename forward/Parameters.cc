@@ -33,6 +33,25 @@ namespace jointcal
         throw InputError("parameter '" + section + "/" + name + "' = " + prm.get(name) + " is not a number a double holds");
       return prm.get_double(name);
     }
+
+    // prm.get_bool and prm.get_integer, refusing by name a value deal.II cannot convert (the
+    // patterns let some through, e.g. '{ false'), rather than by deal.II's exception.
+    bool get_flag(ParameterHandler &prm, const std::string &section, const std::string &name)
+    {
+      const std::string v = prm.get(name);
+      if (v != "true" && v != "false" && v != "yes" && v != "no")
+        throw InputError("parameter '" + section + "/" + name + "' = " + v + " must be true or false");
+      return prm.get_bool(name);
+    }
+
+    long get_whole(ParameterHandler &prm, const std::string &section, const std::string &name)
+    {
+      const std::string v = prm.get(name);
+      const std::size_t sign = !v.empty() && (v[0] == '+' || v[0] == '-') ? 1 : 0;
+      if (v.size() == sign || v.size() - sign > 9 || v.find_first_not_of("0123456789", sign) != std::string::npos)
+        throw InputError("parameter '" + section + "/" + name + "' = " + v + " is not a whole number");
+      return prm.get_integer(name);
+    }
   } // namespace
 
   void MaterialParameters::declare(ParameterHandler &prm, const MaterialParameters &d)
@@ -157,26 +176,26 @@ namespace jointcal
   {
     prm.enter_subsection("Time stepping");
     time_step = get_number(prm, "Time stepping", "time step [s]");
-    adaptive_time_step = prm.get_bool("adaptive");
+    adaptive_time_step = get_flag(prm, "Time stepping", "adaptive");
     min_time_step = get_number(prm, "Time stepping", "min time step [s]");
     max_time_step = get_number(prm, "Time stepping", "max time step [s]");
     step_growth_factor = get_number(prm, "Time stepping", "step growth factor");
-    max_cutbacks = prm.get_integer("max cutbacks");
-    easy_iterations = prm.get_integer("easy iterations");
+    max_cutbacks = get_whole(prm, "Time stepping", "max cutbacks");
+    easy_iterations = get_whole(prm, "Time stepping", "easy iterations");
     prm.leave_subsection();
     prm.enter_subsection("Newton");
-    max_newton_iterations = prm.get_integer("max iterations");
+    max_newton_iterations = get_whole(prm, "Newton", "max iterations");
     residual_tolerance = get_number(prm, "Newton", "residual tolerance");
-    max_line_search_halvings = prm.get_integer("max line search halvings");
-    reuse_factorisation = prm.get_bool("reuse factorisation");
+    max_line_search_halvings = get_whole(prm, "Newton", "max line search halvings");
+    reuse_factorisation = get_flag(prm, "Newton", "reuse factorisation");
     max_contraction = get_number(prm, "Newton", "max contraction");
-    residual_line_search = prm.get_bool("residual line search");
-    krylov_iterations = prm.get_integer("krylov iterations");
+    residual_line_search = get_flag(prm, "Newton", "residual line search");
+    krylov_iterations = get_whole(prm, "Newton", "krylov iterations");
     krylov_tolerance = get_number(prm, "Newton", "krylov tolerance");
     prm.leave_subsection();
     prm.enter_subsection("Discretisation");
-    quadrature_order = prm.get_integer("quadrature order");
-    displacement_degree = prm.get_integer("displacement degree");
+    quadrature_order = get_whole(prm, "Discretisation", "quadrature order");
+    displacement_degree = get_whole(prm, "Discretisation", "displacement degree");
     prm.leave_subsection();
     validate();
   }
