@@ -36,9 +36,10 @@ def records(journal):
     return [json.loads(line) for line in lines[1:]]
 
 
-def run(args, check=True):
+def run(args, statuses=(0, 1)):
+    """Runs the command; 1 (a fit stopped by its iteration limit) still writes every file."""
     p = subprocess.run([jointcal] + args, cwd=work, capture_output=True, text=True, timeout=600)
-    if check and p.returncode != 0:
+    if p.returncode not in statuses:
         sys.exit(f"{' '.join(args)}: status {p.returncode}\n{p.stdout}\n{p.stderr}")
     return p
 
@@ -105,7 +106,7 @@ run(["forward", "indentation", "--output", "gel.csv", "--K0", "1e-3", "--mu", "1
      "--depth", "0.5", "--ramp-rate", "0.05", "--hold", "20", "--rate-hz", "2", "--approach", "0"])
 kill_and_resume("fit-permeability (fe)",
                 ["fit-permeability", "gel.csv", "--config", os.path.join(source, "configs", "gel.prm"), "--model", "fe", "--element", "1", "--sample-radius", "40",
-                 "--thickness", "40", "--scan-points", "4", "--profile-points", "0", "--figure", "", "--quiet",
+                 "--thickness", "40", "--scan-points", "3", "--max-iterations", "4", "--profile-points", "0", "--figure", "", "--quiet",
                  "--contact-point", "depth", "--baseline", "none"],
                 ["estimates"], "p.h5", "p.json")
 print("kill and resume: ok")

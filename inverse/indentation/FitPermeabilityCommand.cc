@@ -136,6 +136,8 @@ namespace jointcal
       ->check(checks::positive());
     cmd->add_option("--sample-radius", s->options.fe.geometry.sample_radius_um, "fe: sample radius [um] (default 800)")
       ->check(checks::positive());
+    cmd->add_option("--max-iterations", s->options.max_iterations, "Ceres iterations at most (default 100)")
+      ->check(checks::positive());
     cmd->add_option("--fd-step", s->options.fd_step_log10, "fe: forward-difference step in log10 units (default 0.02)")
       ->check(checks::positive());
     cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
