@@ -81,5 +81,5 @@ if "$jointcal" morphometrics "$surfaces" --map /humerus_DMSO/Location --figure "
 grep -qF "dataset '/humerus_DMSO/Location' is 31559 x 3, a map is 209 x 152" "$out/err5.txt"
 if "$jointcal" stats "$data/morphometrics/humeri_morphometrics.csv" --summary "$out/no/such/dir/s.json" \
   > /dev/null 2> "$out/err3.txt"; then echo "unwritable summary accepted"; exit 1; fi
-grep -q "no/such/dir/s.json: cannot write the summary" "$out/err3.txt"
+grep -q "no/such/dir/s.json: cannot write in .*/no/such/dir (No such file or directory)" "$out/err3.txt"
 echo "cli stats and morphometrics: ok"
