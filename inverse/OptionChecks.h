@@ -35,24 +35,11 @@ namespace jointcal::checks
   {
     return number("a non-negative finite number", ">=0", [](double x) { return x >= 0; });
   }
-  // low < x < high
-  inline CLI::Validator open_interval(double low, double high)
-  {
-    std::ostringstream range;
-    range << "(" << low << "," << high << ")";
-    return number("a number in " + range.str(), range.str(), [low, high](double x) { return x > low && x < high; });
-  }
   // low <= x <= high
   inline CLI::Validator closed_interval(double low, double high)
   {
     std::ostringstream range;
     range << "[" << low << "," << high << "]";
     return number("a number in " + range.str(), range.str(), [low, high](double x) { return x >= low && x <= high; });
-  }
-  inline CLI::Validator at_least(double low)
-  {
-    std::ostringstream bound;
-    bound << low;
-    return number("a finite number of at least " + bound.str(), ">=" + bound.str(), [low](double x) { return x >= low; });
   }
 } // namespace jointcal::checks

@@ -21,7 +21,6 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -177,7 +176,6 @@ namespace
     s.time_step = p.time_step_s;
     s.adaptive_time_step = false;
     s.reuse_factorisation = true;
-    s.verbose = std::getenv("EXTREMES_VERBOSE") != nullptr;
     return s;
   }
 
