@@ -1,5 +1,6 @@
 #include "forward/BiphasicSolver.h"
 
+#include "forward/AndersonMixing.h"
 #include "forward/Geometry.h"
 
 #include <deal.II/base/work_stream.h>
@@ -56,7 +57,7 @@ namespace jointcal
     sparsity_.copy_from(dsp);
     jacobian_.reinit(sparsity_);
 
-    for (auto *v : {&solution_, &solution_old_, &residual_, &internal_force_, &nodal_forces_, &magnitude_})
+    for (auto *v : {&solution_, &solution_old_, &residual_, &internal_force_, &nodal_forces_, &magnitude_, &last_change_})
       v->reinit(dof_.n_dofs());
     history_.resize(tria_.n_active_cells() * n_q_);
   }
@@ -428,7 +429,7 @@ namespace jointcal
   }
 
   template <int dim>
-  bool BiphasicSolver<dim>::newton(unsigned int &iterations)
+  bool BiphasicSolver<dim>::newton(unsigned int &iterations, const bool correct_once)
   {
     const bool reuse = prm_.reuse_factorisation;
     bool jacobian_here = !factorisation_reusable();
@@ -437,6 +438,7 @@ namespace jointcal
     failed_at_start_ = false;
     smallest_Je_ = 1;
     unsigned int short_steps = 0; // consecutive iterations whose admissible step was under 1/32
+    unsigned int slow_iterations = 0; // consecutive iterations that contracted by less than max_contraction
     std::vector<double> residual_history;   // max of the block residuals relative to their scales
     if (!assemble(solution_, jacobian_here))
       {
@@ -461,9 +463,13 @@ namespace jointcal
     };
 
     Vector<double> update(dof_.n_dofs()), trial(dof_.n_dofs()), current_residual(dof_.n_dofs());
+    Vector<double> plain(dof_.n_dofs()), weighted(dof_.n_dofs());
+    AndersonMixing mixing(prm_.reuse_factorisation ? prm_.anderson_depth : 0);
     for (;; ++iterations)
       {
-        if (converged(ru, rp))
+        // An extrapolated start is corrected at least once: a residual below the tolerance does not
+        // see the error of a soft mode (e.g. of pinned supports), which one Newton step removes.
+        if (converged(ru, rp) && !(correct_once && iterations == 0))
           return true;
         if (iterations == prm_.max_newton_iterations)
           {
@@ -479,6 +485,7 @@ namespace jointcal
           if (!jacobian_here)
             assemble(solution_, true);
           factorise();
+          mixing.reset(); // its differences belong to the old factors
           jacobian_here = false;
           fresh = true;
         };
@@ -488,6 +495,12 @@ namespace jointcal
         update = residual_;
         update *= -1.0;
         solve_linear(update);
+        // Stale factors: the step mixed with the last ones (AndersonMixing).
+        plain = update;
+        for (types::global_dof_index i = 0; i < weighted.size(); ++i)
+          weighted(i) = current_residual(i) / (i < n_u_ ? scale_u_ : scale_p_);
+        mixing.mix(weighted, update);
+        bool mixed = !fresh && mixing.size() > 0;
 
         // Backtracking keeps every quadrature point on the admissible side of the compaction
         // point. A stale factorisation whose step does not contract is replaced at once.
@@ -512,6 +525,17 @@ namespace jointcal
                     alpha *= 0.5;
                     ++residual_halvings;
                     ++stats_.line_search_halvings;
+                    continue;
+                  }
+                if (mixed && grew)
+                  {
+                    // The mixed step does not contract: the plain one of the stale factors instead.
+                    if (prm_.verbose)
+                      std::fprintf(stderr, "      mixed step does not contract: plain step\n");
+                    update = plain;
+                    mixing.reset();
+                    mixed = false;
+                    alpha = 1.0;
                     continue;
                   }
                 if (fresh || !grew)
@@ -542,6 +566,13 @@ namespace jointcal
                   }
                 fresh = true; // a step of the current Jacobian
                 alpha = 1.0;
+                continue;
+              }
+            if (mixed) // an inadmissible mixed step: the plain one instead
+              {
+                update = plain;
+                mixing.reset();
+                mixed = false;
                 continue;
               }
             if (prm_.verbose)
@@ -590,12 +621,17 @@ namespace jointcal
         if (prm_.verbose)
           std::fprintf(stderr, "    t = %.6g s  it %u  |R_u| = %.3e  |R_p| = %.3e  step %.3g  contraction %.3g%s\n",
                        time_ + dt_, iterations + 1, ru_t, rp_t, alpha, rate,
-                       krylov ? "  (GMRES step)" : fresh ? "  (new factorisation)" : "");
+                       krylov ? "  (GMRES step)" : fresh ? "  (new factorisation)" : mixed ? "  (mixed)" : "");
+        update *= alpha;
+        mixing.moved(update);
         solution_ = trial;
         ru = ru_t;
         rp = rp_t;
         ++stats_.newton_iterations;
-        if (reuse && rate > prm_.max_contraction)
+        // Refactorise after two slow iterations in a row: one alone is often the first of a step, whose
+        // residual is the part the predictor missed, and the mixing speeds up the next.
+        slow_iterations = rate > prm_.max_contraction ? slow_iterations + 1 : 0;
+        if (reuse && slow_iterations == 2)
           factorisation_valid_ = false;
       }
   }
@@ -636,10 +672,35 @@ namespace jointcal
   }
 
   template <int dim>
+  bool BiphasicSolver<dim>::extrapolate(const double dt)
+  {
+    if (!prm_.extrapolate || !(last_dt_ > 0))
+      return false;
+    solution_.add(dt / last_dt_, last_change_);
+    constraints_.distribute(solution_);
+    return true;
+  }
+
+  template <int dim>
   bool BiphasicSolver<dim>::step(const double dt, const bool growth_window, unsigned int &iterations)
   {
     begin_step(time_ + dt, dt);
-    if (!newton(iterations))
+    bool converged = false;
+    if (extrapolate(dt))
+      {
+        converged = newton(iterations, true);
+        if (!converged) // from the last state instead
+          {
+            solution_ = solution_old_;
+            constraints_.distribute(solution_);
+            unsigned int more = 0;
+            converged = newton(more);
+            iterations += more;
+          }
+      }
+    else
+      converged = newton(iterations);
+    if (!converged)
       {
         solution_ = solution_old_;
         factorisation_valid_ = false;
@@ -647,6 +708,9 @@ namespace jointcal
         return false;
       }
     commit_step(growth_window);
+    last_change_ = solution_;
+    last_change_ -= solution_old_;
+    last_dt_ = dt;
     time_ += dt;
     ++stats_.steps;
     return true;

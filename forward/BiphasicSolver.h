@@ -92,8 +92,8 @@ namespace jointcal
     dealii::types::global_dof_index n_displacement_dofs() const { return n_u_; }
 
   private:
-    // false leaves the reason in failure_.
-    bool newton(unsigned int &iterations);
+    // false leaves the reason in failure_; correct_once: take at least one Newton step.
+    bool newton(unsigned int &iterations, bool correct_once = false);
     // Why the last assembly found a state inadmissible (an inverted element or the compaction point).
     std::string inadmissible_reason() const;
     // Modified Newton may keep the factors: they exist and were made with this step length (to
@@ -102,6 +102,9 @@ namespace jointcal
     {
       return prm_.reuse_factorisation && factorisation_valid_ && std::abs(factorised_dt_ - dt_) <= 1e-9 * dt_;
     }
+    // Adds the last committed step's change, scaled to dt, to the start of this step (constraints
+    // kept); false if there is none to add or extrapolation is off.
+    bool extrapolate(double dt);
     // Converged state into the history; in the scene's growth window also the stimulus and ϑ.
     void commit_step(bool growth_window);
     // The Newton step J update = rhs (update holds rhs on entry) of the assembled Jacobian, by GMRES
@@ -134,6 +137,8 @@ namespace jointcal
     bool failed_at_start_ = false; // the last failure was the state the step began from
 
     dealii::Vector<double> solution_, solution_old_, residual_, internal_force_, nodal_forces_;
+    dealii::Vector<double> last_change_; // solution change of the last committed step, of length last_dt_
+    double last_dt_ = 0;
     // Σ|local contributions| per dof: the size of the terms a residual entry sums (its scale).
     dealii::Vector<double> magnitude_;
     std::vector<PointHistory> history_;

@@ -2,6 +2,7 @@ add_library(jointcal_forward
   Parameters.cc
   ParameterFile.cc
   BiphasicSolver.cc
+  AndersonMixing.cc
   DirectSolver.cc
   Constraints.cc
   output/FieldOutput.cc

@@ -151,6 +151,8 @@ namespace jointcal
     prm.declare_entry("max cutbacks", number_text(d.max_cutbacks), Integer(0, 60));
     prm.declare_entry("easy iterations", number_text(d.easy_iterations), Integer(1, 1000),
                       "a step that converged within this many Newton iterations is easy");
+    prm.declare_entry("extrapolate", d.extrapolate ? "true" : "false", Bool(),
+                      "start each step's Newton from the last step's rate of change");
     prm.leave_subsection();
     prm.enter_subsection("Newton");
     prm.declare_entry("max iterations", number_text(d.max_newton_iterations), Integer(1, 1000));
@@ -161,6 +163,8 @@ namespace jointcal
     prm.declare_entry("max contraction", number_text(d.max_contraction), Double());
     prm.declare_entry("residual line search", d.residual_line_search ? "true" : "false", Bool(),
                       "also halve (up to 4 times) a fresh step that increases the residual");
+    prm.declare_entry("anderson depth", number_text(d.anderson_depth), Integer(0, 20),
+                      "stale modified-Newton steps mixed with this many previous ones (0: none)");
     prm.declare_entry("krylov iterations", number_text(d.krylov_iterations), Integer(0, 1000),
                       "GMRES iterations with the stale factors before refactorising (0: refactorise at once)");
     prm.declare_entry("krylov tolerance", number_text(d.krylov_tolerance), Double(), "relative to the right-hand side");
@@ -182,6 +186,7 @@ namespace jointcal
     step_growth_factor = get_number(prm, "Time stepping", "step growth factor");
     max_cutbacks = get_whole(prm, "Time stepping", "max cutbacks");
     easy_iterations = get_whole(prm, "Time stepping", "easy iterations");
+    extrapolate = get_flag(prm, "Time stepping", "extrapolate");
     prm.leave_subsection();
     prm.enter_subsection("Newton");
     max_newton_iterations = get_whole(prm, "Newton", "max iterations");
@@ -190,6 +195,7 @@ namespace jointcal
     reuse_factorisation = get_flag(prm, "Newton", "reuse factorisation");
     max_contraction = get_number(prm, "Newton", "max contraction");
     residual_line_search = get_flag(prm, "Newton", "residual line search");
+    anderson_depth = get_whole(prm, "Newton", "anderson depth");
     krylov_iterations = get_whole(prm, "Newton", "krylov iterations");
     krylov_tolerance = get_number(prm, "Newton", "krylov tolerance");
     prm.leave_subsection();

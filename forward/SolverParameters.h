@@ -15,6 +15,9 @@ namespace jointcal
     double step_growth_factor = 1.5;      // after an easy step
     unsigned int easy_iterations = 4;     // a step converged within this many iterations is easy
     unsigned int max_cutbacks = 12;       // halvings of one step before giving up
+    // Start each step's Newton from the last step's rate of change, u_n + (Δt/Δt_{n-1})(u_n − u_{n-1}),
+    // instead of from u_n (a step whose Newton fails from there is retried from u_n).
+    bool extrapolate = true;
 
     // Newton
     unsigned int max_newton_iterations = 25;
@@ -27,6 +30,8 @@ namespace jointcal
     double max_contraction = 0.5;         // (a stale step that does not contract at all gets a GMRES step, below)
     // When stale factors stop contracting, first try the current Jacobian's Newton step by GMRES with
     // the stale factors as preconditioner (an assembly and a few solves instead of a factorisation).
+    // Stale steps mixed with this many previous ones (Anderson acceleration; 0: plain modified Newton).
+    unsigned int anderson_depth = 3;
     unsigned int krylov_iterations = 20;  // 0: refactorise at once
     double krylov_tolerance = 1e-6;       // relative to the right-hand side
 

@@ -20,7 +20,32 @@ add_executable(jointcal_tests
 )
 jointcal_target(jointcal_tests)
 target_link_libraries(jointcal_tests jointcal_inverse GTest::gtest)
-gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120)
+
+# Labels (`ctest -L NAME`): verification (exact solutions and known values), regression (fits,
+# shared-data results and resumed runs: minutes), unit (everything else: under a minute at -j2),
+# cli, extremes and fuzz.
+set(JOINTCAL_VERIFICATION_TESTS
+  Verification.Terzaghi Verification.RampHoldConfinedCompression Verification.FreeUniformGrowthIsStressFree
+  Verification.ConfinedUniformGrowthIsHydrostatic Verification.AxisymmetricUnconfinedCompression
+  Verification.MandelShowsThePressureOvershoot Verification.ConvergenceOrders*
+  ModifiedNewton.* SphericalIndentation.DrainedAndUndrainedLimitsAreHertz IndentationFe.SmallIndentationMatchesTheClosedForm
+  Humerus.UnloadedBiologicalGrowthIsAStressFreeDilation Humerus.GrownEquilibriumOfUniformGrowthIsTheExactFiniteDilation
+  GrowthFitTest.BiologicalResponseIsNearlyAUniformDilation
+  Sensitivity.IshigamiSobolIndicesMeetTheExactValues Sensitivity.SobolGFunctionIndicesMeetTheExactValues)
+set(JOINTCAL_REGRESSION_TESTS
+  GrowthFitTest.FitRecoversTheRatesBehindSyntheticTargets GrowthFitTest.ResumedFitRepeatsNoEvaluationAndEndsIdentically
+  GrowthFitTest.FailingForwardModelIsReportedWithItsMessage EvaluationJournal.AResumedFeFitRepeatsNoSolve
+  Humerus.AveragedSupportsSpreadTheLateralReaction Sensitivity.HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective
+  IndentationTradeoff.* IndentationFe.ForwardDifferenceStepSuitsTheModelsNoise
+  PermeabilityFit.ProfilesWithMuAndLambdaFreeAreSmooth PermeabilityFit.PeakNormalisedCurvesDetermineOnlyNuAndD)
+list(JOIN JOINTCAL_VERIFICATION_TESTS ":" verification_filter)
+list(JOIN JOINTCAL_REGRESSION_TESTS ":" regression_filter)
+gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${verification_filter}"
+                     PROPERTIES LABELS verification)
+gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${regression_filter}"
+                     PROPERTIES LABELS regression)
+gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${verification_filter}:${regression_filter}"
+                     PROPERTIES LABELS unit)
 
 # The extremes matrix (`ctest -L extremes`): one ctest test per case, each bounded in time.
 add_executable(jointcal_extremes test_extremes.cc test_main.cc)
@@ -54,4 +79,13 @@ add_test(NAME cli.kill_resume
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_resume.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT 900)
+set_tests_properties(cli.fit_permeability cli.stats_morphometrics cli.fit_growth cli.report cli.options cli.sensitivity
+                     cli.kill_resume PROPERTIES LABELS cli)
 add_subdirectory(fuzz)
+
+# Results regression: the JSON summaries of the demo and of fits on the shared data against
+# tests/regression/ (tests/regression_summaries.py --update rewrites them after an intended change).
+add_test(NAME regression.summaries
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression_summaries.py $<TARGET_FILE:jointcal>
+                 ${CMAKE_CURRENT_BINARY_DIR}/regression ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
+set_tests_properties(regression.summaries PROPERTIES LABELS regression TIMEOUT 1500)

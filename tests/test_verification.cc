@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 using namespace jointcal;
@@ -32,6 +33,26 @@ TEST(Verification, MandelShowsThePressureOvershoot)
   expect_all_checks_pass(r);
   // The exact peak at ν = 0.2 is 1.099 p0 (at c t/a² ≈ 0.05).
   EXPECT_NEAR(1.0 - r.check("overshoot present: 1 - peak/p0 (must be < 0)").error, 1.099, 0.012);
+}
+
+// Observed orders on coarse levels (MODEL.md: Q1 pressure O(h²) in L², backward Euler O(Δt)): the
+// error of two levels, one halving apart, with the other discretisation fine enough not to mask it.
+namespace
+{
+  double observed_order(const std::string &scene, const std::string &quantity, VerificationOptions coarse,
+                        VerificationOptions fine)
+  {
+    return std::log2(verify(scene, coarse).check(quantity).error / verify(scene, fine).check(quantity).error);
+  }
+} // namespace
+
+// Measured: 2.13 in space (8 → 16 elements at Δt/2; coarse levels, so pre-asymptotic) and 1.09 in
+// time (Δt × 4 → × 2 on 16 elements).
+TEST(Verification, ConvergenceOrdersOfTerzaghi)
+{
+  const std::string pressure = "pressure L2 error / (sigma0 sqrt(V))";
+  EXPECT_NEAR(observed_order("terzaghi", pressure, {1, 0.5, ""}, {2, 0.5, ""}), 2.0, 0.4) << "in space";
+  EXPECT_NEAR(observed_order("terzaghi", pressure, {2, 4, ""}, {2, 2, ""}), 1.0, 0.2) << "in time";
 }
 
 TEST(Verification, UnknownSceneIsReportedByName)

@@ -44,7 +44,9 @@ namespace jointcal
     const UnloadedHumerus scene(p);
     GrowthParameters imposed = g;
     imposed.law = "none"; // ϑ is set here, not grown by a law
-    BiphasicSolver<3> solver(scene, m, imposed, sp);
+    SolverParameters own = sp;
+    own.extrapolate = false; // each increment starts from the caller's predictor
+    BiphasicSolver<3> solver(scene, m, imposed, own);
     auto &history = solver.mutable_history();
     if (history.size() != increment.size())
       throw InputError("grown equilibrium: the growth increment has " + std::to_string(increment.size()) +

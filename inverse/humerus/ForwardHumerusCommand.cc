@@ -84,6 +84,10 @@ namespace jointcal
         stats.set_attribute("dofs", r.dofs);
         stats.set_attribute("newton_iterations", r.statistics.newton_iterations);
         stats.set_attribute("factorisations", r.statistics.factorisations);
+        stats.set_attribute("krylov_iterations", r.statistics.krylov_iterations);
+        stats.set_attribute("assembly_seconds", r.statistics.assembly_seconds);
+        stats.set_attribute("factorisation_seconds", r.statistics.factorisation_seconds);
+        stats.set_attribute("solve_seconds", r.statistics.solve_seconds);
       });
     }
 
@@ -106,8 +110,11 @@ namespace jointcal
         if (!s.vtu.empty())
           write_vtu(solver, s.vtu);
       });
-      std::printf("%u cells, %u dofs: %u steps, %u Newton iterations, %u factorisations, %.1f s\n", r.cells, r.dofs,
-                  r.statistics.steps, r.statistics.newton_iterations, r.statistics.factorisations, r.seconds);
+      const SolverStatistics &t = r.statistics;
+      std::printf("%u cells, %u dofs: %u steps, %u Newton iterations, %u factorisations, %.1f s (assembly %.1f s, "
+                  "factorisation %.1f s, solves %.1f s)\n",
+                  r.cells, r.dofs, t.steps, t.newton_iterations, t.factorisations, r.seconds, t.assembly_seconds,
+                  t.factorisation_seconds, t.solve_seconds);
       std::printf("largest displacement: %.4g um during loading, %.4g um at the end of the cycle; cap centre "
                   "|u| = %.4g um after the first step\n",
                   r.max_load_displacement_um, r.max_displacement_um, r.tracked_displacement[0].front());
