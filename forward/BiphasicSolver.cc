@@ -628,10 +628,11 @@ namespace jointcal
         ru = ru_t;
         rp = rp_t;
         ++stats_.newton_iterations;
-        // Refactorise after two slow iterations in a row: one alone is often the first of a step, whose
-        // residual is the part the predictor missed, and the mixing speeds up the next.
+        // Refactorise at once when the residual grew, and after two slow iterations in a row: one alone
+        // is often the first of a step, whose residual is the part the predictor missed, and the
+        // mixing speeds up the next.
         slow_iterations = rate > prm_.max_contraction ? slow_iterations + 1 : 0;
-        if (reuse && slow_iterations == 2)
+        if (reuse && (rate > 1 || slow_iterations == 2))
           factorisation_valid_ = false;
       }
   }
@@ -685,6 +686,9 @@ namespace jointcal
   bool BiphasicSolver<dim>::step(const double dt, const bool growth_window, unsigned int &iterations)
   {
     begin_step(time_ + dt, dt);
+    // A failed attempt leaves no trace: the residual scales it raised (of a state far off) would
+    // make every later residual look converged.
+    const double scale_u = scale_u_, scale_p = scale_p_;
     bool converged = false;
     if (extrapolate(dt))
       {
@@ -693,6 +697,7 @@ namespace jointcal
           {
             solution_ = solution_old_;
             constraints_.distribute(solution_);
+            scale_u_ = scale_u, scale_p_ = scale_p;
             unsigned int more = 0;
             converged = newton(more);
             iterations += more;
@@ -703,6 +708,7 @@ namespace jointcal
     if (!converged)
       {
         solution_ = solution_old_;
+        scale_u_ = scale_u, scale_p_ = scale_p;
         factorisation_valid_ = false;
         ++stats_.cutbacks;
         return false;

@@ -17,6 +17,6 @@ namespace jointcal
     s.output = directory + "/growth-fit.h5";
     s.summary = directory + "/growth-fit.json";
     s.figure = directory + "/growth-fit.png";
-    return run_fit_growth(s, "jointcal demo (growth fit)");
+    return run_fit_growth(s);
   }
 } // namespace jointcal

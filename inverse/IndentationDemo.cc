@@ -27,9 +27,7 @@ namespace jointcal
     std::printf("\nindentation: a gel-like curve (K0 = 1e-3 um^2, mu = lambda = 100 kPa) from the closed-form model, "
                 "0.2 %% noise, exported as an instrument would (approach, unloading, 0.5 uN baseline, depth zero "
                 "0.1 um off contact), fitted back\n");
-    run_forward_indentation(curve, "jointcal forward indentation --model closed-form --format triboscan --K0 1e-3 "
-                                   "--mu 100 --lambda 100 --approach 3 --approach-from -0.3 --unload 10 --baseline 0.5 "
-                                   "--depth-offset 0.1 --csv " + curve.csv);
+    run_forward_indentation(curve);
 
     FitPermeabilitySettings fit;
     fit.files = {curve.csv};
@@ -38,6 +36,6 @@ namespace jointcal
     fit.summary = directory + "/permeability-fit.json";
     fit.figure = directory + "/permeability-fit.png";
     fit.quiet = true;
-    return run_fit_permeability(fit, "jointcal fit-permeability " + curve.csv + " --config " + config);
+    return run_fit_permeability(fit);
   }
 } // namespace jointcal

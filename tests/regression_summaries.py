@@ -20,7 +20,7 @@ import sys
 
 RTOL, ATOL = 1e-4, 1e-6
 # Keys whose values describe the run, not its result.
-IGNORED = {"seconds", "date", "version", "command_line", "journal", "resumed", "outputs", "identity", "plan",
+IGNORED = {"seconds", "date", "version", "command_line", "journal", "resumed", "outputs", "identity", "resolved_parameters", "plan",
            "ranking"}
 COUNTERS = ("iterations", "factorisations", "cutbacks", "halvings", "krylov", "evaluations")
 

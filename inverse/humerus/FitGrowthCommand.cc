@@ -1,5 +1,6 @@
 #include "inverse/humerus/FitGrowthCommand.h"
 
+#include "forward/output/RunRecord.h"
 #include "forward/ParameterFile.h"
 #include "inverse/OptionChecks.h"
 #include "inverse/RunOutputs.h"
@@ -47,7 +48,7 @@ namespace jointcal
 
   } // namespace
 
-  int run_fit_growth(FitGrowthSettings s, const std::string &command_line)
+  int run_fit_growth(FitGrowthSettings s)
   {
     require_writable({{"--output", s.output}, {"--output (journal)", s.output + ".journal"},
                       {"--summary", s.summary}, {"--figure", s.figure}});
@@ -97,7 +98,8 @@ namespace jointcal
     const GrowthModel model(std::move(response), s.model, s.scene, c.material, c.growth, c.solver);
     const GrowthFitResult r = fit_growth(model, targets, s.fit, &journal);
 
-    in.command_line = command_line, in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
+    in.command_line = invocation(), in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
+    in.resolved = inputs; // every input of the cycles and shapes, as resolved from defaults, file and options
     in.supports = to_string(s.scene.supports), in.drainage = s.scene.drainage;
     in.targets = targets, in.model = s.model, in.options = s.fit;
     in.reference_kb = reference_kb, in.reference_km = reference_km;
@@ -162,6 +164,6 @@ namespace jointcal
     cmd->add_flag("--resume", s->resume, "continue an interrupted fit from OUTPUT.journal without repeating its "
                                          "finished cycles and evaluations");
     cmd->add_flag("--quiet", s->quiet, "no progress");
-    cmd->callback([s, &status]() { status = run_fit_growth(*s, "jointcal fit-growth"); });
+    cmd->callback([s, &status]() { status = run_fit_growth(*s); });
   }
 } // namespace jointcal

@@ -24,6 +24,6 @@ namespace jointcal
     bool resume = false, quiet = false;
   };
 
-  int run_fit_growth(FitGrowthSettings s, const std::string &command_line);
+  int run_fit_growth(FitGrowthSettings s);
   void add_fit_growth_command(CLI::App &app, int &status);
 } // namespace jointcal

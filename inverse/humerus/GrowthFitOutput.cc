@@ -113,6 +113,7 @@ namespace jointcal
       write_run_record(h5, "fit-growth");
       auto g = h5.create_group("inputs");
       g.set_attribute("command_line", in.command_line);
+      g.set_attribute("resolved_parameters", in.resolved.dump());
       g.set_attribute("mesh", in.mesh.empty() ? std::string("(idealised humerus)") : in.mesh);
       write_file_hash(g, "mesh", in.mesh);
       write_file_hash(g, "targets", in.targets.source);
@@ -269,6 +270,8 @@ namespace jointcal
                   : json();
     };
     return {{"command", "fit-growth"},
+            {"command_line", in.command_line},
+            {"resolved_parameters", in.resolved},
             {"status", r.failed < r.evaluations.size() ? "converged search" : "failed"},
             {"objective", r.objective},
             {"fidelity", in.model.fidelity},

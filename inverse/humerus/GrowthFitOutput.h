@@ -24,6 +24,7 @@ namespace jointcal
     double reference_kb = 0, reference_km = 0, permeability_um2 = 0;
     std::string permeability_source;
     std::vector<CycleSummary> cycles;
+    nlohmann::json resolved; // the resolved inputs (the journal's identity)
   };
 
   // RMS of predicted − measured map over the bins both have, per group (NaN without measured maps),

@@ -1,5 +1,7 @@
 #include "inverse/indentation/FitPermeabilityCommand.h"
 
+#include "inverse/InputIdentity.h"
+#include "forward/output/RunRecord.h"
 #include "forward/ParameterFile.h"
 #include "inverse/indentation/CurveMetadataFile.h"
 #include "inverse/indentation/IndentationReader.h"
@@ -40,7 +42,7 @@ namespace jointcal
 
   } // namespace
 
-  int run_fit_permeability(const FitPermeabilitySettings &s, const std::string &command_line)
+  int run_fit_permeability(const FitPermeabilitySettings &s)
   {
     require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
     PermeabilityFitOptions o = s.options;
@@ -75,8 +77,11 @@ namespace jointcal
         print_curve_preparation(c, stdout);
       }
 
-    FitInputs inputs{s.files, "", command_line, s.config};
+    FitInputs inputs{s.files, "", invocation(), s.config, {}};
     const MaterialParameters start = material_from(s.config, inputs.configuration);
+    inputs.resolved = {{"material", identity(start)}, {"model", o.model}};
+    if (o.model == "fe")
+      inputs.resolved["fe"] = identity(o.fe);
     if (!s.quiet)
       std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), o.model.c_str());
     const PermeabilityFitResult r = fit_permeability(curves, start, o);
@@ -149,10 +154,7 @@ namespace jointcal
     cmd->callback([s, &status, cmd]() {
       s->scan_given = cmd->count("--scan-points") > 0;
       s->profile_given = cmd->count("--profile-points") > 0;
-      std::string line = "jointcal fit-permeability";
-      for (const auto &f : s->files)
-        line += " " + f;
-      status = run_fit_permeability(*s, line);
+      status = run_fit_permeability(*s);
     });
   }
 } // namespace jointcal

@@ -27,6 +27,6 @@ namespace jointcal
   };
 
   // Exit status 0 on a converged fit.
-  int run_fit_permeability(const FitPermeabilitySettings &s, const std::string &command_line);
+  int run_fit_permeability(const FitPermeabilitySettings &s);
   void add_fit_permeability_command(CLI::App &app, int &status);
 } // namespace jointcal

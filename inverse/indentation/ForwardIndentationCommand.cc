@@ -43,8 +43,9 @@ namespace jointcal
     }
   } // namespace
 
-  int run_forward_indentation(ForwardIndentationSettings s, const std::string &command_line)
+  int run_forward_indentation(ForwardIndentationSettings s)
   {
+    const std::string command_line = invocation(); // with the resolved generator settings beside it
     require_writable({{"--output", s.csv}, {"--result", s.result}});
     s.sampling.baseline_nN = 1e3 * s.baseline_uN;
     s.sampling.drift_nN_per_s = 1e3 * s.drift_uN_per_s;
@@ -166,8 +167,7 @@ namespace jointcal
       ->check(checks::positive());
     cmd->add_flag("--verbose", s->fe.verbose, "FE: print every Newton iteration");
     cmd->callback([s, &status]() {
-      std::string line = "jointcal forward indentation --model " + s->model + " --format " + s->format + " --csv " + s->csv;
-      status = run_forward_indentation(*s, line);
+      status = run_forward_indentation(*s);
     });
   }
 } // namespace jointcal

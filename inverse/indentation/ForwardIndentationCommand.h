@@ -25,6 +25,6 @@ namespace jointcal
     IndentationFeOptions fe;
   };
 
-  int run_forward_indentation(ForwardIndentationSettings s, const std::string &command_line);
+  int run_forward_indentation(ForwardIndentationSettings s);
   void add_forward_indentation_command(CLI::App &forward, int &status);
 } // namespace jointcal

@@ -103,6 +103,7 @@ namespace jointcal
       write_run_record(h5, "fit-permeability");
       auto in = h5.create_group("inputs");
       in.set_attribute("command_line", inputs.command_line);
+      in.set_attribute("resolved_parameters", inputs.resolved.dump());
       in.set_attribute("configuration", inputs.configuration.empty() ? std::string("(embedded defaults)") : inputs.configuration);
       if (!inputs.configuration_file.empty())
         {

@@ -19,6 +19,7 @@ namespace jointcal
     std::string configuration;       // the parameter-file text used (empty: embedded defaults)
     std::string command_line;
     std::string configuration_file; // its path (empty: embedded defaults)
+    nlohmann::json resolved;        // the resolved starting material and model options
   };
 
   // The segments, contact point, baseline and notes of a prepared curve.
