@@ -6,6 +6,7 @@
 
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 using dealii::ParameterHandler;
 using dealii::Patterns::Bool;
@@ -24,34 +25,56 @@ namespace jointcal
       return s.str();
     }
 
-    // prm.get_double, refusing by name a value that the pattern lets through but a double cannot
-    // hold (1e-320, below the smallest normal double, makes deal.II's conversion throw).
-    double get_number(ParameterHandler &prm, const std::string &section, const std::string &name)
+    // One subsection of a ParameterHandler, entered for the reader's lifetime, whose entries are
+    // read refusing by name ("parameter 'Section/name' = v ...") a value that the pattern lets
+    // through but deal.II's conversion refuses: 1e-320 (below the smallest normal double), '{ false'.
+    class SectionReader
     {
-      double v = 0;
-      if (!parse_number(prm.get(name), v))
-        throw InputError("parameter '" + section + "/" + name + "' = " + prm.get(name) + " is not a number a double holds");
-      return prm.get_double(name);
-    }
+    public:
+      SectionReader(ParameterHandler &prm, std::string section) : prm_(prm), section_(std::move(section))
+      {
+        prm_.enter_subsection(section_);
+      }
+      ~SectionReader() { prm_.leave_subsection(); }
+      SectionReader(const SectionReader &) = delete;
+      SectionReader &operator=(const SectionReader &) = delete;
 
-    // prm.get_bool and prm.get_integer, refusing by name a value deal.II cannot convert (the
-    // patterns let some through, e.g. '{ false'), rather than by deal.II's exception.
-    bool get_flag(ParameterHandler &prm, const std::string &section, const std::string &name)
-    {
-      const std::string v = prm.get(name);
-      if (v != "true" && v != "false" && v != "yes" && v != "no")
-        throw InputError("parameter '" + section + "/" + name + "' = " + v + " must be true or false");
-      return prm.get_bool(name);
-    }
+      std::string text(const std::string &name) const { return prm_.get(name); }
 
-    long get_whole(ParameterHandler &prm, const std::string &section, const std::string &name)
-    {
-      const std::string v = prm.get(name);
-      const std::size_t sign = !v.empty() && (v[0] == '+' || v[0] == '-') ? 1 : 0;
-      if (v.size() == sign || v.size() - sign > 9 || v.find_first_not_of("0123456789", sign) != std::string::npos)
-        throw InputError("parameter '" + section + "/" + name + "' = " + v + " is not a whole number");
-      return prm.get_integer(name);
-    }
+      double number(const std::string &name) const
+      {
+        double v = 0;
+        if (!parse_number(prm_.get(name), v))
+          refuse(name, "is not a number a double holds");
+        return prm_.get_double(name);
+      }
+
+      bool flag(const std::string &name) const
+      {
+        const std::string v = prm_.get(name);
+        if (v != "true" && v != "false" && v != "yes" && v != "no")
+          refuse(name, "must be true or false");
+        return prm_.get_bool(name);
+      }
+
+      long whole(const std::string &name) const
+      {
+        const std::string v = prm_.get(name);
+        const std::size_t sign = !v.empty() && (v[0] == '+' || v[0] == '-') ? 1 : 0;
+        if (v.size() == sign || v.size() - sign > 9 || v.find_first_not_of("0123456789", sign) != std::string::npos)
+          refuse(name, "is not a whole number");
+        return prm_.get_integer(name);
+      }
+
+    private:
+      [[noreturn]] void refuse(const std::string &name, const std::string &why) const
+      {
+        throw InputError("parameter '" + section_ + "/" + name + "' = " + prm_.get(name) + " " + why);
+      }
+
+      ParameterHandler &prm_;
+      std::string section_;
+    };
   } // namespace
 
   void MaterialParameters::declare(ParameterHandler &prm, const MaterialParameters &d)
@@ -69,14 +92,15 @@ namespace jointcal
 
   void MaterialParameters::parse(ParameterHandler &prm)
   {
-    prm.enter_subsection("Material");
-    shear_modulus = get_number(prm, "Material", "shear modulus [kPa]");
-    lame_lambda = get_number(prm, "Material", "Lame lambda [kPa]");
-    initial_solid_fraction = get_number(prm, "Material", "initial solid fraction");
-    initial_permeability = get_number(prm, "Material", "initial permeability [um^2]");
-    fluid_viscosity = get_number(prm, "Material", "fluid viscosity [kPa s]");
-    permeability_exponent = get_number(prm, "Material", "permeability exponent");
-    prm.leave_subsection();
+    {
+      const SectionReader m(prm, "Material");
+      shear_modulus = m.number("shear modulus [kPa]");
+      lame_lambda = m.number("Lame lambda [kPa]");
+      initial_solid_fraction = m.number("initial solid fraction");
+      initial_permeability = m.number("initial permeability [um^2]");
+      fluid_viscosity = m.number("fluid viscosity [kPa s]");
+      permeability_exponent = m.number("permeability exponent");
+    }
     validate();
   }
 
@@ -124,12 +148,13 @@ namespace jointcal
 
   void GrowthParameters::parse(ParameterHandler &prm)
   {
-    prm.enter_subsection("Growth");
-    law = prm.get("law");
-    biological_rate = get_number(prm, "Growth", "biological rate [1/s]");
-    mechanical_rate = get_number(prm, "Growth", "mechanical rate [1/(kPa s)]");
-    consistent_volume = prm.get("volume convention") == "consistent";
-    prm.leave_subsection();
+    {
+      const SectionReader g(prm, "Growth");
+      law = g.text("law");
+      biological_rate = g.number("biological rate [1/s]");
+      mechanical_rate = g.number("mechanical rate [1/(kPa s)]");
+      consistent_volume = g.text("volume convention") == "consistent";
+    }
     validate();
   }
 
@@ -178,31 +203,34 @@ namespace jointcal
 
   void SolverParameters::parse(ParameterHandler &prm)
   {
-    prm.enter_subsection("Time stepping");
-    time_step = get_number(prm, "Time stepping", "time step [s]");
-    adaptive_time_step = get_flag(prm, "Time stepping", "adaptive");
-    min_time_step = get_number(prm, "Time stepping", "min time step [s]");
-    max_time_step = get_number(prm, "Time stepping", "max time step [s]");
-    step_growth_factor = get_number(prm, "Time stepping", "step growth factor");
-    max_cutbacks = get_whole(prm, "Time stepping", "max cutbacks");
-    easy_iterations = get_whole(prm, "Time stepping", "easy iterations");
-    extrapolate = get_flag(prm, "Time stepping", "extrapolate");
-    prm.leave_subsection();
-    prm.enter_subsection("Newton");
-    max_newton_iterations = get_whole(prm, "Newton", "max iterations");
-    residual_tolerance = get_number(prm, "Newton", "residual tolerance");
-    max_line_search_halvings = get_whole(prm, "Newton", "max line search halvings");
-    reuse_factorisation = get_flag(prm, "Newton", "reuse factorisation");
-    max_contraction = get_number(prm, "Newton", "max contraction");
-    residual_line_search = get_flag(prm, "Newton", "residual line search");
-    anderson_depth = get_whole(prm, "Newton", "anderson depth");
-    krylov_iterations = get_whole(prm, "Newton", "krylov iterations");
-    krylov_tolerance = get_number(prm, "Newton", "krylov tolerance");
-    prm.leave_subsection();
-    prm.enter_subsection("Discretisation");
-    quadrature_order = get_whole(prm, "Discretisation", "quadrature order");
-    displacement_degree = get_whole(prm, "Discretisation", "displacement degree");
-    prm.leave_subsection();
+    {
+      const SectionReader t(prm, "Time stepping");
+      time_step = t.number("time step [s]");
+      adaptive_time_step = t.flag("adaptive");
+      min_time_step = t.number("min time step [s]");
+      max_time_step = t.number("max time step [s]");
+      step_growth_factor = t.number("step growth factor");
+      max_cutbacks = t.whole("max cutbacks");
+      easy_iterations = t.whole("easy iterations");
+      extrapolate = t.flag("extrapolate");
+    }
+    {
+      const SectionReader n(prm, "Newton");
+      max_newton_iterations = n.whole("max iterations");
+      residual_tolerance = n.number("residual tolerance");
+      max_line_search_halvings = n.whole("max line search halvings");
+      reuse_factorisation = n.flag("reuse factorisation");
+      max_contraction = n.number("max contraction");
+      residual_line_search = n.flag("residual line search");
+      anderson_depth = n.whole("anderson depth");
+      krylov_iterations = n.whole("krylov iterations");
+      krylov_tolerance = n.number("krylov tolerance");
+    }
+    {
+      const SectionReader d(prm, "Discretisation");
+      quadrature_order = d.whole("quadrature order");
+      displacement_degree = d.whole("displacement degree");
+    }
     validate();
   }
 
