@@ -1,5 +1,6 @@
 add_library(jointcal_inverse
   FitStatistics.cc
+  ProfileLikelihood.cc
   EvaluationJournal.cc
   InputIdentity.cc
   EvaluationPool.cc

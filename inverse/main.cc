@@ -23,7 +23,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
+#include <string>
 
 namespace
 {
@@ -57,11 +60,23 @@ namespace
   {
     return command == "sensitivity" || command == "fit-growth" || command == "tradeoff";
   }
+
+  // Started by mpirun or mpiexec (Open MPI, or a PMI launcher such as MPICH's).
+  bool under_mpi_launcher()
+  {
+    return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+  }
 } // namespace
 
 int main(int argc, char **argv)
 {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
+  // MPI is started only for the commands that use it (the demo runs a growth fit and a
+  // sensitivity), or to refuse a one-rank command under a launcher: starting it takes about 0.35 s,
+  // more than a closed-form permeability fit.
+  const bool distributed = argc > 1 && distributes_over_ranks(argv[1]);
+  std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
+  if (distributed || (argc > 1 && std::string(argv[1]) == "demo") || under_mpi_launcher())
+    mpi.emplace(argc, argv, dealii::numbers::invalid_unsigned_int);
   CLI::App app{"jointcal: calibration and inverse analysis for joint-morphogenesis models (units: um, s, kPa)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", version_string());
@@ -69,13 +84,13 @@ int main(int argc, char **argv)
   // The commands that spread their evaluations run one thread per rank, so that their results do
   // not depend on the number of ranks (threads change the order of deal.II's parallel sums; the
   // humerus cycle gains nothing from a second thread: BENCHMARKS.md).
-  if (argc > 1 && distributes_over_ranks(argv[1]))
+  if (distributed)
     dealii::MultithreadInfo::set_thread_limit(1);
   // Under mpirun every rank runs the command; rank 0 alone prints and writes.
-  const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const unsigned int ranks = mpi ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1;
   if (ranks > 1)
     {
-      if (argc < 2 || !distributes_over_ranks(argv[1]))
+      if (!distributed)
         {
           if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
             std::cerr << "jointcal " << (argc < 2 ? "" : argv[1])

@@ -188,10 +188,10 @@ TEST_F(GrowthFitTest, FitRecoversTheRatesBehindSyntheticTargets)
   EXPECT_LT(b.chi2, 0.5);
   // k_m is determined; k_b weakly (MODEL.md (iii)): its 95 % profile interval holds the truth.
   EXPECT_NEAR(b.log10_km, std::log10(km), 0.03);
-  EXPECT_LE(r.kb.lower, std::log10(kb) + 1e-9);
-  EXPECT_GE(r.kb.upper, std::log10(kb) - 1e-9);
-  EXPECT_LE(r.km.lower, std::log10(km));
-  EXPECT_GE(r.km.upper, std::log10(km));
+  EXPECT_LE(r.kb.lower(), std::log10(kb) + 1e-9);
+  EXPECT_GE(r.kb.upper(), std::log10(kb) - 1e-9);
+  EXPECT_LE(r.km.lower(), std::log10(km));
+  EXPECT_GE(r.km.upper(), std::log10(km));
   const double truth = growth_combination(*model, kb, km);
   EXPECT_LE(r.combination_lower, truth);
   EXPECT_GE(r.combination_upper, truth);

@@ -90,7 +90,7 @@ TEST(PermeabilityFit, SaysHowWeaklyThePaperParametersIdentifyK0)
   EXPECT_GT(std::log10(k.upper / k.lower), 3.0);
   // The truth lies in the confidence set (which here has two pieces: an undrained and a drained branch).
   bool truth_inside = false;
-  for (const auto &[a, b] : r.profile_set)
+  for (const auto &[a, b] : r.profile.pieces)
     truth_inside = truth_inside || (a <= -3.0 && -3.0 <= b);
   EXPECT_TRUE(truth_inside);
   // Two pieces: the profile has a second valley, inside the confidence set, and says so.

@@ -2,6 +2,10 @@
 // step-loading limits (MODEL.md scene 2).
 #include "forward/indentation/SphericalIndentation.h"
 
+#include <array>
+#include <cmath>
+
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 using namespace jointcal;
@@ -49,4 +53,26 @@ TEST(SphericalIndentation, FastRampIsTheStepResponse)
       const double exact = hertz(5.0, 25.0, r_inf + (1 - r_inf) * poroelastic_relaxation(D * t / a2));
       EXPECT_NEAR(spherical_ramp_hold_force(t, step, mu, nu, D, rule) / exact, 1.0, 2e-4) << "t = " << t;
     }
+}
+
+TEST(SphericalIndentation, AnalyticGradientIsTheAutomaticOne)
+{
+  // The fit's analytic derivatives by ln K0, ln μ, ln λ against Ceres' automatic differentiation of
+  // the templated force, over soft and stiff, fast- and slow-draining materials, in ramp and hold.
+  using Jet = ceres::Jet<double, 3>;
+  const UnitInterval rule(24);
+  const double viscosity = 0.89; // [kPa s]
+  for (const auto &[K0, mu_kPa, lambda_kPa] : {std::array<double, 3>{1e-3, 100, 100}, std::array<double, 3>{1e-8, 2e3, 1.0},
+                                               std::array<double, 3>{1e2, 10, 1e5}, std::array<double, 3>{1e-1, 1e3, 0.0}})
+    for (const double t : {0.5, 25.0, 50.0, 50.1, 60.0, 230.0})
+      {
+        const Jet lK0(std::log(K0), 0), lmu(std::log(mu_kPa), 1), llambda(std::log(lambda_kPa + 1e-300), 2);
+        const Jet m = exp(lmu), l = exp(llambda), nu = l / (2.0 * (l + m)), D = (l + 2.0 * m) * exp(lK0) / viscosity;
+        const Jet automatic = spherical_ramp_hold_force(t, paper_ramp, m, nu, D, rule);
+        const double d = (lambda_kPa + 2 * mu_kPa) * K0 / viscosity;
+        const std::array<double, 4> analytic = RampHoldKernel(t, paper_ramp, rule).force_and_log_derivatives(mu_kPa, lambda_kPa, d);
+        EXPECT_NEAR(analytic[0] / automatic.a, 1.0, 1e-14) << "K0 = " << K0 << ", t = " << t;
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(analytic[k + 1], automatic.v[k], 1e-12 * automatic.a) << "K0 = " << K0 << ", t = " << t << ", k = " << k;
+      }
 }

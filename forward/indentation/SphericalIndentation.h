@@ -10,6 +10,7 @@
 // current contact radius a = √(R h(t)) (so that a fast ramp gives the step response):
 // F(t) = (16/3) μ √R ∫ [r∞ + (1 − r∞) g(D (t − s)/a²)] d(h(s)^{3/2}).
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -37,29 +38,42 @@ namespace jointcal
     return 0.491 * exp(-0.908 * sqrt(tau)) + 0.509 * exp(-1.679 * tau);
   }
 
+  // The force at one time t [s] as a sum over the quadrature nodes of the ramp integral, with what
+  // does not depend on the material precomputed: F(t) = (16/3) μ √R Σ_k w_k [r∞ + (1 − r∞) g(D c_k)],
+  // w_k the node's weight times d(h^{3/2})/ds, c_k = (t − s_k)/a² its lag [s/µm²]. The integral runs
+  // in y with s − t_c ∝ (1 − cos πy)/2, which removes the square-root behaviour at both ends
+  // (h^{3/2} at contact, √τ at s → t).
+  class RampHoldKernel
+  {
+  public:
+    RampHoldKernel(double t, const RampHoldHistory &h, const UnitInterval &rule);
+
+    // Force [nN] for shear modulus mu [kPa], Poisson ratio nu and consolidation coefficient D [µm²/s].
+    template <typename T>
+    T force(const T &mu, const T &nu, const T &D) const
+    {
+      const T r_inf = 1.0 / (2.0 * (1.0 - nu));
+      T integral(0.0);
+      for (std::size_t k = 0; k < weight_.size(); ++k)
+        integral += weight_[k] * (r_inf + (1.0 - r_inf) * poroelastic_relaxation(D * lag_[k]));
+      return (16.0 / 3.0) * mu * sqrt_R_ * integral;
+    }
+
+    // The force [nN] and its derivatives by ln K0, ln μ and ln λ, for μ, λ [kPa] and D = (λ + 2μ)
+    // K0/μ_f [µm²/s]: the analytic gradient of force(μ, ν(μ, λ), D(μ, λ, K0)).
+    std::array<double, 4> force_and_log_derivatives(double mu, double lambda, double D) const;
+
+  private:
+    double sqrt_R_ = 0;                // √R [µm^{1/2}]
+    std::vector<double> weight_, lag_; // w_k [µm^{3/2}], c_k [s/µm²]; none before contact
+  };
+
   // Force [nN] at time t [s] for shear modulus mu [kPa], Poisson ratio nu and consolidation
-  // coefficient D [µm²/s]. The integral runs in y with s − t_c ∝ (1 − cos πy)/2, which removes
-  // the square-root behaviour at both ends (h^{3/2} at contact, √τ at s → t).
+  // coefficient D [µm²/s].
   template <typename T>
   T spherical_ramp_hold_force(double t, const RampHoldHistory &h, const T &mu, const T &nu, const T &D,
                               const UnitInterval &rule)
   {
-    if (t <= h.contact_time_s)
-      return T(0.0);
-    const double t_end = std::min(t, h.ramp_end_s()), span = t_end - h.contact_time_s;
-    const double V = h.ramp_rate_um_per_s, R = h.indenter_radius_um;
-    const T r_inf = 1.0 / (2.0 * (1.0 - nu));
-    const double a2 = R * V * span; // a² at the current depth
-    T integral(0.0);
-    for (std::size_t k = 0; k < rule.x.size(); ++k)
-      {
-        const double y = rule.x[k], x = 0.5 * (1 - std::cos(M_PI * y));
-        const double elapsed = span * x;                       // s − t_c
-        const double ds_dy = span * 0.5 * M_PI * std::sin(M_PI * y);
-        const double dh32_ds = 1.5 * std::pow(V, 1.5) * std::sqrt(elapsed);
-        const T tau = D * ((t - h.contact_time_s - elapsed) / a2);
-        integral += rule.w[k] * ds_dy * dh32_ds * (r_inf + (1.0 - r_inf) * poroelastic_relaxation(tau));
-      }
-    return (16.0 / 3.0) * mu * std::sqrt(R) * integral;
+    return RampHoldKernel(t, h, rule).force(mu, nu, D);
   }
 } // namespace jointcal

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
+#include "inverse/FitStatistics.h"
 
 #include <deal.II/base/timer.h>
 
@@ -19,7 +20,6 @@ namespace jointcal
   namespace
   {
     using nlohmann::json;
-    constexpr double delta_chi2_95 = 3.841458820694124; // χ²(1) 95 % quantile: one-parameter profile
 
     // Every (k_b, k_m) the fit asks for: from the journal when an interrupted run did it already,
     // else from the model, then journaled. A failing forward model is reported and scored with a
@@ -156,45 +156,31 @@ namespace jointcal
       return x;
     }
 
-    ProfileInterval interval(const std::vector<ProfilePoint> &profile, double chi2_min)
+    // The 95 % profile set of a parameter: χ² within χ²₁(0.95) of its least value χ²_min.
+    ProfileLikelihood profile_set(const std::vector<ProfilePoint> &profile, double chi2_min)
     {
-      ProfileInterval r;
-      if (profile.empty())
-        return r;
-      const double level = chi2_min + delta_chi2_95;
-      std::size_t first = profile.size(), last = 0;
-      for (std::size_t k = 0; k < profile.size(); ++k)
-        if (profile[k].chi2 <= level)
-          first = std::min(first, k), last = std::max(last, k);
-      if (first == profile.size())
-        return r;
-      // Linear interpolation of the crossing between the grid points around each end.
-      const auto cross = [&](std::size_t in, std::size_t out) {
-        const ProfilePoint &a = profile[in], &b = profile[out];
-        return a.log10_value + (level - a.chi2) / (b.chi2 - a.chi2) * (b.log10_value - a.log10_value);
-      };
-      r.open_below = first == 0, r.open_above = last + 1 == profile.size();
-      r.lower = r.open_below ? profile.front().log10_value : cross(first, first - 1);
-      r.upper = r.open_above ? profile.back().log10_value : cross(last, last + 1);
-      return r;
+      std::vector<double> x, chi2;
+      for (const auto &p : profile)
+        x.push_back(p.log10_value), chi2.push_back(p.chi2);
+      return profile_likelihood(x, chi2, chi2_min, chi_squared_95(1));
     }
 
-    std::string describe(const char *name, const char *unit, const ProfileInterval &i)
+    std::string describe(const char *name, const char *unit, const ProfileLikelihood &i)
     {
       std::ostringstream s;
       s.precision(3);
       if (i.open_below && i.open_above)
         s << name << " is not identified: chi2 stays within 3.84 of its minimum over the whole range searched ("
-          << std::pow(10.0, i.lower) << " to " << std::pow(10.0, i.upper) << " " << unit << ")";
+          << std::pow(10.0, i.lower()) << " to " << std::pow(10.0, i.upper()) << " " << unit << ")";
       else if (i.open_below)
-        s << name << " has only an upper bound: " << name << " < " << std::pow(10.0, i.upper) << " " << unit
-          << " (95 % profile; the profile is flat down to the lower bound " << std::pow(10.0, i.lower) << ")";
+        s << name << " has only an upper bound: " << name << " < " << std::pow(10.0, i.upper()) << " " << unit
+          << " (95 % profile; the profile is flat down to the lower bound " << std::pow(10.0, i.lower()) << ")";
       else if (i.open_above)
-        s << name << " has only a lower bound: " << name << " > " << std::pow(10.0, i.lower) << " " << unit
-          << " (95 % profile; the profile is flat up to the upper bound " << std::pow(10.0, i.upper) << ")";
+        s << name << " has only a lower bound: " << name << " > " << std::pow(10.0, i.lower()) << " " << unit
+          << " (95 % profile; the profile is flat up to the upper bound " << std::pow(10.0, i.upper()) << ")";
       else
-        s << name << " is identified: 95 % profile interval [" << std::pow(10.0, i.lower) << ", "
-          << std::pow(10.0, i.upper) << "] " << unit << " (" << i.upper - i.lower << " decades)";
+        s << name << " is identified: 95 % profile interval [" << std::pow(10.0, i.lower()) << ", "
+          << std::pow(10.0, i.upper()) << "] " << unit << " (" << i.upper() - i.lower() << " decades)";
       return s.str();
     }
   } // namespace
@@ -220,167 +206,210 @@ namespace jointcal
     return S * km / (1 + S * kb * t);
   }
 
+  namespace
+  {
+    // The stages of fit_growth share the evaluations made so far, the bounds and the clock.
+    struct Search
+    {
+      const GrowthFitOptions &o;
+      GrowthFitResult &r;
+      Evaluator &evaluate;
+      std::vector<double> lower, upper; // log10 k_b, log10 k_m
+      dealii::Timer timer;
+
+      std::size_t best() const // the least χ² of the evaluations that did not fail
+      {
+        std::size_t b = 0;
+        for (std::size_t k = 0; k < r.evaluations.size(); ++k)
+          if (r.evaluations[k].error.empty() &&
+              (!r.evaluations[b].error.empty() || r.evaluations[k].chi2 < r.evaluations[b].chi2))
+            b = k;
+        return b;
+      }
+      double remaining() const // NLopt's time limit of a stage (0: none)
+      {
+        return std::isfinite(o.max_seconds) ? std::max(1e-3, o.max_seconds - timer.wall_time()) : 0.0;
+      }
+    };
+
+    // DIRECT-L over the whole box.
+    void global_stage(Search &search, std::vector<double> &x)
+    {
+      const GrowthFitOptions &o = search.o;
+      GrowthFitResult &r = search.r;
+      nlopt::opt direct(nlopt::GN_DIRECT_L, 2);
+      direct.set_lower_bounds(search.lower), direct.set_upper_bounds(search.upper);
+      direct.set_maxeval(int(o.global_evaluations));
+      direct.set_maxtime(search.remaining());
+      Stage stage{&search.evaluate, "global"};
+      r.global_termination = run_stage(direct, x, stage, o.tolerance_decades);
+      r.global_evaluations = unsigned(r.evaluations.size());
+      if (o.progress)
+        std::printf("global stage (DIRECT-L): %u evaluations, %s; best chi2 = %.5g\n", r.global_evaluations,
+                    r.global_termination.c_str(), r.evaluations[search.best()].chi2);
+    }
+
+    // BOBYQA from the best point so far.
+    void local_stage(Search &search, std::vector<double> &x)
+    {
+      const GrowthFitOptions &o = search.o;
+      GrowthFitResult &r = search.r;
+      const std::vector<double> &lower = search.lower, &upper = search.upper;
+      if (!r.evaluations.empty())
+        x = {r.evaluations[search.best()].log10_kb, r.evaluations[search.best()].log10_km};
+      nlopt::opt bobyqa(nlopt::LN_BOBYQA, 2);
+      bobyqa.set_lower_bounds(lower), bobyqa.set_upper_bounds(upper);
+      bobyqa.set_initial_step(std::vector<double>{0.05 * (upper[0] - lower[0]), 0.05 * (upper[1] - lower[1])});
+      bobyqa.set_maxeval(int(o.local_evaluations));
+      bobyqa.set_maxtime(search.remaining());
+      Stage stage{&search.evaluate, "local"};
+      r.local_termination = run_stage(bobyqa, x, stage, o.tolerance_decades);
+      r.local_evaluations = unsigned(r.evaluations.size()) - r.global_evaluations;
+      if (o.progress)
+        std::printf("local stage (BOBYQA): %u evaluations, %s; best chi2 = %.5g\n", r.local_evaluations,
+                    r.local_termination.c_str(), r.evaluations[search.best()].chi2);
+    }
+
+    // χ² on a grid over the box.
+    void chi2_map(Search &search)
+    {
+      GrowthFitResult &r = search.r;
+      const unsigned int n = search.o.map_points;
+      r.map_log10_kb = grid(search.lower[0], search.upper[0], n);
+      r.map_log10_km = grid(search.lower[1], search.upper[1], n);
+      for (const double a : r.map_log10_kb)
+        for (const double b : r.map_log10_km)
+          r.map_chi2.push_back(search.evaluate(a, b, "map"));
+      if (search.o.progress)
+        std::printf("chi2 map: %u x %u points\n", n, n);
+    }
+
+    // The profile of χ² along log10 k_b (p = 0) or log10 k_m (p = 1): at each grid value, COBYLA
+    // over the other parameter from the best evaluation with that value (the map's, when there is one).
+    std::vector<ProfilePoint> profile(Search &search, const int p)
+    {
+      const GrowthFitOptions &o = search.o;
+      const GrowthFitResult &r = search.r;
+      const std::vector<double> &lower = search.lower, &upper = search.upper;
+      const int other = 1 - p;
+      const auto coordinate = [](const GrowthEvaluation &e, int i) { return i == 0 ? e.log10_kb : e.log10_km; };
+      const auto best_held = [&](double held) {
+        const GrowthEvaluation *best = nullptr;
+        for (const auto &e : r.evaluations)
+          if (e.error.empty() && coordinate(e, p) == held && (!best || e.chi2 < best->chi2))
+            best = &e;
+        return best;
+      };
+      std::vector<ProfilePoint> points;
+      for (const double held : grid(lower[p], upper[p], o.profile_points))
+        {
+          const GrowthEvaluation *start = best_held(held);
+          std::vector<double> y{coordinate(start ? *start : r.evaluations[search.best()], other)};
+          nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
+          cobyla.set_lower_bounds(lower[other]), cobyla.set_upper_bounds(upper[other]);
+          cobyla.set_initial_step(0.05 * (upper[other] - lower[other]));
+          cobyla.set_maxeval(25);
+          Stage stage{&search.evaluate, p == 0 ? "profile k_b" : "profile k_m", p, held};
+          run_stage(cobyla, y, stage, 10 * o.tolerance_decades);
+          const GrowthEvaluation *best = best_held(held);
+          points.push_back(best ? ProfilePoint{held, best->chi2, coordinate(*best, other)}
+                                : ProfilePoint{held, std::numeric_limits<double>::max(), y[0]});
+        }
+      // The best point belongs to both profiles: it brackets a minimum narrower than the grid.
+      const GrowthEvaluation &b = r.evaluations[search.best()];
+      points.push_back({coordinate(b, p), b.chi2, coordinate(b, other)});
+      std::sort(points.begin(), points.end(),
+                [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
+      if (o.progress)
+        std::printf("profile of chi2 along %s: %u points\n", p == 0 ? "k_b" : "k_m", o.profile_points);
+      return points;
+    }
+
+    // The estimate, its χ² terms and p-value, the profile sets, the range of the determined
+    // combination, the floor of the absolute objective, and what the data determine.
+    void summarise(GrowthFitResult &r, const GrowthModel &model, const GrowthTargets &targets, const GrowthFitOptions &o)
+    {
+      const GrowthEvaluation &b = r.evaluations[r.best];
+      if (!b.error.empty())
+        throw SolverFailure("growth fit: every evaluation failed; the first: " + r.evaluations.front().error);
+      r.terms = chi_square_terms(o.objective, b.control, b.gsk101, targets);
+      r.degrees_of_freedom = unsigned(r.terms.size()) - 2;
+      r.p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(r.degrees_of_freedom), b.chi2));
+      r.kb = profile_set(r.profile_kb, b.chi2);
+      r.km = profile_set(r.profile_km, b.chi2);
+      r.combination = growth_combination(model, std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km));
+      r.combination_lower = r.combination_upper = r.combination;
+      r.floor = std::numeric_limits<double>::max();
+      for (const auto &e : r.evaluations)
+        {
+          if (!e.error.empty())
+            {
+              ++r.failed;
+              continue;
+            }
+          r.resumed += e.resumed ? 1 : 0;
+          if (e.chi2 <= b.chi2 + chi_squared_95(1))
+            {
+              const double c = growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km));
+              r.combination_lower = std::min(r.combination_lower, c);
+              r.combination_upper = std::max(r.combination_upper, c);
+            }
+          r.gsk101_lateral_area_max = std::max(r.gsk101_lateral_area_max, e.gsk101[0]);
+          double lateral = 0;
+          for (const auto &t : chi_square_terms("absolute", e.control, e.gsk101, targets))
+            if (t.name.rfind("gsk101 lateral", 0) == 0)
+              lateral += t.value();
+          r.floor = std::min(r.floor, lateral);
+        }
+
+      std::ostringstream f;
+      f.precision(3);
+      if (o.objective == "absolute")
+        {
+          f << "chi2 floor: the GSK101 lateral epicondyle terms add at least " << r.floor
+            << " at every evaluated (k_b, k_m) (predicted GSK101 lateral area at most " << r.gsk101_lateral_area_max
+            << " R^2 against " << targets.gsk101[0].mean << " +- " << targets.gsk101[0].se
+            << " measured): no growth rate removes it; the treatment-effect objective does not have it";
+          r.findings.push_back(f.str());
+          f.str("");
+        }
+      if (!r.profile_kb.empty())
+        r.findings.push_back(describe("k_b", "1/s", r.kb));
+      if (!r.profile_km.empty())
+        r.findings.push_back(describe("k_m", "1/(kPa s)", r.km));
+      f << "the data determine S k_m/(1 + S k_b t_active) = " << r.combination << " 1/(kPa s) (S = "
+        << model.settings().horizon_cycles << " cycles, t_active = " << model.response().growth_window_s
+        << " s): " << r.combination_lower << " to " << r.combination_upper
+        << " over the evaluations within 3.84 of the minimum";
+      r.findings.push_back(f.str());
+    }
+  } // namespace
+
   GrowthFitResult fit_growth(const GrowthModel &model, const GrowthTargets &targets, const GrowthFitOptions &o,
                              EvaluationJournal *journal)
   {
     o.validate();
-    dealii::Timer timer;
     GrowthFitResult r;
     r.objective = o.objective;
     Evaluator evaluate(model, targets, o.objective, journal, o.progress, r.evaluations);
-    const std::vector<double> lower{o.log10_kb_min, o.log10_km_min}, upper{o.log10_kb_max, o.log10_km_max};
-    const auto best_index = [&]() {
-      std::size_t b = 0;
-      for (std::size_t k = 0; k < r.evaluations.size(); ++k)
-        if (r.evaluations[k].error.empty() &&
-            (!r.evaluations[b].error.empty() || r.evaluations[k].chi2 < r.evaluations[b].chi2))
-          b = k;
-      return b;
-    };
-    // NLopt's time limit of a stage (0: none)
-    const auto remaining = [&]() {
-      return std::isfinite(o.max_seconds) ? std::max(1e-3, o.max_seconds - timer.wall_time()) : 0.0;
-    };
-
-    // Global stage over the whole box, then the local one from its best point.
-    std::vector<double> x{0.5 * (lower[0] + upper[0]), 0.5 * (lower[1] + upper[1])};
+    Search search{o, r, evaluate, {o.log10_kb_min, o.log10_km_min}, {o.log10_kb_max, o.log10_km_max}, {}};
+    std::vector<double> x{0.5 * (search.lower[0] + search.upper[0]), 0.5 * (search.lower[1] + search.upper[1])};
     if (o.global_evaluations > 0)
-      {
-        nlopt::opt direct(nlopt::GN_DIRECT_L, 2);
-        direct.set_lower_bounds(lower), direct.set_upper_bounds(upper);
-        direct.set_maxeval(int(o.global_evaluations));
-        direct.set_maxtime(remaining());
-        Stage stage{&evaluate, "global"};
-        r.global_termination = run_stage(direct, x, stage, o.tolerance_decades);
-        r.global_evaluations = unsigned(r.evaluations.size());
-        if (o.progress)
-          std::printf("global stage (DIRECT-L): %u evaluations, %s; best chi2 = %.5g\n", r.global_evaluations,
-                      r.global_termination.c_str(), r.evaluations[best_index()].chi2);
-      }
-    if (o.local_evaluations > 0 && timer.wall_time() < o.max_seconds)
-      {
-        if (!r.evaluations.empty())
-          x = {r.evaluations[best_index()].log10_kb, r.evaluations[best_index()].log10_km};
-        nlopt::opt bobyqa(nlopt::LN_BOBYQA, 2);
-        bobyqa.set_lower_bounds(lower), bobyqa.set_upper_bounds(upper);
-        bobyqa.set_initial_step(std::vector<double>{0.05 * (upper[0] - lower[0]), 0.05 * (upper[1] - lower[1])});
-        bobyqa.set_maxeval(int(o.local_evaluations));
-        bobyqa.set_maxtime(remaining());
-        Stage stage{&evaluate, "local"};
-        r.local_termination = run_stage(bobyqa, x, stage, o.tolerance_decades);
-        r.local_evaluations = unsigned(r.evaluations.size()) - r.global_evaluations;
-        if (o.progress)
-          std::printf("local stage (BOBYQA): %u evaluations, %s; best chi2 = %.5g\n", r.local_evaluations,
-                      r.local_termination.c_str(), r.evaluations[best_index()].chi2);
-      }
-
-    // The χ² map, then the profiles (each point a 1-D search from the best map point of its row).
+      global_stage(search, x);
+    if (o.local_evaluations > 0 && search.timer.wall_time() < o.max_seconds)
+      local_stage(search, x);
     if (o.map_points > 0)
+      chi2_map(search);
+    if (o.profile_points > 0)
       {
-        r.map_log10_kb = grid(lower[0], upper[0], o.map_points);
-        r.map_log10_km = grid(lower[1], upper[1], o.map_points);
-        for (const double a : r.map_log10_kb)
-          for (const double b : r.map_log10_km)
-            r.map_chi2.push_back(evaluate(a, b, "map"));
-        if (o.progress)
-          std::printf("chi2 map: %u x %u points\n", o.map_points, o.map_points);
+        r.profile_kb = profile(search, 0);
+        r.profile_km = profile(search, 1);
       }
-    // log10 k_b (i = 0) or log10 k_m (i = 1) of an evaluation, and the best one with parameter i at `held`.
-    const auto coordinate = [](const GrowthEvaluation &e, int i) { return i == 0 ? e.log10_kb : e.log10_km; };
-    const auto best_held = [&](int i, double held) {
-      const GrowthEvaluation *best = nullptr;
-      for (const auto &e : r.evaluations)
-        if (e.error.empty() && coordinate(e, i) == held && (!best || e.chi2 < best->chi2))
-          best = &e;
-      return best;
-    };
-    for (int p = 0; p < 2 && o.profile_points > 0; ++p)
-      {
-        const int other = 1 - p;
-        auto &profile = p == 0 ? r.profile_kb : r.profile_km;
-        for (const double held : grid(lower[p], upper[p], o.profile_points))
-          {
-            const GrowthEvaluation *start = best_held(p, held);
-            std::vector<double> y{coordinate(start ? *start : r.evaluations[best_index()], other)};
-            nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
-            cobyla.set_lower_bounds(lower[other]), cobyla.set_upper_bounds(upper[other]);
-            cobyla.set_initial_step(0.05 * (upper[other] - lower[other]));
-            cobyla.set_maxeval(25);
-            Stage stage{&evaluate, p == 0 ? "profile k_b" : "profile k_m", p, held};
-            run_stage(cobyla, y, stage, 10 * o.tolerance_decades);
-            const GrowthEvaluation *best = best_held(p, held);
-            profile.push_back(best ? ProfilePoint{held, best->chi2, coordinate(*best, other)}
-                                   : ProfilePoint{held, std::numeric_limits<double>::max(), y[0]});
-          }
-        // The best point belongs to both profiles: it brackets a minimum narrower than the grid.
-        const GrowthEvaluation &b = r.evaluations[best_index()];
-        profile.push_back({coordinate(b, p), b.chi2, coordinate(b, other)});
-        std::sort(profile.begin(), profile.end(),
-                  [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
-        if (o.progress)
-          std::printf("profile of chi2 along %s: %u points\n", p == 0 ? "k_b" : "k_m", o.profile_points);
-      }
-
-    // The estimate and what the data determine.
-    r.best = best_index();
+    r.best = search.best();
+    summarise(r, model, targets, o);
     const GrowthEvaluation &b = r.evaluations[r.best];
-    if (!b.error.empty())
-      throw SolverFailure("growth fit: every evaluation failed; the first: " + r.evaluations.front().error);
-    r.terms = chi_square_terms(o.objective, b.control, b.gsk101, targets);
-    r.degrees_of_freedom = unsigned(r.terms.size()) - 2;
-    r.p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(r.degrees_of_freedom), b.chi2));
-    r.kb = interval(r.profile_kb, b.chi2);
-    r.km = interval(r.profile_km, b.chi2);
-    const double kb = std::pow(10.0, b.log10_kb), km = std::pow(10.0, b.log10_km);
-    r.combination = growth_combination(model, kb, km);
-    r.combination_lower = r.combination_upper = r.combination;
-    r.floor = std::numeric_limits<double>::max();
-    for (const auto &e : r.evaluations)
-      {
-        if (!e.error.empty())
-          {
-            ++r.failed;
-            continue;
-          }
-        r.resumed += e.resumed ? 1 : 0;
-        if (e.chi2 <= b.chi2 + delta_chi2_95)
-          {
-            const double c = growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km));
-            r.combination_lower = std::min(r.combination_lower, c);
-            r.combination_upper = std::max(r.combination_upper, c);
-          }
-        r.gsk101_lateral_area_max = std::max(r.gsk101_lateral_area_max, e.gsk101[0]);
-        const auto terms = chi_square_terms("absolute", e.control, e.gsk101, targets);
-        double lateral = 0;
-        for (const auto &t : terms)
-          if (t.name.rfind("gsk101 lateral", 0) == 0)
-            lateral += t.value();
-        r.floor = std::min(r.floor, lateral);
-      }
-
-    std::ostringstream f;
-    f.precision(3);
-    if (o.objective == "absolute")
-      {
-        f << "chi2 floor: the GSK101 lateral epicondyle terms add at least " << r.floor
-          << " at every evaluated (k_b, k_m) (predicted GSK101 lateral area at most " << r.gsk101_lateral_area_max
-          << " R^2 against " << targets.gsk101[0].mean << " +- " << targets.gsk101[0].se
-          << " measured): no growth rate removes it; the treatment-effect objective does not have it";
-        r.findings.push_back(f.str());
-        f.str("");
-      }
-    if (!r.profile_kb.empty())
-      r.findings.push_back(describe("k_b", "1/s", r.kb));
-    if (!r.profile_km.empty())
-      r.findings.push_back(describe("k_m", "1/(kPa s)", r.km));
-    f << "the data determine S k_m/(1 + S k_b t_active) = " << r.combination << " 1/(kPa s) (S = "
-      << model.settings().horizon_cycles << " cycles, t_active = " << model.response().growth_window_s
-      << " s): " << r.combination_lower << " to " << r.combination_upper
-      << " over the evaluations within 3.84 of the minimum";
-    r.findings.push_back(f.str());
-
-    r.best_prediction = model.predict(kb, km);
-    r.seconds = timer.wall_time();
+    r.best_prediction = model.predict(std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km));
+    r.seconds = search.timer.wall_time();
     return r;
   }
 } // namespace jointcal

@@ -6,6 +6,7 @@
 // Every evaluation goes through the journal, so a resumed fit repeats none.
 
 #include "inverse/EvaluationJournal.h"
+#include "inverse/ProfileLikelihood.h"
 #include "inverse/humerus/GrowthModel.h"
 #include "inverse/humerus/GrowthObjective.h"
 
@@ -47,13 +48,6 @@ namespace jointcal
     double log10_value, chi2, log10_other; // the profiled parameter, min χ² over the other, where
   };
 
-  // The 95 % profile interval {χ² ≤ χ²_min + 3.84} of a parameter (log10), and whether it reaches a bound.
-  struct ProfileInterval
-  {
-    double lower = 0, upper = 0;
-    bool open_below = false, open_above = false;
-  };
-
   struct GrowthFitResult
   {
     std::string objective;
@@ -67,7 +61,7 @@ namespace jointcal
 
     std::vector<double> map_log10_kb, map_log10_km, map_chi2; // map_chi2[i * n_km + j]
     std::vector<ProfilePoint> profile_kb, profile_km;
-    ProfileInterval kb, km;                      // log10 [1/s], log10 [1/(kPa·s)]
+    ProfileLikelihood kb, km;                    // 95 % sets {χ² ≤ χ²_min + 3.84}: log10 [1/s], log10 [1/(kPa·s)]
 
     double combination = 0;                      // S·k_m/(1 + S·k_b·t_active) at the best point [1/(kPa·s)]
     double combination_lower = 0, combination_upper = 0; // over the evaluations within the 95 % region

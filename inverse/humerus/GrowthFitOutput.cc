@@ -191,9 +191,9 @@ namespace jointcal
       s.set_attribute("combination_lower_per_kPa_s", r.combination_lower);
       s.set_attribute("combination_upper_per_kPa_s", r.combination_upper);
       s.set_attribute("floor", r.floor);
-      for (const auto &[name, i] : {std::pair<std::string, ProfileInterval>{"kb", r.kb}, {"km", r.km}})
+      for (const auto &[name, i] : {std::pair<std::string, ProfileLikelihood>{"kb", r.kb}, {"km", r.km}})
         {
-          s.set_attribute("log10_" + name + "_lower95", i.lower), s.set_attribute("log10_" + name + "_upper95", i.upper);
+          s.set_attribute("log10_" + name + "_lower95", i.lower()), s.set_attribute("log10_" + name + "_upper95", i.upper());
           s.set_attribute(name + "_open_below", i.open_below ? 1u : 0u);
           s.set_attribute(name + "_open_above", i.open_above ? 1u : 0u);
         }
@@ -264,8 +264,8 @@ namespace jointcal
                          {"control_measured", in.targets.control[k].mean},
                          {"gsk101_predicted", b.gsk101[k]},
                          {"gsk101_measured", in.targets.gsk101[k].mean}});
-    const auto interval = [](const ProfileInterval &i, bool have) {
-      return have ? json{{"lower", std::pow(10.0, i.lower)}, {"upper", std::pow(10.0, i.upper)},
+    const auto interval = [](const ProfileLikelihood &i, bool have) {
+      return have ? json{{"lower", std::pow(10.0, i.lower())}, {"upper", std::pow(10.0, i.upper())},
                          {"open_below", i.open_below}, {"open_above", i.open_above}}
                   : json();
     };

@@ -4,8 +4,15 @@
 #include "inverse/EvaluationPool.h"
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
 
 namespace jointcal
 {
@@ -67,6 +74,46 @@ namespace jointcal
                   c.factorisations, c.max_displacement_um);
       std::fflush(stdout);
     }
+
+    // Runs run(0 .. n−1) concurrently, one cycle per core (a cycle gains nothing from a second
+    // thread: BENCHMARKS.md), journaling each record as soon as it is done. The first failure is
+    // rethrown once every running cycle has ended; no cycle starts after it.
+    std::vector<json> run_on_threads(const std::size_t n, const std::function<json(std::size_t)> &run,
+                                     EvaluationJournal *journal)
+    {
+      std::vector<json> records(n);
+      std::mutex done;
+      std::atomic<std::size_t> next{0};
+      std::exception_ptr failure;
+      const auto work = [&]() {
+        for (std::size_t i = next++; i < n; i = next++)
+          try
+            {
+              json record = run(i);
+              const std::lock_guard<std::mutex> lock(done);
+              if (journal)
+                journal->append(record);
+              records[i] = std::move(record);
+            }
+          catch (...)
+            {
+              const std::lock_guard<std::mutex> lock(done);
+              if (!failure)
+                failure = std::current_exception();
+              next = n;
+            }
+      };
+      const std::size_t threads = std::min<std::size_t>(n, dealii::MultithreadInfo::n_cores());
+      std::vector<std::thread> pool;
+      for (std::size_t t = 1; t < threads; ++t)
+        pool.emplace_back(work);
+      work();
+      for (auto &t : pool)
+        t.join();
+      if (failure)
+        std::rethrow_exception(failure);
+      return records;
+    }
   } // namespace
 
   GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
@@ -115,13 +162,8 @@ namespace jointcal
     std::vector<json> records;
     if (spread)
       records = spread_over_ranks(missing.size(), run);
-    else // one by one, each journaled as soon as it is done
-      for (std::size_t i = 0; i < missing.size(); ++i)
-        {
-          records.push_back(run(i));
-          if (journal)
-            journal->append(records.back());
-        }
+    else
+      records = run_on_threads(missing.size(), run, journal);
     for (std::size_t i = 0; i < missing.size(); ++i)
       {
         if (journal && spread)

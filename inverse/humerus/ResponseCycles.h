@@ -3,7 +3,7 @@
 // no growth, biological growth only (k_b) and mechanical growth only (k_m), at reference rates.
 // Each finished cycle is journaled, so a resumed fit reads it back instead of solving it again.
 // With over_ranks, the cycles still to run are spread over the MPI ranks (every rank must call)
-// and every rank gets all three; without, this rank runs them all.
+// and every rank gets all three; without, this rank runs them all, concurrently on its cores.
 
 #include "forward/humerus/GrowthResponse.h"
 #include "inverse/EvaluationJournal.h"

@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <memory>
 #include <numeric>
-#include <tuple>
+#include <optional>
 
 namespace jointcal
 {
@@ -34,42 +34,6 @@ namespace jointcal
     };
 
     ProfileState state_of(const PermeabilityProblem &p, double rss) { return {{{p.theta[0], p.theta[1], p.theta[2]}}, p.scales, rss}; }
-
-    // "unimodal" when the profile (x increasing) rises from its minimum outwards, falling nowhere by
-    // more than half a residual variance s² (or 1e-9 of its range when s² is 0); else where its
-    // second valley is and how high it lies above the minimum, in units of s² (the 95 % set ends at
-    // χ²₁(0.95) = 3.84). A valley more than 100 s² above the minimum is far outside any confidence
-    // set: the profile is then called unimodal near its minimum, and the valley is named.
-    std::string profile_shape(const std::vector<double> &x, const std::vector<double> &y, const double s2)
-    {
-      const std::size_t m = std::min_element(y.begin(), y.end()) - y.begin();
-      const double range = *std::max_element(y.begin(), y.end()) - y[m];
-      const double tolerance = std::max(0.5 * s2, 1e-9 * range), unit = s2 > 0 ? s2 : 1.0;
-      auto valley = [&](long step) -> std::pair<long, double> {
-        double highest = y[m];
-        for (long j = long(m) + step; j >= 0 && j < long(y.size()); j += step)
-          {
-            if (y[j] < highest - tolerance)
-              {
-                long low = j;
-                while (low + step >= 0 && low + step < long(y.size()) && y[low + step] <= y[low])
-                  low += step;
-                return {low, (y[low] - y[m]) / unit};
-              }
-            highest = std::max(highest, y[j]);
-          }
-        return {-1, 0.0};
-      };
-      auto [low, height] = valley(1);
-      if (low < 0)
-        std::tie(low, height) = valley(-1);
-      if (low < 0)
-        return "unimodal";
-      char text[240];
-      std::snprintf(text, sizeof text, "%s a second valley at log10 K0 = %.3f, %.3g residual variances above the minimum",
-                    height > 100 ? "unimodal near its minimum; far from it" : "not unimodal:", x[low], height);
-      return text;
-    }
 
     // Point i of n evenly spaced over [lo, hi] (the start scan and the profile grid).
     double grid_point(double lo, double hi, unsigned int n, unsigned int i) { return lo + (hi - lo) * i / (n - 1); }
@@ -159,44 +123,350 @@ namespace jointcal
       throw InputError("option --profile-points: 0 (no profile) or at least 3");
   }
 
+
+  namespace
+  {
+    // The stages of fit_permeability, in order.
+
+    void check_start(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
+                     const PermeabilityFitOptions &o)
+    {
+      o.validate();
+      start.validate();
+      if (curves.empty())
+        throw InputError("fit-permeability: no curves to fit");
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          const double v = std::log10(k == 0 ? start.initial_permeability : k == 1 ? start.shear_modulus : start.lame_lambda);
+          if (v < o.log10_bounds[k][0] || v > o.log10_bounds[k][1])
+            throw InputError(std::string("start value of ") + parameter_names[k] + " lies outside its bounds");
+        }
+    }
+
+    // Start from the best point of a coarse scan over log10 K0: the objective is not convex in it.
+    void start_from_scan(PermeabilityProblem &p, const PermeabilityFitOptions &o)
+    {
+      const double initial[3] = {p.theta[0], p.theta[1], p.theta[2]};
+      const std::vector<double> initial_scales = p.scales;
+      double best = INFINITY, best_value = initial[0];
+      for (unsigned int i = 0; i < o.scan_points; ++i)
+        {
+          const double v = grid_point(o.log10_bounds[0][0], o.log10_bounds[0][1], o.scan_points, i);
+          const double rss = p.rss_at_log10_K0(v, initial, initial_scales, o);
+          if (rss < best)
+            best = rss, best_value = v;
+        }
+      std::copy(initial, initial + 3, p.theta);
+      p.theta[0] = best_value;
+      p.scales = initial_scales;
+      if (o.progress)
+        std::fprintf(stderr, "  start scan over log10 K0 in [%g, %g]: best %.2f\n", o.log10_bounds[0][0],
+                     o.log10_bounds[0][1], best_value);
+    }
+
+    // The profile of the residual sum of squares over log10 K0 across its bounds, the other free
+    // blocks refitted at each point, and its 95 % confidence set, where it stays below
+    // RSS_min + s² χ²₁(0.95), each end located by bisection between grid points. The set may have
+    // several pieces: a normalised curve cannot tell a tissue that stays undrained from one that
+    // drains early in the ramp. The problem is left at the optimum.
+    struct K0Profile
+    {
+      std::vector<double> grid_log10_K0, grid_rss; // the grid alone
+      ProfileLikelihood set;                       // the grid and the optimum
+      double low = 0, high = 0;                    // the set's ends, the optimum included
+      bool open_low = false, open_high = false;    // the set reaches a bound
+    };
+
+    K0Profile profile_log10_K0(PermeabilityProblem &p, const FitStatistics &s, const PermeabilityFitOptions &o)
+    {
+      const ProfileState best = state_of(p, s.rss);
+      // Smooth by construction: the grid is swept outwards from the optimum, each point refitted
+      // from its neighbour's optimum and from the global one, the better kept (the inner refit
+      // has other minima when mu or lambda is free; with only peak factors it is convex).
+      const bool two_starts = is_free(o, 1) || is_free(o, 2);
+      auto profile_at = [&](double v, const ProfileState &neighbour) {
+        ProfileState a = state_of(p, p.rss_at_log10_K0(v, neighbour.theta.data(), neighbour.scales, o));
+        if (two_starts)
+          {
+            const ProfileState b = state_of(p, p.rss_at_log10_K0(v, best.theta.data(), best.scales, o));
+            if (b.rss < a.rss)
+              a = b;
+          }
+        return a;
+      };
+      const double lo = o.log10_bounds[0][0], hi = o.log10_bounds[0][1];
+      K0Profile r;
+      std::vector<ProfileState> grid(o.profile_points);
+      std::vector<double> &x = r.grid_log10_K0;
+      unsigned int nearest = 0;
+      for (unsigned int i = 0; i < o.profile_points; ++i)
+        {
+          x.push_back(grid_point(lo, hi, o.profile_points, i));
+          if (std::abs(x[i] - best.theta[0]) < std::abs(x[nearest] - best.theta[0]))
+            nearest = i;
+        }
+      for (unsigned int i = nearest; i < o.profile_points; ++i)
+        grid[i] = profile_at(x[i], i == nearest ? best : grid[i - 1]);
+      for (unsigned int i = nearest; i-- > 0;)
+        grid[i] = profile_at(x[i], grid[i + 1]);
+      for (const auto &g : grid)
+        r.grid_rss.push_back(g.rss);
+
+      // The optimum joins the grid, so that a valley narrower than the grid spacing is not missed.
+      const std::size_t after = std::upper_bound(x.begin(), x.end(), best.theta[0]) - x.begin();
+      std::vector<ProfileState> states = grid;
+      states.insert(states.begin() + long(after), best);
+      std::vector<double> xs = x, y = r.grid_rss;
+      xs.insert(xs.begin() + long(after), best.theta[0]);
+      y.insert(y.begin() + long(after), best.rss);
+      auto bisect = [&](std::size_t inside, std::size_t outside, double threshold) {
+        double in = xs[inside], out = xs[outside];
+        for (unsigned int i = 0; i < 30 && std::abs(out - in) > 1e-4; ++i)
+          {
+            const double mid = 0.5 * (in + out);
+            (profile_at(mid, states[inside]).rss > threshold ? out : in) = mid;
+          }
+        return 0.5 * (in + out);
+      };
+      r.set = profile_likelihood(xs, y, s.rss, s.residual_variance * chi_squared_95(1), bisect);
+      r.low = std::min(r.set.lower(), best.theta[0]);
+      r.high = std::max(r.set.upper(), best.theta[0]);
+      r.open_low = r.low <= lo, r.open_high = r.high >= hi;
+      std::copy(best.theta.begin(), best.theta.end(), p.theta);
+      p.scales = best.scales;
+      return r;
+    }
+
+    // The free parameters' estimates: covariance intervals, or K0's profile set where the
+    // linearised interval is not honest (an optimum at a bound, or not near-quadratic).
+    std::vector<ParameterEstimate> free_estimates(const PermeabilityProblem &p, const FitStatistics &s,
+                                                  const K0Profile *profile, const PermeabilityFitOptions &o)
+    {
+      std::vector<ParameterEstimate> estimates;
+      for (unsigned int k = 0, column = 0; k < 3; ++k)
+        {
+          if (!is_free(o, k))
+            continue;
+          const double v = p.theta[k], h = s.half_width(column);
+          ParameterEstimate e{parameter_names[k], parameter_units[k], std::pow(10.0, v), std::pow(10.0, v - h),
+                              std::pow(10.0, v + h), s.determined[column], false, "covariance"};
+          e.at_bound = std::abs(v - o.log10_bounds[k][0]) < 1e-6 || std::abs(v - o.log10_bounds[k][1]) < 1e-6;
+          if (!e.determined)
+            e.interval = "not determined", e.lower = 0, e.upper = INFINITY;
+          if (k == 0 && e.determined && profile)
+            {
+              const K0Profile &q = *profile;
+              const double width_ratio = (q.high - q.low) / (2 * h);
+              const bool pieces = q.set.pieces.size() > 1;
+              if (e.at_bound || q.open_low || q.open_high || pieces || width_ratio < 0.5 || width_ratio > 2.0 ||
+                  !std::isfinite(h))
+                {
+                  e.interval = std::string("profile") + (q.open_low ? ", reaches the lower bound" : "") +
+                               (q.open_high ? ", reaches the upper bound" : "") + (pieces ? ", not connected" : "");
+                  e.lower = std::pow(10.0, q.low);
+                  e.upper = std::pow(10.0, q.high);
+                }
+            }
+          estimates.push_back(e);
+          ++column;
+        }
+      return estimates;
+    }
+
+    // Derived quantities k = K0/μ_f, ν and D, with delta-method intervals in the free log10 parameters.
+    void add_derived_estimates(std::vector<ParameterEstimate> &estimates, const MaterialParameters &m,
+                               const FitStatistics &s, const PermeabilityFitOptions &o)
+    {
+      auto gradient = [&](const double dK0, const double dmu, const double dlambda) {
+        Eigen::VectorXd g = Eigen::VectorXd::Zero(s.estimate.size());
+        const double d[3] = {dK0, dmu, dlambda};
+        for (unsigned int k = 0, column = 0; k < 3; ++k)
+          if (is_free(o, k))
+            g(column++) = d[k];
+        return g;
+      };
+      const double mu = m.shear_modulus, lambda = m.lame_lambda, H = lambda + 2 * mu;
+      ParameterEstimate k = estimates.front().name == "K0" ? estimates.front()
+                                                           : derived("K0", "um^2", m.initial_permeability, gradient(1, 0, 0), s, true);
+      k.name = "k = K0/mu_f", k.unit = "um^4/(nN s)";
+      k.value /= m.fluid_viscosity, k.lower /= m.fluid_viscosity, k.upper /= m.fluid_viscosity;
+      estimates.push_back(k);
+      if (is_free(o, 0) && !is_free(o, 1) && !is_free(o, 2))
+        {
+          // D ∝ K0 when μ and λ are fixed: D has K0's interval, however that was found.
+          ParameterEstimate d = estimates.front();
+          const double f = m.consolidation_coefficient() / m.initial_permeability;
+          d.name = "D = (lambda + 2 mu) K0/mu_f", d.unit = "um^2/s";
+          d.value *= f, d.lower *= f, d.upper *= f;
+          estimates.push_back(d);
+          return;
+        }
+      const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
+      estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
+      estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
+                                  gradient(1, 2 * mu / H, lambda / H), s, true));
+    }
+
+    // Fitted curves with their measured relaxation; the largest |∂r/∂log10 K0| of any sample.
+    std::vector<CurveFit> fitted_curves(const std::vector<IndentationCurve> &curves, const PermeabilityProblem &p,
+                                        const Eigen::VectorXd &r, const Eigen::MatrixXd &J, bool K0_free,
+                                        double &max_sensitivity)
+    {
+      std::vector<CurveFit> fits;
+      std::size_t row = 0;
+      for (std::size_t c = 0; c < curves.size(); ++c)
+        {
+          const IndentationCurve &curve = curves[c];
+          CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), curve.source, curve.format, curve.prepared, {}};
+          for (std::size_t i = curve.contact; i < curve.time_s.size(); ++i, ++row)
+            {
+              const double data = curve.force_nN[i] / curve.peak_force_nN;
+              f.time_s.push_back(curve.time_s[i]);
+              f.data.push_back(data);
+              f.model.push_back(data + r(Eigen::Index(row)));
+              if (K0_free)
+                max_sensitivity = std::max(max_sensitivity, std::abs(J(Eigen::Index(row), 0)));
+            }
+          fits.push_back(f);
+        }
+      return fits;
+    }
+
+    // What the detected contact points add to the uncertainty: per curve, and a warning where it
+    // exceeds the statistical half-width.
+    void add_contact_point_effect(PermeabilityFitResult &result, const std::vector<IndentationCurve> &curves,
+                                  const PermeabilityProblem &p, const Eigen::VectorXd &r, const Eigen::MatrixXd &J,
+                                  const PermeabilityFitOptions &o)
+    {
+      const FitStatistics &s = result.statistics;
+      const std::vector<std::vector<double>> effect = contact_point_effect(curves, p, r, J, result.material, o);
+      for (std::size_t c = 0; c < curves.size(); ++c)
+        {
+          result.curves[c].contact_effect_log10 = effect[c];
+          for (std::size_t k = 0; k < effect[c].size(); ++k)
+            if (std::abs(effect[c][k]) > s.half_width(Eigen::Index(k)))
+              {
+                char w[400];
+                std::snprintf(w, sizeof w,
+                              "curve %s: the contact point's uncertainty (+-%.2g um, baseline +-%.2g uN, 95 %%) moves %s by "
+                              "+-%.2g decades, more than its statistical 95 %% half-width (%.2g decades), which covers the "
+                              "force noise only",
+                              curves[c].name.c_str(), curves[c].prepared.contact_estimate->uncertainty_um,
+                              1e-3 * curves[c].prepared.contact_estimate->baseline_uncertainty_nN, p.free_names[k].c_str(),
+                              effect[c][k], s.half_width(Eigen::Index(k)));
+                result.warnings.push_back(w);
+              }
+        }
+    }
+
+    // Lag-1 autocorrelation of each curve's residuals: near 0 for noise, near 1 when the model misses the shape.
+    void warn_of_correlated_residuals(PermeabilityFitResult &result)
+    {
+      for (const auto &f : result.curves)
+        {
+          double num = 0, den = 0;
+          for (std::size_t i = 0; i < f.data.size(); ++i)
+            {
+              const double e = f.model[i] - f.data[i];
+              den += e * e;
+              if (i > 0)
+                num += e * (f.model[i - 1] - f.data[i - 1]);
+            }
+          const double rho = den > 0 ? num / den : 0;
+          if (rho > 0.5)
+            {
+              char w[320];
+              std::snprintf(w, sizeof w,
+                            "curve %s: the residuals are correlated (lag-1 autocorrelation %.2f): the model misses the "
+                            "curve's shape, and the intervals, which assume independent noise, omit that model error",
+                            f.name.c_str(), rho);
+              result.warnings.push_back(w);
+            }
+        }
+    }
+
+    void warn_of_rank_deficiency(PermeabilityFitResult &result, const PermeabilityFitOptions &o)
+    {
+      const FitStatistics &s = result.statistics;
+      if (s.rank == s.estimate.size())
+        return;
+      std::string w = "rank-deficient fit: the curves determine " + std::to_string(s.rank) + " of " +
+                      std::to_string(s.estimate.size()) + " free parameters; undetermined direction:";
+      for (const auto &u : result.undetermined)
+        w += " [" + u + "]";
+      if (!o.absolute_force)
+        w += "; peak-normalised curves determine only nu and D = (lambda + 2 mu) K0/mu_f, fit absolute forces "
+             "(--absolute) to determine mu";
+      result.warnings.push_back(w);
+    }
+
+    // How well the curves identify K0, against the noise and against the model's own accuracy; K0's
+    // interval widened by the shift a model error would cause.
+    void assess_K0(PermeabilityFitResult &result, const K0Profile *profile, const PermeabilityFitOptions &o)
+    {
+      ParameterEstimate &k = result.estimates.front();
+      const double decades = std::log10(k.upper / k.lower);
+      if (k.interval != "covariance" || decades > 1.0)
+        {
+          double relaxation = 0;
+          for (const auto &f : result.curves)
+            relaxation = std::max(relaxation, f.hold_relaxation);
+          const bool open_low = profile && profile->open_low, open_high = profile && profile->open_high;
+          char w[512];
+          std::snprintf(w, sizeof w,
+                        "K0 is weakly identified by these curves: the 95 %% confidence set of log10 K0 spans [%.2f, %.2f]%s%s "
+                        "(%.1f decades)%s; the measured hold relaxes by %.2g %% of the peak and the model curve moves by "
+                        "at most %.2g %% of the peak per decade of K0, against a residual SD of %.2g %%",
+                        std::log10(k.lower), std::log10(k.upper), open_low ? ", reaching the lower bound" : "",
+                        open_high ? ", reaching the upper bound" : "", decades,
+                        pieces_text(profile ? profile->set.pieces : std::vector<std::pair<double, double>>{}).c_str(),
+                        100 * relaxation, 100 * result.max_sensitivity, 100 * std::sqrt(result.statistics.residual_variance));
+          result.warnings.push_back(w);
+        }
+      if (k.at_bound)
+        result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
+      // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).
+      const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.005 : 0.02);
+      const double shift = result.max_sensitivity > 0 ? accuracy / result.max_sensitivity : INFINITY;
+      k.lower_with_model = k.lower * std::pow(10.0, -shift);
+      k.upper_with_model = k.upper * std::pow(10.0, shift);
+      if (shift > std::max(0.3, 0.5 * decades))
+        {
+          char w[480];
+          std::snprintf(w, sizeof w,
+                        "K0 is weakly identified: the curve moves by at most %.2g %% of the peak per decade of K0, so a "
+                        "model error of %.2g %% of the peak (the %s model's accuracy) moves log10 K0 by about %.2g "
+                        "decades, more than its statistical interval (%.2g decades)",
+                        100 * result.max_sensitivity, 100 * accuracy, o.model.c_str(), shift, decades);
+          result.warnings.push_back(w);
+        }
+    }
+
+    void warn_of_viscosity(PermeabilityFitResult &result)
+    {
+      const MaterialParameters &m = result.material;
+      const double ratio = m.fluid_viscosity / water_viscosity;
+      if (ratio <= 10 && ratio >= 0.1)
+        return;
+      char w[384];
+      std::snprintf(w, sizeof w,
+                    "assumed fluid viscosity mu_f = %.3g kPa s is %.2g x water's at 25 C (8.9e-7 kPa s): the data "
+                    "determine only k = K0/mu_f, and K0 is reported for that mu_f",
+                    m.fluid_viscosity, ratio);
+      result.warnings.push_back(w);
+    }
+  } // namespace
+
   PermeabilityFitResult fit_permeability(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
                                          const PermeabilityFitOptions &o)
   {
-    o.validate();
-    start.validate();
-    if (curves.empty())
-      throw InputError("fit-permeability: no curves to fit");
-    for (unsigned int k = 0; k < 3; ++k)
-      {
-        const double v = std::log10(k == 0 ? start.initial_permeability : k == 1 ? start.shear_modulus : start.lame_lambda);
-        if (v < o.log10_bounds[k][0] || v > o.log10_bounds[k][1])
-          throw InputError(std::string("start value of ") + parameter_names[k] + " lies outside its bounds");
-      }
+    check_start(curves, start, o);
     const auto clock = std::chrono::steady_clock::now();
     PermeabilityFitResult result;
     PermeabilityProblem p(curves, start, o);
-
-    // Start from the best point of a coarse scan over log10 K0: the objective is not convex in it.
     const bool K0_free = is_free(o, 0);
     if (K0_free && o.scan_points > 1)
-      {
-        const double initial[3] = {p.theta[0], p.theta[1], p.theta[2]};
-        const std::vector<double> initial_scales = p.scales;
-        double best = INFINITY, best_value = initial[0];
-        for (unsigned int i = 0; i < o.scan_points; ++i)
-          {
-            const double v = grid_point(o.log10_bounds[0][0], o.log10_bounds[0][1], o.scan_points, i);
-            const double rss = p.rss_at_log10_K0(v, initial, initial_scales, o);
-            if (rss < best)
-              best = rss, best_value = v;
-          }
-        std::copy(initial, initial + 3, p.theta);
-        p.theta[0] = best_value;
-        p.scales = initial_scales;
-        if (o.progress)
-          std::fprintf(stderr, "  start scan over log10 K0 in [%g, %g]: best %.2f\n", o.log10_bounds[0][0],
-                       o.log10_bounds[0][1], best_value);
-      }
+      start_from_scan(p, o);
 
     Progress progress(p, o.progress, result.iterations);
     const ceres::Solver::Summary summary = p.solve(o, &progress);
@@ -204,6 +474,7 @@ namespace jointcal
     result.converged = summary.termination_type == ceres::CONVERGENCE;
     result.evaluations = unsigned(summary.num_residual_evaluations);
 
+    // The uncertainty at the optimum, and what the curves determine.
     Eigen::VectorXd r;
     Eigen::MatrixXd J;
     p.evaluate(r, &J);
@@ -216,278 +487,33 @@ namespace jointcal
       result.determined.push_back(s.combination(k));
     for (Eigen::Index k = s.rank; k < estimate.size(); ++k)
       result.undetermined.push_back(s.combination(unsigned(k)));
-
-    // The fitted material.
     MaterialParameters &m = result.material = start;
     m.initial_permeability = std::pow(10.0, p.theta[0]);
     m.shear_modulus = std::pow(10.0, p.theta[1]);
     m.lame_lambda = std::pow(10.0, p.theta[2]);
 
-    // Profile of the objective over log10 K0 across its bounds (the other free blocks refitted at each
-    // point). The 95 % confidence set is where it stays below RSS_min + s² χ²₁(0.95); its ends are
-    // located by bisection between grid points. The set may have several pieces: a normalised curve
-    // cannot tell a tissue that stays undrained from one that drains early in the ramp.
-    double profile_low = p.theta[0], profile_high = p.theta[0];
-    bool open_low = false, open_high = false;
-    std::vector<std::pair<double, double>> pieces;
+    std::optional<K0Profile> profile;
     if (K0_free && o.profile_points > 0)
       {
-        const ProfileState best = state_of(p, s.rss);
-        // Smooth by construction: the grid is swept outwards from the optimum, each point refitted
-        // from its neighbour's optimum and from the global one, the better kept (the inner refit
-        // has other minima when mu or lambda is free; with only peak factors it is convex).
-        const bool two_starts = is_free(o, 1) || is_free(o, 2);
-        auto profile_at = [&](double v, const ProfileState &neighbour) {
-          ProfileState a = state_of(p, p.rss_at_log10_K0(v, neighbour.theta.data(), neighbour.scales, o));
-          if (two_starts)
-            {
-              const ProfileState b = state_of(p, p.rss_at_log10_K0(v, best.theta.data(), best.scales, o));
-              if (b.rss < a.rss)
-                a = b;
-            }
-          return a;
-        };
-        const double lo = o.log10_bounds[0][0], hi = o.log10_bounds[0][1];
-        std::vector<ProfileState> grid(o.profile_points);
-        std::vector<double> x(o.profile_points);
-        unsigned int nearest = 0;
-        for (unsigned int i = 0; i < o.profile_points; ++i)
-          {
-            x[i] = grid_point(lo, hi, o.profile_points, i);
-            if (std::abs(x[i] - best.theta[0]) < std::abs(x[nearest] - best.theta[0]))
-              nearest = i;
-          }
-        for (unsigned int i = nearest; i < o.profile_points; ++i)
-          grid[i] = profile_at(x[i], i == nearest ? best : grid[i - 1]);
-        for (unsigned int i = nearest; i-- > 0;)
-          grid[i] = profile_at(x[i], grid[i + 1]);
-        // The optimum joins the grid, so that a valley narrower than the grid spacing is not missed.
-        std::vector<std::pair<double, std::size_t>> order;
-        for (std::size_t i = 0; i < grid.size(); ++i)
-          {
-            result.profile_log10_K0.push_back(x[i]);
-            result.profile_rss.push_back(grid[i].rss);
-            order.emplace_back(x[i], i);
-          }
-        grid.push_back(best);
-        order.emplace_back(best.theta[0], grid.size() - 1);
-        std::sort(order.begin(), order.end());
-        std::vector<double> xs, y;
-        for (const auto &[v, k] : order)
-          xs.push_back(v), y.push_back(grid[k].rss);
-        const double t = result.profile_threshold =
-          std::min(s.rss, *std::min_element(y.begin(), y.end())) + s.residual_variance * chi_squared_95(1);
-        auto crossing = [&](std::size_t inside, double outside) {
-          const ProfileState &start = grid[order[inside].second];
-          double in = xs[inside];
-          for (unsigned int i = 0; i < 30 && std::abs(outside - in) > 1e-4; ++i)
-            {
-              const double mid = 0.5 * (in + outside);
-              (profile_at(mid, start).rss > t ? outside : in) = mid;
-            }
-          return 0.5 * (in + outside);
-        };
-        for (std::size_t i = 0; i < xs.size(); ++i)
-          if (y[i] <= t && (i == 0 || y[i - 1] > t))
-            {
-              std::size_t j = i;
-              while (j + 1 < xs.size() && y[j + 1] <= t)
-                ++j;
-              pieces.emplace_back(i == 0 ? xs[0] : crossing(i, xs[i - 1]), j + 1 == xs.size() ? xs.back() : crossing(j, xs[j + 1]));
-            }
-        profile_low = std::min(pieces.front().first, best.theta[0]);
-        profile_high = std::max(pieces.back().second, best.theta[0]);
-        open_low = profile_low <= lo, open_high = profile_high >= hi;
-        result.profile_shape = profile_shape(xs, y, s.residual_variance);
-        std::copy(best.theta.begin(), best.theta.end(), p.theta);
-        p.scales = best.scales;
+        profile = profile_log10_K0(p, s, o);
+        result.profile_log10_K0 = profile->grid_log10_K0, result.profile_rss = profile->grid_rss;
+        result.profile = profile->set;
+        result.profile_shape = profile->set.shape("log10 K0", s.residual_variance, "residual variances");
       }
-    result.profile_set = pieces;
-
-    // Estimates of the free parameters.
-    for (unsigned int k = 0, column = 0; k < 3; ++k)
-      {
-        if (!is_free(o, k))
-          continue;
-        const double v = p.theta[k], h = s.half_width(column);
-        ParameterEstimate e{parameter_names[k], parameter_units[k], std::pow(10.0, v), std::pow(10.0, v - h),
-                            std::pow(10.0, v + h), s.determined[column], false, "covariance"};
-        e.at_bound = std::abs(v - o.log10_bounds[k][0]) < 1e-6 || std::abs(v - o.log10_bounds[k][1]) < 1e-6;
-        if (!e.determined)
-          e.interval = "not determined", e.lower = 0, e.upper = INFINITY;
-        if (k == 0 && e.determined && !result.profile_rss.empty())
-          {
-            // The linearised interval is honest only for a well-determined, interior, near-quadratic optimum.
-            const double width_ratio = (profile_high - profile_low) / (2 * h);
-            if (e.at_bound || open_low || open_high || pieces.size() > 1 || width_ratio < 0.5 || width_ratio > 2.0 ||
-                !std::isfinite(h))
-              {
-                e.interval = std::string("profile") + (open_low ? ", reaches the lower bound" : "") +
-                             (open_high ? ", reaches the upper bound" : "") + (pieces.size() > 1 ? ", not connected" : "");
-                e.lower = std::pow(10.0, profile_low);
-                e.upper = std::pow(10.0, profile_high);
-              }
-          }
-        result.estimates.push_back(e);
-        ++column;
-      }
-
-    // Derived quantities, with gradients in the free log10 parameters.
-    auto gradient = [&](const double dK0, const double dmu, const double dlambda) {
-      Eigen::VectorXd g = Eigen::VectorXd::Zero(estimate.size());
-      const double d[3] = {dK0, dmu, dlambda};
-      for (unsigned int k = 0, column = 0; k < 3; ++k)
-        if (is_free(o, k))
-          g(column++) = d[k];
-      return g;
-    };
-    const double mu = m.shear_modulus, lambda = m.lame_lambda, H = lambda + 2 * mu;
-    {
-      ParameterEstimate k = result.estimates.front().name == "K0" ? result.estimates.front()
-                                                                  : derived("K0", "um^2", m.initial_permeability, gradient(1, 0, 0), s, true);
-      k.name = "k = K0/mu_f", k.unit = "um^4/(nN s)";
-      k.value /= m.fluid_viscosity, k.lower /= m.fluid_viscosity, k.upper /= m.fluid_viscosity;
-      result.estimates.push_back(k);
-    }
-    const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
-    if (K0_free && !is_free(o, 1) && !is_free(o, 2))
-      {
-        // D ∝ K0 when μ and λ are fixed: D has K0's interval, however that was found.
-        ParameterEstimate d = result.estimates.front();
-        const double f = m.consolidation_coefficient() / m.initial_permeability;
-        d.name = "D = (lambda + 2 mu) K0/mu_f", d.unit = "um^2/s";
-        d.value *= f, d.lower *= f, d.upper *= f;
-        result.estimates.push_back(d);
-      }
-    else
-      {
-        result.estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
-        result.estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
-                                           gradient(1, 2 * mu / H, lambda / H), s, true));
-      }
-
-    // Fitted curves, measured relaxation and the sensitivity to log10 K0.
-    std::size_t row = 0;
-    for (std::size_t c = 0; c < curves.size(); ++c)
-      {
-        const IndentationCurve &curve = curves[c];
-        CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), curve.source, curve.format, curve.prepared, {}};
-        for (std::size_t i = curve.contact; i < curve.time_s.size(); ++i, ++row)
-          {
-            const double data = curve.force_nN[i] / curve.peak_force_nN;
-            f.time_s.push_back(curve.time_s[i]);
-            f.data.push_back(data);
-            f.model.push_back(data + r(Eigen::Index(row)));
-            if (K0_free)
-              result.max_sensitivity = std::max(result.max_sensitivity, std::abs(J(Eigen::Index(row), 0)));
-          }
-        result.curves.push_back(f);
-      }
-
-    // What the detected contact points add to the uncertainty.
-    const std::vector<std::vector<double>> effect = contact_point_effect(curves, p, r, J, m, o);
-    for (std::size_t c = 0; c < curves.size(); ++c)
-      {
-        result.curves[c].contact_effect_log10 = effect[c];
-        for (std::size_t k = 0; k < effect[c].size(); ++k)
-          if (std::abs(effect[c][k]) > s.half_width(Eigen::Index(k)))
-            {
-              char w[400];
-              std::snprintf(w, sizeof w,
-                            "curve %s: the contact point's uncertainty (+-%.2g um, baseline +-%.2g uN, 95 %%) moves %s by "
-                            "+-%.2g decades, more than its statistical 95 %% half-width (%.2g decades), which covers the "
-                            "force noise only",
-                            curves[c].name.c_str(), curves[c].prepared.contact_estimate->uncertainty_um,
-                            1e-3 * curves[c].prepared.contact_estimate->baseline_uncertainty_nN, p.free_names[k].c_str(),
-                            effect[c][k], s.half_width(Eigen::Index(k)));
-              result.warnings.push_back(w);
-            }
-      }
+    result.estimates = free_estimates(p, s, profile ? &*profile : nullptr, o);
+    add_derived_estimates(result.estimates, m, s, o);
+    result.curves = fitted_curves(curves, p, r, J, K0_free, result.max_sensitivity);
 
     // What the user must know.
-    for (const auto &f : result.curves)
-      {
-        // Lag-1 autocorrelation of the residuals: near 0 for noise, near 1 when the model misses the shape.
-        double num = 0, den = 0;
-        for (std::size_t i = 0; i < f.data.size(); ++i)
-          {
-            const double e = f.model[i] - f.data[i];
-            den += e * e;
-            if (i > 0)
-              num += e * (f.model[i - 1] - f.data[i - 1]);
-          }
-        const double rho = den > 0 ? num / den : 0;
-        if (rho > 0.5)
-          {
-            char w[320];
-            std::snprintf(w, sizeof w,
-                          "curve %s: the residuals are correlated (lag-1 autocorrelation %.2f): the model misses the "
-                          "curve's shape, and the intervals, which assume independent noise, omit that model error",
-                          f.name.c_str(), rho);
-            result.warnings.push_back(w);
-          }
-      }
+    add_contact_point_effect(result, curves, p, r, J, o);
+    warn_of_correlated_residuals(result);
     if (!result.converged)
       result.warnings.push_back("the optimizer did not converge: " + summary.message);
-    if (s.rank < estimate.size())
-      {
-        std::string w = "rank-deficient fit: the curves determine " + std::to_string(s.rank) + " of " +
-                        std::to_string(estimate.size()) + " free parameters; undetermined direction:";
-        for (const auto &u : result.undetermined)
-          w += " [" + u + "]";
-        if (!o.absolute_force)
-          w += "; peak-normalised curves determine only nu and D = (lambda + 2 mu) K0/mu_f, fit absolute forces "
-               "(--absolute) to determine mu";
-        result.warnings.push_back(w);
-      }
-    if (K0_free && !result.estimates.empty())
-      {
-        const ParameterEstimate &k = result.estimates.front();
-        const double decades = std::log10(k.upper / k.lower);
-        if (k.interval != "covariance" || decades > 1.0)
-          {
-            double relaxation = 0;
-            for (const auto &f : result.curves)
-              relaxation = std::max(relaxation, f.hold_relaxation);
-            char w[512];
-            std::snprintf(w, sizeof w,
-                          "K0 is weakly identified by these curves: the 95 %% confidence set of log10 K0 spans [%.2f, %.2f]%s%s "
-                          "(%.1f decades)%s; the measured hold relaxes by %.2g %% of the peak and the model curve moves by "
-                          "at most %.2g %% of the peak per decade of K0, against a residual SD of %.2g %%",
-                          std::log10(k.lower), std::log10(k.upper), open_low ? ", reaching the lower bound" : "",
-                          open_high ? ", reaching the upper bound" : "", decades, pieces_text(pieces).c_str(), 100 * relaxation,
-                          100 * result.max_sensitivity, 100 * std::sqrt(s.residual_variance));
-            result.warnings.push_back(w);
-          }
-        if (k.at_bound)
-          result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
-        // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).
-        const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.005 : 0.02);
-        const double shift = result.max_sensitivity > 0 ? accuracy / result.max_sensitivity : INFINITY;
-        ParameterEstimate &k0 = result.estimates.front();
-        k0.lower_with_model = k0.lower * std::pow(10.0, -shift);
-        k0.upper_with_model = k0.upper * std::pow(10.0, shift);
-        if (shift > std::max(0.3, 0.5 * decades))
-          {
-            char w[480];
-            std::snprintf(w, sizeof w,
-                          "K0 is weakly identified: the curve moves by at most %.2g %% of the peak per decade of K0, so a "
-                          "model error of %.2g %% of the peak (the %s model's accuracy) moves log10 K0 by about %.2g "
-                          "decades, more than its statistical interval (%.2g decades)",
-                          100 * result.max_sensitivity, 100 * accuracy, o.model.c_str(), shift, decades);
-            result.warnings.push_back(w);
-          }
-      }
-    const double ratio = m.fluid_viscosity / water_viscosity;
-    if (ratio > 10 || ratio < 0.1)
-      {
-        char w[384];
-        std::snprintf(w, sizeof w,
-                      "assumed fluid viscosity mu_f = %.3g kPa s is %.2g x water's at 25 C (8.9e-7 kPa s): the data "
-                      "determine only k = K0/mu_f, and K0 is reported for that mu_f",
-                      m.fluid_viscosity, ratio);
-        result.warnings.push_back(w);
-      }
+    warn_of_rank_deficiency(result, o);
+    if (K0_free)
+      assess_K0(result, profile ? &*profile : nullptr, o);
+    warn_of_viscosity(result);
+
     for (const auto &cache : p.caches)
       for (const auto &e : cache->evaluations())
         {

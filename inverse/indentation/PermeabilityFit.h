@@ -6,6 +6,7 @@
 #include "forward/MaterialParameters.h"
 #include "forward/indentation/IndentationModel.h"
 #include "inverse/FitStatistics.h"
+#include "inverse/ProfileLikelihood.h"
 #include "inverse/indentation/IndentationCurve.h"
 
 #include <array>
@@ -78,10 +79,9 @@ namespace jointcal
     FitStatistics statistics;                // of the free log10 parameters and the peak factors
     std::vector<std::string> determined, undetermined; // combinations of log10 parameters
     std::vector<CurveFit> curves;
-    std::vector<double> profile_log10_K0, profile_rss;
-    double profile_threshold = 0;            // RSS_min + s² χ²₁(0.95)
-    std::vector<std::pair<double, double>> profile_set; // the 95 % confidence set of log10 K0, in pieces
-    std::string profile_shape;               // "unimodal", or where its second valley lies (PermeabilityFit.cc)
+    std::vector<double> profile_log10_K0, profile_rss; // the profile's grid over the bounds of log10 K0
+    ProfileLikelihood profile;               // the grid and the optimum: the 95 % set {RSS ≤ RSS_min + s² χ²₁(0.95)}
+    std::string profile_shape;               // "unimodal", or where its second valley lies (ProfileLikelihood.h)
     double rms_residual = 0;                 // [fraction of the peak force]
     double max_sensitivity = 0;              // max |∂r/∂log10 K0| [fraction of the peak per decade]
     std::vector<std::string> warnings;

@@ -233,9 +233,9 @@ namespace jointcal
           auto p = h5.create_group("profile");
           p.write_dataset("log10_K0_um2", r.profile_log10_K0);
           p.write_dataset("rss", r.profile_rss);
-          p.set_attribute("threshold", r.profile_threshold);
+          p.set_attribute("threshold", r.profile.threshold);
           std::vector<double> pieces;
-          for (const auto &[a, b] : r.profile_set)
+          for (const auto &[a, b] : r.profile.pieces)
             pieces.push_back(a), pieces.push_back(b);
           p.write_dataset("confidence_set", pieces);
           p.set_attribute("shape", r.profile_shape);

@@ -1,7 +1,5 @@
 #include "inverse/indentation/PermeabilityProblem.h"
 
-#include "inverse/indentation/ClosedFormResidual.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -14,10 +12,20 @@ namespace jointcal
     return std::find(o.free.begin(), o.free.end(), permeability_parameter_names[k]) != o.free.end();
   }
 
+  namespace
+  {
+    ceres::Problem::Options problem_options(ceres::EvaluationCallback *callback)
+    {
+      ceres::Problem::Options options;
+      options.evaluation_callback = callback;
+      return options;
+    }
+  } // namespace
+
   PermeabilityProblem::PermeabilityProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
                                            const PermeabilityFitOptions &o)
     : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
-    , scales(curves.size(), 1.0), rule(o.quadrature_points)
+    , scales(curves.size(), 1.0), problem(problem_options(o.model == "fe" ? nullptr : &peaks)), rule(o.quadrature_points)
   {
     const bool fe = o.model == "fe";
     if (fe && !o.journal.empty())
@@ -26,13 +34,13 @@ namespace jointcal
       {
         if (fe)
           caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, journal.get(), c));
+        const ClosedFormPeaks::Peak *peak = fe ? nullptr : &peaks.add(curves[c], m.fluid_viscosity, rule);
         for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
           {
             ceres::CostFunction *cost =
               fe ? static_cast<ceres::CostFunction *>(
                      new FeSampleResidual(curves[c], i, *caches.back(), o.absolute_force, o.fd_step_log10))
-                 : new ceres::AutoDiffCostFunction<ClosedFormResidual, 1, 1, 1, 1, 1>(
-                     new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule));
+                 : new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule, *peak);
             ceres::LossFunction *loss = nullptr;
             if (o.loss == "huber")
               loss = new ceres::HuberLoss(o.loss_scale);

@@ -4,6 +4,7 @@
 // factor per curve, with the model of the options (closed form, or the FE model with its cache).
 
 #include "inverse/EvaluationJournal.h"
+#include "inverse/indentation/ClosedFormResidual.h"
 #include "inverse/indentation/FeResidual.h"
 #include "inverse/indentation/PermeabilityFit.h"
 
@@ -26,6 +27,7 @@ namespace jointcal
     std::vector<double> scales;    // per-curve peak factors
     std::vector<double *> free;    // the blocks that vary, in reporting order: parameters, then peak factors
     std::vector<std::string> free_names;
+    ClosedFormPeaks peaks{theta};  // closed form: the model's peak force of each curve, per evaluation
     ceres::Problem problem;
     UnitInterval rule;
     std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
