@@ -7,6 +7,7 @@ add_library(jointcal_inverse
   ResultTree.cc
   CsvCells.cc
   RunOutputs.cc
+  Resources.cc
   statistics/GroupTests.cc
   statistics/MorphometricsTable.cc
   statistics/GroupStatistics.cc
@@ -74,3 +75,8 @@ add_executable(jointcal main.cc)
 set_target_properties(jointcal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 jointcal_target(jointcal)
 target_link_libraries(jointcal jointcal_inverse NLopt::nlopt_cxx CLI11::CLI11)
+
+# An installed jointcal finds its report scripts and configurations in PREFIX/share/jointcal (Resources.h).
+install(TARGETS jointcal RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports/ DESTINATION share/jointcal/reports FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/jointcal/configs)

@@ -1,6 +1,7 @@
 #include "inverse/IndentationDemo.h"
 
 #include "forward/ParameterFile.h"
+#include "inverse/Resources.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
 #include "inverse/indentation/ForwardIndentationCommand.h"
 
@@ -12,7 +13,7 @@ namespace jointcal
   int run_indentation_demo(const std::string &directory)
   {
     std::filesystem::create_directories(directory);
-    const std::string config = std::string(JOINTCAL_SOURCE_DIR) + "/configs/gel.prm";
+    const std::string config = resource("configs/gel.prm");
 
     // The curve as an instrument exports it: a TriboScan text export with an approach from a
     // negative depth, an unloading, a force baseline and the depth's zero 0.1 um off contact.

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/output/AtomicFile.h"
+#include "inverse/Resources.h"
 
 #include <cmath>
 #include <cstdio>
@@ -15,7 +16,16 @@ namespace jointcal
   {
     if (figure.empty())
       return;
-    const std::string path = std::string(JOINTCAL_SOURCE_DIR) + "/reports/" + script;
+    std::string path;
+    try
+      {
+        path = resource("reports/" + script);
+      }
+    catch (const InputError &e) // the result is written: a missing script costs the figure only
+      {
+        std::fprintf(stderr, "warning: the figure was not drawn: %s\n", e.what());
+        return;
+      }
     const std::string cmd = "/usr/bin/python3 '" + path + "' '" + result + "' '" + figure + "'";
     if (std::system(cmd.c_str()) == 0)
       outputs.push_back(figure);

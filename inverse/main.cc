@@ -15,6 +15,7 @@
 #include "inverse/statistics/StatsCommand.h"
 #include "inverse/tradeoff/TradeoffCommand.h"
 #include "inverse/OptionChecks.h"
+#include "inverse/Resources.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
@@ -79,7 +80,10 @@ int main(int argc, char **argv)
     mpi.emplace(argc, argv, dealii::numbers::invalid_unsigned_int);
   CLI::App app{"jointcal: calibration and inverse analysis for joint-morphogenesis models (units: um, s, kPa)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", version_string());
+  app.set_version_flag("--version", [] {
+    return version_string() + "\nreports and configurations: " + resource_directory().path + " (" +
+           resource_directory().source + ")";
+  });
 
   // The commands that spread their evaluations run one thread per rank, so that their results do
   // not depend on the number of ranks (threads change the order of deal.II's parallel sums; the

@@ -79,8 +79,9 @@ add_test(NAME cli.kill_resume
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_resume.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT 900)
+add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.fit_permeability cli.stats_morphometrics cli.fit_growth cli.report cli.options cli.sensitivity
-                     cli.kill_resume PROPERTIES LABELS cli)
+                     cli.kill_resume cli.install PROPERTIES LABELS cli)
 add_subdirectory(fuzz)
 
 # Results regression: the JSON summaries of the demo and of fits on the shared data against

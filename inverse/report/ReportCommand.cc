@@ -1,6 +1,7 @@
 #include "inverse/report/ReportCommand.h"
 
 #include "forward/output/RunRecord.h"
+#include "inverse/Resources.h"
 
 #include <sys/wait.h>
 
@@ -16,7 +17,7 @@ namespace jointcal
     // Runs reports/html_report.py with these arguments; its exit status (1 if it could not run).
     int run_html_report(const std::vector<std::string> &arguments)
     {
-      std::string command = "/usr/bin/python3 " + shell_quoted(std::string(JOINTCAL_SOURCE_DIR) + "/reports/html_report.py");
+      std::string command = "/usr/bin/python3 " + shell_quoted(resource("reports/html_report.py"));
       for (const auto &a : arguments)
         command += " " + shell_quoted(a);
       const int status = std::system(command.c_str());

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
+#include "inverse/Resources.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/tradeoff/HumerusTradeoff.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
@@ -25,7 +26,7 @@ namespace jointcal
   {
     struct IndentationTradeoffSettings
     {
-      std::string config = std::string(JOINTCAL_SOURCE_DIR) + "/configs/gel.prm";
+      std::string config = resource("configs/gel.prm");
       std::string levels, output = "tradeoff-indentation.h5", summary, figure = "tradeoff-indentation.png";
       double radius = 25, depth = 5, ramp_rate = 0.1, hold = 180, tolerance = 0.005;
       bool quiet = false;

@@ -1,0 +1,25 @@
+#!/bin/bash
+# The installed tool works from anywhere: `cmake --install` into a temporary prefix, then, from an
+# empty directory, the installed jointcal finds its report scripts and configurations under
+# PREFIX/share/jointcal (not in the source tree), draws a fit's figure and writes its HTML report.
+set -euo pipefail
+build=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cmake --install "$build" --prefix "$dir/prefix" > /dev/null
+jointcal=$dir/prefix/bin/jointcal
+share=$dir/prefix/share/jointcal
+test -f "$share/configs/gel.prm" && test -f "$share/reports/html_report.py"
+mkdir "$dir/elsewhere" && cd "$dir/elsewhere"
+"$jointcal" --version | grep -qx "reports and configurations: $share (installed)"
+"$jointcal" forward indentation --csv gel.csv --K0 1e-3 --mu 100 --lambda 100 --rate-hz 2 --seed 9 > /dev/null
+"$jointcal" fit-permeability gel.csv --config "$share/configs/gel.prm" --quiet --profile-points 11 \
+  --output fit.h5 --figure fit.png --summary fit.json > /dev/null
+test -s fit.png
+"$jointcal" report fit.h5 > /dev/null
+grep -q "<img" fit.html
+# A missing resource is named with where it was looked for.
+rm "$share/reports/html_report.py"
+if "$jointcal" report fit.h5 2> err.txt; then echo "report ran without its script" >&2; exit 1; fi
+grep -q "cannot find reports/html_report.py in $share (installed" err.txt
+echo "installed jointcal: ok"
