@@ -62,49 +62,58 @@ namespace jointcal
     history_.resize(tria_.n_active_cells() * n_q_);
   }
 
-  namespace
+  template <int dim>
+  struct BiphasicSolver<dim>::ScratchData
   {
-    template <int dim>
-    struct ScratchData
-    {
-      FEValues<dim> fe_values;
-      FEFaceValues<dim> face_values;
-      std::vector<Tensor<2, dim>> grad_u;
-      std::vector<Tensor<1, dim>> u;    // displacement (the axisymmetric hoop stretch needs u_r)
-      std::vector<double> p;
-      std::vector<Tensor<1, dim>> grad_p;
-      std::vector<Tensor<1, 3>> grad_x; // spatial shape-function gradients ∇ₓN_i, in 3-D
-      std::vector<double> hoop;         // hoop part of the spatial gradient of N_i e_a (axisymmetric)
-      std::vector<double> value;        // N_i
-      std::vector<unsigned int> component;
-      std::vector<Tensor<1, dim>> face_u, face_u_old; // on a face with a surface response
-      std::vector<double> face_p;
+    FEValues<dim> fe_values;
+    FEFaceValues<dim> face_values;
+    std::vector<Tensor<2, dim>> grad_u;
+    std::vector<Tensor<1, dim>> u;    // displacement (the axisymmetric hoop stretch needs u_r)
+    std::vector<double> p;
+    std::vector<Tensor<1, dim>> grad_p;
+    std::vector<Tensor<1, 3>> grad_x; // spatial shape-function gradients ∇ₓN_i, in 3-D
+    std::vector<double> hoop;         // hoop part of the spatial gradient of N_i e_a (axisymmetric)
+    std::vector<double> value;        // N_i
+    std::vector<unsigned int> component;
+    std::vector<Tensor<1, dim>> face_u, face_u_old; // on a face with a surface response
+    std::vector<double> face_p;
 
-      ScratchData(const FiniteElement<dim> &fe, const Quadrature<dim> &qc, const Quadrature<dim - 1> &qf)
-        : fe_values(fe, qc, update_values | update_gradients | update_JxW_values | update_quadrature_points)
-        , face_values(fe, qf, update_values | update_quadrature_points | update_normal_vectors | update_JxW_values)
-        , grad_u(qc.size()), u(qc.size()), p(qc.size()), grad_p(qc.size())
-        , grad_x(fe.n_dofs_per_cell()), hoop(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell())
-        , component(fe.n_dofs_per_cell()), face_u(qf.size()), face_u_old(qf.size()), face_p(qf.size())
-      {
-        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-          component[i] = fe.system_to_component_index(i).first;
-      }
-      ScratchData(const ScratchData &s)
-        : ScratchData(s.fe_values.get_fe(), s.fe_values.get_quadrature(), s.face_values.get_quadrature()) {}
-    };
-
-    struct CopyData
+    ScratchData(const FiniteElement<dim> &fe, const Quadrature<dim> &qc, const Quadrature<dim - 1> &qf)
+      : fe_values(fe, qc, update_values | update_gradients | update_JxW_values | update_quadrature_points)
+      , face_values(fe, qf, update_values | update_quadrature_points | update_normal_vectors | update_JxW_values)
+      , grad_u(qc.size()), u(qc.size()), p(qc.size()), grad_p(qc.size())
+      , grad_x(fe.n_dofs_per_cell()), hoop(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell())
+      , component(fe.n_dofs_per_cell()), face_u(qf.size()), face_u_old(qf.size()), face_p(qf.size())
     {
-      FullMatrix<double> matrix;
-      Vector<double> rhs;
-      std::vector<types::global_dof_index> dofs;
-      bool admissible = true;
-      double inadmissible_Je = 1; // Je at the point that made the cell inadmissible
-      double surface_force[3] = {0, 0, 0};
-      explicit CopyData(unsigned int n) : matrix(n, n), rhs(n), dofs(n) {}
-    };
-  } // namespace
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        component[i] = fe.system_to_component_index(i).first;
+    }
+    ScratchData(const ScratchData &s)
+      : ScratchData(s.fe_values.get_fe(), s.fe_values.get_quadrature(), s.face_values.get_quadrature()) {}
+  };
+
+  template <int dim>
+  struct BiphasicSolver<dim>::CopyData
+  {
+    FullMatrix<double> matrix;
+    Vector<double> rhs;
+    std::vector<types::global_dof_index> dofs;
+    bool admissible = true;
+    double inadmissible_Je = 1; // Je at the point that made the cell inadmissible
+    double surface_force[3] = {0, 0, 0};
+    explicit CopyData(unsigned int n) : matrix(n, n), rhs(n), dofs(n) {}
+  };
+
+  template <int dim>
+  struct BiphasicSolver<dim>::PointTerms
+  {
+    Kinematics kin;
+    StressState st;
+    double g, k, dk;       // growth weight g_ϑ, permeability k(Je) and dk/dJe
+    Tensor<1, 3> grad_x_p; // ∇ₓp
+    Tensor<1, 3> flux;     // −Δt J w = Δt J k ∇ₓp
+    double JxW;
+  };
 
   // Residual and tangent in spatial form. With G_i the spatial gradient of the test function N_i e_a
   // (G_i = e_a ⊗ ∇ₓN_i, plus h_i e_θ ⊗ e_θ for the radial component of an axisymmetric scene):
@@ -114,211 +123,19 @@ namespace jointcal
   template <int dim>
   bool BiphasicSolver<dim>::assemble(const Vector<double> &state, const bool with_jacobian)
   {
-    using G = Geometry<dim>;
     Timer timer;
-    const FEValuesExtractors::Vector u(0);
-    const FEValuesExtractors::Scalar pe(dim);
-    const double dt = dt_, t = time_ + dt_;
-    const unsigned int n = fe_.n_dofs_per_cell();
     bool admissible = true;
-
     if (with_jacobian)
       jacobian_ = 0;
     residual_ = 0;
     internal_force_ = 0;
     magnitude_ = 0;
-
-    auto worker = [&](const typename DoFHandler<dim>::active_cell_iterator &cell, ScratchData<dim> &s, CopyData &c) {
-      c.matrix = 0;
-      c.rhs = 0;
-      c.admissible = true;
-      std::fill(std::begin(c.surface_force), std::end(c.surface_force), 0.0);
-      cell->get_dof_indices(c.dofs);
-      s.fe_values.reinit(cell);
-      s.fe_values[u].get_function_gradients(state, s.grad_u);
-      if (G::axisymmetric)
-        s.fe_values[u].get_function_values(state, s.u);
-      s.fe_values[pe].get_function_values(state, s.p);
-      s.fe_values[pe].get_function_gradients(state, s.grad_p);
-      const auto &comp = s.component;
-
-      for (unsigned int q = 0; q < n_q_; ++q)
-        {
-          const PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
-          const Point<dim> &X = s.fe_values.quadrature_point(q);
-          const Kinematics kin(G::displacement_gradient(s.grad_u[q], s.u[q], X), h.theta);
-          const double theta = h.theta, J = kin.J, Je = kin.Je;
-          if (!material_.admissible(Je))
-            {
-              c.admissible = false;
-              c.inadmissible_Je = Je;
-              return;
-            }
-          const Tensor<2, 3> FinvT = transpose(invert(kin.F));
-          const StressState st = material_.stress(kin, s.p[q]);
-          const double g = material_.growth_weight(theta);
-          const double k = material_.permeability(Je), dk = material_.permeability_derivative(Je);
-          const Tensor<1, 3> grad_x_p = FinvT * G::embed(s.grad_p[q]);
-          const Tensor<1, 3> flux = dt * J * k * grad_x_p; // −Δt J w
-          const double JxW = s.fe_values.JxW(q) * G::measure(X);
-
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              s.grad_x[i] = FinvT * G::embed(s.fe_values.shape_grad(i, q));
-              s.value[i] = s.fe_values.shape_value(i, q);
-              s.hoop[i] = comp[i] < dim ? G::hoop(comp[i], s.value[i], s.u[q], X) : 0.0;
-            }
-
-          // Residual: momentum (eq. 5) and Δt × mass balance (eq. 6, storage weighted by g_ϑ).
-          for (unsigned int i = 0; i < n; ++i)
-            if (comp[i] < dim)
-              c.rhs(i) += ((st.tau * s.grad_x[i])[comp[i]] + st.tau[2][2] * s.hoop[i]) * JxW;
-            else
-              c.rhs(i) += (s.value[i] * g * (kin.Je_minus_one - h.Je_old_minus_one) + s.grad_x[i] * flux) * JxW;
-
-          if (!with_jacobian)
-            continue;
-
-          const double dkJ = dt * J * (k + dk * Je); // Δt d(Jk)/d(tr l)
-          const double kJ = dt * J * k;
-          const double be_hoop = st.shear_weight * st.be[2][2] - st.isotropic;
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              const Tensor<1, 3> &gi = s.grad_x[i];
-              const double hi = s.hoop[i];
-              if (comp[i] < dim)
-                {
-                  const unsigned int a = comp[i];
-                  const double tr_i = gi[a] + hi;
-                  const Tensor<1, 3> bgi = st.shear_weight * (st.be * gi);
-                  for (unsigned int j = 0; j <= i; ++j)
-                    if (comp[j] < dim)
-                      {
-                        const Tensor<1, 3> &lj = s.grad_x[j];
-                        const unsigned int b = comp[j];
-                        double v = st.volumetric * tr_i * (lj[b] + s.hoop[j]) - st.isotropic * lj[a] * gi[b] +
-                                   be_hoop * hi * s.hoop[j];
-                        if (a == b)
-                          v += bgi * lj;
-                        c.matrix(i, j) += v * JxW;
-                      }
-                    else // ∂R_u/∂p = −J tr G_i N_j
-                      c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
-                  for (unsigned int j = i + 1; j < n; ++j)
-                    if (comp[j] == dim)
-                      c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
-                }
-              else
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const Tensor<1, 3> &lj = s.grad_x[j];
-                    if (comp[j] < dim)
-                      {
-                        const unsigned int b = comp[j];
-                        const double tr_j = lj[b] + s.hoop[j];
-                        // storage g_ϑ Je tr G_j and the Darcy term's dependence on F
-                        const double v = s.value[i] * g * Je * tr_j + dkJ * tr_j * (gi * grad_x_p) -
-                                         kJ * (gi[b] * (lj * grad_x_p) + (lj * gi) * grad_x_p[b]);
-                        c.matrix(i, j) += v * JxW;
-                      }
-                    else
-                      c.matrix(i, j) += kJ * (gi * lj) * JxW;
-                  }
-            }
-        }
-
-      // The symmetric displacement block was filled below the diagonal only.
-      if (with_jacobian)
-        for (unsigned int i = 0; i < n; ++i)
-          if (comp[i] < dim)
-            for (unsigned int j = i + 1; j < n; ++j)
-              if (comp[j] < dim)
-                c.matrix(i, j) = c.matrix(j, i);
-
-      for (const unsigned int f : cell->face_indices())
-        {
-          if (!cell->face(f)->at_boundary())
-            continue;
-          const auto id = cell->face(f)->boundary_id();
-          // Dead traction on loaded faces.
-          if (scene_.is_loaded(id))
-            {
-              s.face_values.reinit(cell, f);
-              for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
-                {
-                  const Point<dim> &X = s.face_values.quadrature_point(q);
-                  const Tensor<1, dim> T = scene_.traction(X, s.face_values.normal_vector(q), id, t);
-                  const double dA = s.face_values.JxW(q) * G::measure(X);
-                  for (unsigned int i = 0; i < n; ++i)
-                    if (comp[i] < dim)
-                      c.rhs(i) -= s.face_values.shape_value(i, q) * T[comp[i]] * dA;
-                }
-            }
-          // Deformation-dependent surface response: R_u,i −= ∫ N_i t(x) dA, K_ij −= ∫ N_i ∂t/∂x N_j dA;
-          // where drained, an outflow Δt ∫ N_i β p dA with β = 1e4 k0/h (nearly p = 0). Whether a point
-          // drains is decided once per step, from the last converged shape under the new load, so that
-          // Newton does not cycle between sealing and draining the points at the edge of a contact.
-          if (scene_.has_surface_response(id))
-            {
-              s.face_values.reinit(cell, f);
-              s.face_values[u].get_function_values(state, s.face_u);
-              s.face_values[u].get_function_values(solution_old_, s.face_u_old);
-              s.face_values[pe].get_function_values(state, s.face_p);
-              const double h = cell->face(f)->diameter();
-              const double beta = 1e4 * material_.parameters().hydraulic_permeability() / h;
-              for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
-                {
-                  const Point<dim> &X = s.face_values.quadrature_point(q);
-                  const SurfaceResponse<dim> r = scene_.surface_response(X, X + s.face_u[q], h, t);
-                  const bool drained = scene_.surface_response(X, X + s.face_u_old[q], h, t).drained;
-                  const double dA = s.face_values.JxW(q) * G::measure(X);
-                  for (unsigned int d = 0; d < dim; ++d)
-                    c.surface_force[d] += r.traction[d] * dA;
-                  for (unsigned int i = 0; i < n; ++i)
-                    {
-                      const double Ni = s.face_values.shape_value(i, q);
-                      if (comp[i] < dim)
-                        c.rhs(i) -= Ni * r.traction[comp[i]] * dA;
-                      else if (drained)
-                        c.rhs(i) += dt * beta * s.face_p[q] * Ni * dA;
-                      if (!with_jacobian)
-                        continue;
-                      for (unsigned int j = 0; j < n; ++j)
-                        {
-                          const double Nj = s.face_values.shape_value(j, q);
-                          if (comp[i] < dim && comp[j] < dim)
-                            c.matrix(i, j) -= Ni * r.dtraction_dx[comp[i]][comp[j]] * Nj * dA;
-                          else if (comp[i] == dim && comp[j] == dim && drained)
-                            c.matrix(i, j) += dt * beta * Ni * Nj * dA;
-                        }
-                    }
-                }
-            }
-        }
-    };
-
     surface_force_ = 0;
-    auto copier = [&](const CopyData &c) {
-      if (!c.admissible)
-        {
-          admissible = false;
-          smallest_Je_ = std::isfinite(c.inadmissible_Je) ? std::min(smallest_Je_, c.inadmissible_Je) : c.inadmissible_Je;
-        }
-      if (!admissible)
-        return;
-      for (unsigned int d = 0; d < dim; ++d)
-        surface_force_[d] += c.surface_force[d];
-      if (with_jacobian)
-        update_constraints_.distribute_local_to_global(c.matrix, c.rhs, c.dofs, jacobian_, residual_);
-      else
-        update_constraints_.distribute_local_to_global(c.rhs, c.dofs, residual_);
-      internal_force_.add(c.dofs, c.rhs);
-      for (unsigned int i = 0; i < n; ++i)
-        magnitude_(c.dofs[i]) += std::abs(c.rhs(i));
-    };
-
-    WorkStream::run(dof_.begin_active(), dof_.end(), worker, copier,
-                    ScratchData<dim>(fe_, cell_quadrature_, face_quadrature_), CopyData(n));
+    WorkStream::run(
+      dof_.begin_active(), dof_.end(),
+      [&](const CellIterator &cell, ScratchData &s, CopyData &c) { assemble_cell(cell, state, with_jacobian, s, c); },
+      [&](const CopyData &c) { copy_cell(c, with_jacobian, admissible); },
+      ScratchData(fe_, cell_quadrature_, face_quadrature_), CopyData(fe_.n_dofs_per_cell()));
 
     // Concentrated forces act on unconstrained dofs only.
     residual_ -= nodal_forces_;
@@ -332,6 +149,233 @@ namespace jointcal
     scale_p_ = std::max(scale_p_, mp);
     stats_.assembly_seconds += timer.wall_time();
     return admissible;
+  }
+
+  template <int dim>
+  void BiphasicSolver<dim>::assemble_cell(const CellIterator &cell, const Vector<double> &state, const bool with_jacobian,
+                                          ScratchData &s, CopyData &c) const
+  {
+    using G = Geometry<dim>;
+    const FEValuesExtractors::Vector u(0);
+    const FEValuesExtractors::Scalar pe(dim);
+    const unsigned int n = fe_.n_dofs_per_cell();
+    c.matrix = 0;
+    c.rhs = 0;
+    c.admissible = true;
+    std::fill(std::begin(c.surface_force), std::end(c.surface_force), 0.0);
+    cell->get_dof_indices(c.dofs);
+    s.fe_values.reinit(cell);
+    s.fe_values[u].get_function_gradients(state, s.grad_u);
+    if (G::axisymmetric)
+      s.fe_values[u].get_function_values(state, s.u);
+    s.fe_values[pe].get_function_values(state, s.p);
+    s.fe_values[pe].get_function_gradients(state, s.grad_p);
+    const auto &comp = s.component;
+
+    for (unsigned int q = 0; q < n_q_; ++q)
+      {
+        const PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
+        const Point<dim> &X = s.fe_values.quadrature_point(q);
+        const Kinematics kin(G::displacement_gradient(s.grad_u[q], s.u[q], X), h.theta);
+        if (!material_.admissible(kin.Je))
+          {
+            c.admissible = false;
+            c.inadmissible_Je = kin.Je;
+            return;
+          }
+        const Tensor<2, 3> FinvT = transpose(invert(kin.F));
+        const PointTerms p = point_terms(kin, FinvT, s.p[q], s.grad_p[q], h.theta, s.fe_values.JxW(q) * G::measure(X));
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            s.grad_x[i] = FinvT * G::embed(s.fe_values.shape_grad(i, q));
+            s.value[i] = s.fe_values.shape_value(i, q);
+            s.hoop[i] = comp[i] < dim ? G::hoop(comp[i], s.value[i], s.u[q], X) : 0.0;
+          }
+        add_point_residual(p, h, s, c);
+        if (with_jacobian)
+          add_point_tangent(p, s, c);
+      }
+
+    // The symmetric displacement block was filled below the diagonal only.
+    if (with_jacobian)
+      for (unsigned int i = 0; i < n; ++i)
+        if (comp[i] < dim)
+          for (unsigned int j = i + 1; j < n; ++j)
+            if (comp[j] < dim)
+              c.matrix(i, j) = c.matrix(j, i);
+
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary())
+        assemble_face(cell, f, state, with_jacobian, s, c);
+  }
+
+  template <int dim>
+  typename BiphasicSolver<dim>::PointTerms BiphasicSolver<dim>::point_terms(const Kinematics &kin, const Tensor<2, 3> &FinvT,
+                                                                           const double p, const Tensor<1, dim> &grad_p,
+                                                                           const double theta, const double JxW) const
+  {
+    const Tensor<1, 3> grad_x_p = FinvT * Geometry<dim>::embed(grad_p);
+    const double k = material_.permeability(kin.Je);
+    return {kin, material_.stress(kin, p), material_.growth_weight(theta), k, material_.permeability_derivative(kin.Je),
+            grad_x_p, dt_ * kin.J * k * grad_x_p, JxW};
+  }
+
+  // Residual: momentum (eq. 5) and Δt × mass balance (eq. 6, storage weighted by g_ϑ).
+  template <int dim>
+  void BiphasicSolver<dim>::add_point_residual(const PointTerms &p, const PointHistory &h, const ScratchData &s,
+                                               CopyData &c) const
+  {
+    const auto &comp = s.component;
+    for (unsigned int i = 0; i < comp.size(); ++i)
+      if (comp[i] < dim)
+        c.rhs(i) += ((p.st.tau * s.grad_x[i])[comp[i]] + p.st.tau[2][2] * s.hoop[i]) * p.JxW;
+      else
+        c.rhs(i) += (s.value[i] * p.g * (p.kin.Je_minus_one - h.Je_old_minus_one) + s.grad_x[i] * p.flux) * p.JxW;
+  }
+
+  // Tangent: the displacement block below the diagonal (symmetric), ∂R_u/∂p, and the mass balance's
+  // derivatives (storage, and the Darcy term's dependence on F and on p).
+  template <int dim>
+  void BiphasicSolver<dim>::add_point_tangent(const PointTerms &p, const ScratchData &s, CopyData &c) const
+  {
+    const auto &comp = s.component;
+    const unsigned int n = comp.size();
+    const StressState &st = p.st;
+    const double J = p.kin.J, Je = p.kin.Je;
+    const double dkJ = dt_ * J * (p.k + p.dk * Je); // Δt d(Jk)/d(tr l)
+    const double kJ = dt_ * J * p.k;
+    const double be_hoop = st.shear_weight * st.be[2][2] - st.isotropic;
+    const double JxW = p.JxW;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const Tensor<1, 3> &gi = s.grad_x[i];
+        const double hi = s.hoop[i];
+        if (comp[i] < dim)
+          {
+            const unsigned int a = comp[i];
+            const double tr_i = gi[a] + hi;
+            const Tensor<1, 3> bgi = st.shear_weight * (st.be * gi);
+            for (unsigned int j = 0; j <= i; ++j)
+              if (comp[j] < dim)
+                {
+                  const Tensor<1, 3> &lj = s.grad_x[j];
+                  const unsigned int b = comp[j];
+                  double v = st.volumetric * tr_i * (lj[b] + s.hoop[j]) - st.isotropic * lj[a] * gi[b] +
+                             be_hoop * hi * s.hoop[j];
+                  if (a == b)
+                    v += bgi * lj;
+                  c.matrix(i, j) += v * JxW;
+                }
+              else // ∂R_u/∂p = −J tr G_i N_j
+                c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
+            for (unsigned int j = i + 1; j < n; ++j)
+              if (comp[j] == dim)
+                c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
+          }
+        else
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const Tensor<1, 3> &lj = s.grad_x[j];
+              if (comp[j] < dim)
+                {
+                  const unsigned int b = comp[j];
+                  const double tr_j = lj[b] + s.hoop[j];
+                  // storage g_ϑ Je tr G_j and the Darcy term's dependence on F
+                  const double v = s.value[i] * p.g * Je * tr_j + dkJ * tr_j * (gi * p.grad_x_p) -
+                                   kJ * (gi[b] * (lj * p.grad_x_p) + (lj * gi) * p.grad_x_p[b]);
+                  c.matrix(i, j) += v * JxW;
+                }
+              else
+                c.matrix(i, j) += kJ * (gi * lj) * JxW;
+            }
+      }
+  }
+
+  // Dead traction on a loaded face; the deformation-dependent surface response:
+  // R_u,i −= ∫ N_i t(x) dA, K_ij −= ∫ N_i ∂t/∂x N_j dA; where drained, an outflow Δt ∫ N_i β p dA with
+  // β = 1e4 k0/h (nearly p = 0). Whether a point drains is decided once per step, from the last
+  // converged shape under the new load, so that Newton does not cycle between sealing and draining
+  // the points at the edge of a contact.
+  template <int dim>
+  void BiphasicSolver<dim>::assemble_face(const CellIterator &cell, const unsigned int f, const Vector<double> &state,
+                                          const bool with_jacobian, ScratchData &s, CopyData &c) const
+  {
+    using G = Geometry<dim>;
+    const FEValuesExtractors::Vector u(0);
+    const FEValuesExtractors::Scalar pe(dim);
+    const unsigned int n = fe_.n_dofs_per_cell();
+    const double dt = dt_, t = time_ + dt_;
+    const auto &comp = s.component;
+    const auto id = cell->face(f)->boundary_id();
+    if (scene_.is_loaded(id))
+      {
+        s.face_values.reinit(cell, f);
+        for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
+          {
+            const Point<dim> &X = s.face_values.quadrature_point(q);
+            const Tensor<1, dim> T = scene_.traction(X, s.face_values.normal_vector(q), id, t);
+            const double dA = s.face_values.JxW(q) * G::measure(X);
+            for (unsigned int i = 0; i < n; ++i)
+              if (comp[i] < dim)
+                c.rhs(i) -= s.face_values.shape_value(i, q) * T[comp[i]] * dA;
+          }
+      }
+    if (!scene_.has_surface_response(id))
+      return;
+    s.face_values.reinit(cell, f);
+    s.face_values[u].get_function_values(state, s.face_u);
+    s.face_values[u].get_function_values(solution_old_, s.face_u_old);
+    s.face_values[pe].get_function_values(state, s.face_p);
+    const double h = cell->face(f)->diameter();
+    const double beta = 1e4 * material_.parameters().hydraulic_permeability() / h;
+    for (unsigned int q = 0; q < face_quadrature_.size(); ++q)
+      {
+        const Point<dim> &X = s.face_values.quadrature_point(q);
+        const SurfaceResponse<dim> r = scene_.surface_response(X, X + s.face_u[q], h, t);
+        const bool drained = scene_.surface_response(X, X + s.face_u_old[q], h, t).drained;
+        const double dA = s.face_values.JxW(q) * G::measure(X);
+        for (unsigned int d = 0; d < dim; ++d)
+          c.surface_force[d] += r.traction[d] * dA;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const double Ni = s.face_values.shape_value(i, q);
+            if (comp[i] < dim)
+              c.rhs(i) -= Ni * r.traction[comp[i]] * dA;
+            else if (drained)
+              c.rhs(i) += dt * beta * s.face_p[q] * Ni * dA;
+            if (!with_jacobian)
+              continue;
+            for (unsigned int j = 0; j < n; ++j)
+              {
+                const double Nj = s.face_values.shape_value(j, q);
+                if (comp[i] < dim && comp[j] < dim)
+                  c.matrix(i, j) -= Ni * r.dtraction_dx[comp[i]][comp[j]] * Nj * dA;
+                else if (comp[i] == dim && comp[j] == dim && drained)
+                  c.matrix(i, j) += dt * beta * Ni * Nj * dA;
+              }
+          }
+      }
+  }
+
+  template <int dim>
+  void BiphasicSolver<dim>::copy_cell(const CopyData &c, const bool with_jacobian, bool &admissible)
+  {
+    if (!c.admissible)
+      {
+        admissible = false;
+        smallest_Je_ = std::isfinite(c.inadmissible_Je) ? std::min(smallest_Je_, c.inadmissible_Je) : c.inadmissible_Je;
+      }
+    if (!admissible)
+      return;
+    for (unsigned int d = 0; d < dim; ++d)
+      surface_force_[d] += c.surface_force[d];
+    if (with_jacobian)
+      update_constraints_.distribute_local_to_global(c.matrix, c.rhs, c.dofs, jacobian_, residual_);
+    else
+      update_constraints_.distribute_local_to_global(c.rhs, c.dofs, residual_);
+    internal_force_.add(c.dofs, c.rhs);
+    for (unsigned int i = 0; i < c.dofs.size(); ++i)
+      magnitude_(c.dofs[i]) += std::abs(c.rhs(i));
   }
 
   template <int dim>

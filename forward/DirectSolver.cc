@@ -3,6 +3,7 @@
 #include <suitesparse/umfpack.h>
 
 #include <algorithm>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,10 @@ namespace jointcal
     for (auto it = A.begin(); it != A.end(); ++it, ++k)
       values_[position_[k]] = it->value();
     std::vector<double> info(UMFPACK_INFO);
+    // METIS keeps its random state in globals: orderings made on two threads at once would race,
+    // and a different ordering changes the results in their last digits.
+    static std::mutex metis;
+    const std::lock_guard<std::mutex> lock(metis);
     check(umfpack_dl_symbolic(n, n, starts_.data(), columns_.data(), values_.data(), &symbolic_, control_.data(),
                               info.data()),
           "symbolic analysis");

@@ -25,10 +25,24 @@ namespace jointcal
     }
   } // namespace
 
+  unsigned int mpi_rank()
+  {
+    int started = 0;
+    MPI_Initialized(&started);
+    return started ? dealii::Utilities::MPI::this_mpi_process(world) : 0;
+  }
+
+  unsigned int mpi_ranks()
+  {
+    int started = 0;
+    MPI_Initialized(&started);
+    return started ? dealii::Utilities::MPI::n_mpi_processes(world) : 1;
+  }
+
   std::string on_root(const std::function<std::string()> &f)
   {
     json message;
-    if (dealii::Utilities::MPI::this_mpi_process(world) == 0)
+    if (mpi_rank() == 0)
       try
         {
           message = {{"result", f()}};
@@ -41,7 +55,7 @@ namespace jointcal
         {
           message = {{"error", e.what()}};
         }
-    if (dealii::Utilities::MPI::n_mpi_processes(world) > 1)
+    if (mpi_ranks() > 1)
       message = json::parse(dealii::Utilities::MPI::broadcast(world, message.dump(), 0));
     if (message.contains("input_error"))
       throw InputError(message["input_error"].get<std::string>());
@@ -52,8 +66,7 @@ namespace jointcal
 
   std::vector<json> spread_over_ranks(const std::size_t n, const std::function<json(std::size_t)> &f)
   {
-    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(world);
-    const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(world);
+    const unsigned int rank = mpi_rank(), ranks = mpi_ranks();
     json mine = json::array();
     for (std::size_t i = rank; i < n; i += ranks)
       mine.push_back(f(i));
@@ -70,7 +83,7 @@ namespace jointcal
   }
 
   EvaluationPool::EvaluationPool(const std::string &journal_path, const nlohmann::json &identity, const bool resume)
-    : rank_(dealii::Utilities::MPI::this_mpi_process(world)), ranks_(dealii::Utilities::MPI::n_mpi_processes(world)),
+    : rank_(mpi_rank()), ranks_(mpi_ranks()),
       journal_path_(journal_path), journal_(journal_path, identity, resume)
   {
     for (const json &r : journal_.resumed())

@@ -60,6 +60,11 @@ namespace jointcal
   // rank gets every result, in order. Every rank must call it.
   std::vector<nlohmann::json> spread_over_ranks(std::size_t n, const std::function<nlohmann::json(std::size_t)> &f);
 
+  // This process's MPI rank and the number of ranks: 0 and 1 when MPI was not started (main.cc
+  // starts it only for the commands that use it).
+  unsigned int mpi_rank();
+  unsigned int mpi_ranks();
+
   // Runs f on rank 0; an exception there is raised on every rank with the same message (so that no
   // rank waits for a broadcast that never comes). Returns f's string result on every rank.
   std::string on_root(const std::function<std::string()> &f);

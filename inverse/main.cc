@@ -2,6 +2,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/verification/Verification.h"
 #include "inverse/HumerusDemo.h"
+#include "inverse/EvaluationPool.h"
 #include "inverse/IndentationDemo.h"
 #include "inverse/SensitivityDemo.h"
 #include "inverse/indentation/FitPermeabilityCommand.h"
@@ -71,9 +72,10 @@ namespace
 
 int main(int argc, char **argv)
 {
-  // MPI is started only for the commands that use it (the demo runs a growth fit and a
-  // sensitivity), or to refuse a one-rank command under a launcher: starting it takes about 0.35 s,
-  // more than a closed-form permeability fit.
+  // MPI is started only for the commands that spread over ranks and the demo (it runs a growth
+  // fit and a sensitivity), or to refuse a one-rank command under a launcher: starting it takes
+  // about 0.35 s, more than a closed-form permeability fit. Without it, mpi_rank() is 0 and
+  // mpi_ranks() 1 (EvaluationPool.h).
   const bool distributed = argc > 1 && distributes_over_ranks(argv[1]);
   std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
   if (distributed || (argc > 1 && std::string(argv[1]) == "demo") || under_mpi_launcher())
@@ -91,17 +93,17 @@ int main(int argc, char **argv)
   if (distributed)
     dealii::MultithreadInfo::set_thread_limit(1);
   // Under mpirun every rank runs the command; rank 0 alone prints and writes.
-  const unsigned int ranks = mpi ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1;
+  const unsigned int ranks = mpi_ranks();
   if (ranks > 1)
     {
       if (!distributed)
         {
-          if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+          if (mpi_rank() == 0)
             std::cerr << "jointcal " << (argc < 2 ? "" : argv[1])
                       << ": runs on one rank; under mpirun only `sensitivity`, `fit-growth` and `tradeoff` spread their evaluations\n";
           return 2;
         }
-      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+      if (mpi_rank() != 0)
         {
           if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
             return 1;

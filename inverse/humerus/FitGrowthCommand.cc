@@ -2,6 +2,7 @@
 
 #include "forward/output/RunRecord.h"
 #include "forward/ParameterFile.h"
+#include "inverse/EvaluationPool.h"
 #include "inverse/OptionChecks.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/GrowthFitOutput.h"
@@ -110,7 +111,7 @@ namespace jointcal
         in.configuration.assign(std::istreambuf_iterator<char>(config), std::istreambuf_iterator<char>());
       }
     const MapDifference d = map_difference(s.mean_maps, r.best_prediction);
-    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0) // rank 0 alone writes
+    if (mpi_rank() != 0) // rank 0 alone writes
       return 0;
     print_growth_fit(in, r, d, stdout);
 

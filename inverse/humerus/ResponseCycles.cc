@@ -158,7 +158,7 @@ namespace jointcal
         print_done(missing[i], c);
       return cycle_record(c, r);
     };
-    const bool spread = over_ranks && dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
+    const bool spread = over_ranks && mpi_ranks() > 1;
     std::vector<json> records;
     if (spread)
       records = spread_over_ranks(missing.size(), run);

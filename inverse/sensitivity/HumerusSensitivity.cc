@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/output/RunRecord.h"
 #include "EmbeddedSensitivityRanges.h"
+#include "inverse/EvaluationPool.h"
 #include "inverse/humerus/ResponseCycles.h"
 
 #include <deal.II/base/mpi.h>
@@ -141,9 +142,7 @@ namespace jointcal
     for (std::size_t k = 0; k < points.size(); ++k)
       if (const std::string key = shared_work(points[k]); std::find(loadings.begin(), loadings.end(), key) == loadings.end())
         loadings.push_back(key), first.push_back(k);
-    const MPI_Comm world = MPI_COMM_WORLD;
-    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(world);
-    const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(world);
+    const unsigned int rank = mpi_rank(), ranks = mpi_ranks();
     if (progress_ && rank == 0)
       std::printf("  timing the response cycles of the first %zu loading(s), one per rank...\n",
                   std::min<std::size_t>(ranks, loadings.size())), std::fflush(stdout);
@@ -157,7 +156,8 @@ namespace jointcal
       catch (const std::exception &) // the evaluations of that loading will report it
         {
         }
-    seconds = dealii::Utilities::MPI::max(seconds, world);
+    if (ranks > 1)
+      seconds = dealii::Utilities::MPI::max(seconds, MPI_COMM_WORLD);
     const std::size_t rest = loadings.size() > ranks ? loadings.size() - ranks : 0;
     char text[256];
     std::snprintf(text, sizeof text, "%zu loading(s) x 3 response cycles = %zu cycles at %.1f s per cycle; the first "

@@ -4,6 +4,7 @@
 #include "forward/output/Hdf5Probe.h"
 #include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
+#include "inverse/EvaluationPool.h"
 #include "inverse/OptionChecks.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/HumerusSceneOptions.h"
@@ -117,7 +118,7 @@ namespace jointcal
       std::printf("differences against %s (the last level), in units of the measured SE per %s\n",
                   t.levels.back().level.c_str(), s.se_unit.c_str());
 
-      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0) // rank 0 alone writes
+      if (mpi_rank() != 0) // rank 0 alone writes
         return 0;
       std::vector<std::string> outputs = {s.output};
       {

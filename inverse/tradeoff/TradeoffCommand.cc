@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
+#include "inverse/EvaluationPool.h"
 #include "inverse/Resources.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/tradeoff/HumerusTradeoff.h"
@@ -120,7 +121,7 @@ namespace jointcal
       const auto &cheapest = t.cheapest_within(s.tolerance);
       std::printf("cheapest level within a shape error of %g %%: %s\n", 100 * s.tolerance, cheapest.level.name.c_str());
 
-      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0) // rank 0 alone writes
+      if (mpi_rank() != 0) // rank 0 alone writes
         return 0;
       write_result(s.output, t, s.config);
       std::vector<std::string> outputs = {s.output};
