@@ -105,101 +105,264 @@ namespace jointcal
     return samples.value_or(method == "sobol" ? 1024 : method == "oat" ? 9 : 0);
   }
 
+  namespace
+  {
+    // The stages of run_sensitivity, in order.
+
+    // The design: the method's points in parameter values.
+    MethodRun design(const std::vector<ParameterRange> &ranges, const SensitivityOptions &o)
+    {
+      const unsigned int p = ranges.size();
+      MethodRun run{o, ranges, {}, {}};
+      if (o.method == "local")
+        run.points = local_points(ranges, o.step);
+      else if (o.method == "oat")
+        run.points = oat_points(ranges, o.base_samples());
+      else if (o.method == "morris")
+        run.morris = morris_design(p, o.trajectories, o.levels, o.seed), run.points = to_values(ranges, run.morris.points);
+      else
+        run.points = to_values(ranges, saltelli_points(p, o.base_samples()));
+      return run;
+    }
+
+    // Every design point's evaluation, over the ranks and through the journal.
+    std::vector<PooledEvaluation> evaluate_design(const SensitivityScene &scene, const MethodRun &run,
+                                                  EvaluationPool &pool, std::string &plan)
+    {
+      const SensitivityOptions &o = run.o;
+      const std::vector<ParameterRange> &ranges = run.ranges;
+      std::vector<ParameterValues> values(run.points.size());
+      std::vector<json> keys;
+      std::vector<std::string> groups;
+      for (std::size_t k = 0; k < run.points.size(); ++k)
+        {
+          for (unsigned int i = 0; i < ranges.size(); ++i)
+            values[k][ranges[i].name] = run.points[k][i];
+          keys.push_back(json(values[k]));
+          groups.push_back(scene.shared_work(values[k]));
+        }
+      if (o.progress && pool.root())
+        std::printf("sensitivity of the %s scene (%s level) by %s: %zu evaluations on %u rank(s), %u thread(s) each; "
+                    "%zu journaled\n",
+                    scene.name().c_str(), scene.level().c_str(), o.method.c_str(), run.points.size(), pool.ranks(),
+                    dealii::MultithreadInfo::n_threads(), pool.journaled()), std::fflush(stdout);
+      plan = scene.plan(values);
+      if (o.progress && pool.root() && !plan.empty())
+        std::printf("  cost: %s\n", plan.c_str()), std::fflush(stdout);
+      return pool.evaluate(keys, groups, [&](std::size_t k) { return scene.evaluate(values[k]); }, o.max_seconds,
+                           o.progress);
+    }
+
+    // The design's outputs, failed rows marked (NaN, not valid), with warnings for the failures.
+    struct Outcome
+    {
+      DesignOutputs d;
+      std::size_t failed = 0, resumed = 0, reached = 0;
+    };
+
+    Outcome outcome(const std::vector<PooledEvaluation> &results, const std::size_t m, json &warnings)
+    {
+      Outcome r;
+      for (const auto &e : results)
+        {
+          r.reached += e.done, r.resumed += e.resumed;
+          const bool ok = e.done && e.error.empty() && e.values.size() == m;
+          if (e.done && !e.error.empty() && r.failed++ < 3)
+            warnings.push_back("an evaluation failed: " + e.error);
+          r.d.outputs.push_back(ok ? e.values : std::vector<double>(m, nan));
+          r.d.valid.push_back(ok);
+        }
+      if (r.failed > 3)
+        warnings.push_back(std::to_string(r.failed) + " evaluations failed in all; their rows are left out");
+      return r;
+    }
+
+    // What the result describes: the method, the scene's inputs and the parameter ranges.
+    json describe_run(const SensitivityScene &scene, const std::vector<ParameterRange> &ranges,
+                      const SensitivityOptions &o, const bool complete)
+    {
+      json tree = {{"result_type", "sensitivity"}, {"scene", scene.name()},  {"method", o.method},
+                   {"level", scene.level()},       {"samples", o.base_samples()}, {"trajectories", o.trajectories},
+                   {"levels", o.levels},           {"seed", o.seed},        {"bootstrap", o.bootstrap},
+                   {"complete", complete}};
+      const json identity = scene.inputs();
+      tree["inputs"] = {{"identity", identity.dump()}};
+      for (const auto &[key, v] : identity.items()) // its plain values as attributes too
+        if (v.is_primitive() && !v.is_null())
+          tree["inputs"][key] = v;
+      json &P = tree["parameters"];
+      for (const auto &r : ranges)
+        {
+          P["names"].push_back(r.name), P["unit"].push_back(r.unit), P["nominal"].push_back(r.nominal);
+          P["lower"].push_back(r.lower), P["upper"].push_back(r.upper);
+          P["scale"].push_back(r.log_scale ? "log" : "linear"), P["reason"].push_back(r.reason);
+        }
+      return tree;
+    }
+
+    // Reported observables: the scalars, then the curve integrated over its times; per_time, the
+    // curve's values one time each; column_names, every output column.
+    struct Reported
+    {
+      std::vector<ReportedObservable> observables, per_time;
+      std::vector<std::string> column_names;
+    };
+
+    Reported reported_observables(const std::vector<Observable> &scalars, const FunctionalObservable &curve, json &tree)
+    {
+      Reported r;
+      for (std::size_t k = 0; k < scalars.size(); ++k)
+        {
+          r.observables.push_back({scalars[k].name, {k}}), r.column_names.push_back(scalars[k].name);
+          tree["observables"]["names"].push_back(scalars[k].name), tree["observables"]["unit"].push_back(scalars[k].unit);
+        }
+      if (curve.empty())
+        return r;
+      ReportedObservable integrated{curve.name, {}};
+      for (std::size_t t = 0; t < curve.times_s.size(); ++t)
+        {
+          integrated.columns.push_back(scalars.size() + t);
+          r.per_time.push_back({curve.name, {scalars.size() + t}});
+          char name[64];
+          std::snprintf(name, sizeof name, "%s(t=%.4g s)", curve.name.c_str(), curve.times_s[t]);
+          r.column_names.push_back(name);
+        }
+      r.observables.push_back(integrated);
+      tree["observables"]["names"].push_back(curve.name), tree["observables"]["unit"].push_back(curve.unit);
+      return r;
+    }
+
+    // Each reported observable's indices, and the parameters ranked by the method's main index.
+    void add_indices(json &tree, const std::vector<ParameterIndices> &indices, const Reported &reported,
+                     const std::vector<ParameterRange> &ranges, const std::string &method)
+    {
+      const unsigned int p = ranges.size();
+      const std::string rank_by = main_index(method);
+      for (std::size_t k = 0; k < reported.observables.size(); ++k)
+        {
+          json &obs = tree["indices"][reported.observables[k].name];
+          for (const auto &[index, estimates] : indices[k])
+            for (unsigned int i = 0; i < p; ++i)
+              obs[ranges[i].name][index] = estimate_json(estimates[i]);
+          std::vector<unsigned int> order(p);
+          std::iota(order.begin(), order.end(), 0u);
+          const auto &main = indices[k].at(rank_by);
+          const auto size = [&](unsigned int i) { return std::isfinite(main[i].value) ? std::abs(main[i].value) : -1.0; };
+          std::stable_sort(order.begin(), order.end(), [&](unsigned int a, unsigned int b) { return size(a) > size(b); });
+          for (const unsigned int i : order)
+            tree["ranking"][reported.observables[k].name].push_back(ranges[i].name);
+        }
+    }
+
+    // The curve's indices at each of its times.
+    void add_functional(json &tree, const FunctionalObservable &curve, const std::vector<ParameterIndices> &curve_indices,
+                        const unsigned int p)
+    {
+      json &f = tree["functional"][curve.name];
+      f["times_s"] = curve.times_s;
+      for (const auto &[index, unused] : curve_indices[0])
+        for (std::size_t t = 0; t < curve_indices.size(); ++t)
+          {
+            json row = json::array();
+            for (unsigned int i = 0; i < p; ++i)
+              row.push_back(finite_or_null(curve_indices[t].at(index)[i].value));
+            f[index].push_back(row);
+          }
+    }
+
+    // Sobol': the same estimators on the first N/4 and N/2 rows.
+    void add_sobol_convergence(json &tree, const MethodRun &run, const DesignOutputs &d,
+                               const std::vector<ParameterIndices> &indices, const Reported &reported)
+    {
+      const std::size_t N = run.o.base_samples();
+      tree["convergence"]["samples"] = {N / 4, N / 2, N};
+      std::vector<std::vector<ParameterIndices>> at;
+      for (const std::size_t rows : {N / 4, N / 2})
+        at.push_back(run.indices(d, reported.observables, rows));
+      at.push_back(indices);
+      for (std::size_t k = 0; k < reported.observables.size(); ++k)
+        for (unsigned int i = 0; i < run.ranges.size(); ++i)
+          for (const char *index : {"first_order", "total"})
+            {
+              json &c = tree["convergence"][reported.observables[k].name][run.ranges[i].name][index];
+              for (const auto &level : at)
+                {
+                  const IndexEstimate &e = level[k].at(index)[i];
+                  c["value"].push_back(finite_or_null(e.value));
+                  c["lower95"].push_back(finite_or_null(e.lower95));
+                  c["upper95"].push_back(finite_or_null(e.upper95));
+                }
+            }
+    }
+
+    // One-at-a-time: each parameter's sweep and the scalars along it.
+    void add_oat_sweeps(json &tree, const MethodRun &run, const DesignOutputs &d, const std::vector<Observable> &scalars)
+    {
+      const unsigned int K = run.o.base_samples();
+      for (unsigned int i = 0; i < run.ranges.size(); ++i)
+        {
+          json &sweep = tree["oat"][run.ranges[i].name];
+          for (unsigned int k = 0; k < K; ++k)
+            {
+              sweep["values"].push_back(run.points[i * K + k][i]);
+              for (std::size_t c = 0; c < scalars.size(); ++c)
+                sweep[scalars[c].name].push_back(finite_or_null(d.outputs[i * K + k][c]));
+            }
+        }
+    }
+
+    // Local: the Fisher information of the stated noise, its eigen-directions and what it determines.
+    void add_fisher(json &tree, const LocalResult &local, const std::vector<ParameterRange> &ranges, const double noise)
+    {
+      const unsigned int p = ranges.size();
+      const FitStatistics &F = local.fisher;
+      json &f = tree["fisher"];
+      f["noise_relative"] = noise;
+      f["observations"] = local.fisher_columns.size();
+      f["parameters"] = F.names;
+      f["correlation"] = matrix_json(F.correlation);
+      f["eigenvalues"] = json::array();
+      for (Eigen::Index k = 0; k < F.singular_values.size(); ++k)
+        f["eigenvalues"].push_back(F.singular_values(k) * F.singular_values(k));
+      f["eigenvectors"] = matrix_json(F.directions);
+      f["half_width95_decades"] = json::array();
+      for (unsigned int i = 0; i < p; ++i)
+        {
+          f["determined"].push_back(F.determined[i] ? 1 : 0);
+          f["half_width95_decades"].push_back(finite_or_null(F.half_width(i) / std::log(10.0)));
+          if (local.practically_unidentifiable[i])
+            f["unidentifiable"].push_back(ranges[i].name);
+        }
+      for (unsigned int k = 0; k < F.rank; ++k)
+        {
+          char text[512];
+          std::snprintf(text, sizeof text, "%s (95 %% half-width %.3g in ln units)", F.combination(k).c_str(),
+                        F.t_quantile / F.singular_values(k));
+          f["combinations"].push_back(text);
+        }
+      for (unsigned int k = F.rank; k < p; ++k)
+        f["undetermined_combinations"].push_back(F.combination(k));
+      if (!f.contains("unidentifiable"))
+        f["unidentifiable"] = json::array();
+    }
+  } // namespace
+
   json run_sensitivity(const SensitivityScene &scene, const std::vector<ParameterRange> &ranges,
                        const SensitivityOptions &o, EvaluationPool &pool, json &evaluations)
   {
     o.validate();
     dealii::Timer timer;
-    const unsigned int p = ranges.size();
-    MethodRun run{o, ranges, {}, {}};
-    if (o.method == "local")
-      run.points = local_points(ranges, o.step);
-    else if (o.method == "oat")
-      run.points = oat_points(ranges, o.base_samples());
-    else if (o.method == "morris")
-      run.morris = morris_design(p, o.trajectories, o.levels, o.seed), run.points = to_values(ranges, run.morris.points);
-    else
-      run.points = to_values(ranges, saltelli_points(p, o.base_samples()));
+    const MethodRun run = design(ranges, o);
+    std::string plan;
+    const std::vector<PooledEvaluation> results = evaluate_design(scene, run, pool, plan);
 
-    std::vector<ParameterValues> values(run.points.size());
-    std::vector<json> keys;
-    std::vector<std::string> groups;
-    for (std::size_t k = 0; k < run.points.size(); ++k)
-      {
-        for (unsigned int i = 0; i < p; ++i)
-          values[k][ranges[i].name] = run.points[k][i];
-        keys.push_back(json(values[k]));
-        groups.push_back(scene.shared_work(values[k]));
-      }
-    if (o.progress && pool.root())
-      std::printf("sensitivity of the %s scene (%s level) by %s: %zu evaluations on %u rank(s), %u thread(s) each; "
-                  "%zu journaled\n",
-                  scene.name().c_str(), scene.level().c_str(), o.method.c_str(), run.points.size(), pool.ranks(),
-                  dealii::MultithreadInfo::n_threads(), pool.journaled()), std::fflush(stdout);
-    const std::string plan = scene.plan(values);
-    if (o.progress && pool.root() && !plan.empty())
-      std::printf("  cost: %s\n", plan.c_str()), std::fflush(stdout);
-    const auto results = pool.evaluate(keys, groups, [&](std::size_t k) { return scene.evaluate(values[k]); },
-                                       o.max_seconds, o.progress);
-
-    // The design's outputs, failed rows marked.
     const std::vector<Observable> scalars = scene.observables();
     const FunctionalObservable curve = scene.functional();
-    const std::size_t m = scalars.size() + curve.times_s.size();
-    DesignOutputs d;
-    std::size_t failed = 0, resumed = 0, reached = 0;
     json warnings = json::array();
-    for (const auto &r : results)
-      {
-        reached += r.done, resumed += r.resumed;
-        const bool ok = r.done && r.error.empty() && r.values.size() == m;
-        if (r.done && !r.error.empty() && failed++ < 3)
-          warnings.push_back("an evaluation failed: " + r.error);
-        d.outputs.push_back(ok ? r.values : std::vector<double>(m, nan));
-        d.valid.push_back(ok);
-      }
-    if (failed > 3)
-      warnings.push_back(std::to_string(failed) + " evaluations failed in all; their rows are left out");
-
-    json tree = {{"result_type", "sensitivity"}, {"scene", scene.name()},  {"method", o.method},
-                 {"level", scene.level()},       {"samples", o.base_samples()}, {"trajectories", o.trajectories},
-                 {"levels", o.levels},           {"seed", o.seed},        {"bootstrap", o.bootstrap},
-                 {"complete", reached == results.size()}};
-    const json identity = scene.inputs();
-    tree["inputs"] = {{"identity", identity.dump()}};
-    for (const auto &[key, v] : identity.items()) // its plain values as attributes too
-      if (v.is_primitive() && !v.is_null())
-        tree["inputs"][key] = v;
-    json &P = tree["parameters"];
-    for (const auto &r : ranges)
-      {
-        P["names"].push_back(r.name), P["unit"].push_back(r.unit), P["nominal"].push_back(r.nominal);
-        P["lower"].push_back(r.lower), P["upper"].push_back(r.upper);
-        P["scale"].push_back(r.log_scale ? "log" : "linear"), P["reason"].push_back(r.reason);
-      }
-    // Reported observables: the scalars, then the curve integrated over its times.
-    std::vector<ReportedObservable> reported;
-    std::vector<std::string> column_names;
-    for (std::size_t k = 0; k < scalars.size(); ++k)
-      {
-        reported.push_back({scalars[k].name, {k}}), column_names.push_back(scalars[k].name);
-        tree["observables"]["names"].push_back(scalars[k].name), tree["observables"]["unit"].push_back(scalars[k].unit);
-      }
-    std::vector<ReportedObservable> per_time;
-    if (!curve.empty())
-      {
-        ReportedObservable integrated{curve.name, {}};
-        for (std::size_t t = 0; t < curve.times_s.size(); ++t)
-          {
-            integrated.columns.push_back(scalars.size() + t);
-            per_time.push_back({curve.name, {scalars.size() + t}});
-            char name[64];
-            std::snprintf(name, sizeof name, "%s(t=%.4g s)", curve.name.c_str(), curve.times_s[t]);
-            column_names.push_back(name);
-          }
-        reported.push_back(integrated);
-        tree["observables"]["names"].push_back(curve.name), tree["observables"]["unit"].push_back(curve.unit);
-      }
+    const Outcome done = outcome(results, scalars.size() + curve.times_s.size(), warnings);
+    const DesignOutputs &d = done.d;
+    json tree = describe_run(scene, ranges, o, done.reached == results.size());
+    const Reported reported = reported_observables(scalars, curve, tree);
     for (const auto &u : scene.unseen())
       for (const auto &r : ranges)
         if (r.name == u)
@@ -208,130 +371,43 @@ namespace jointcal
       warnings.push_back("N = " + std::to_string(o.base_samples()) +
                          " is not a power of 2, where the Sobol' sequence is balanced");
 
-    const double seconds = timer.wall_time();
-    tree["cost"] = {{"evaluations", results.size()}, {"resumed", resumed}, {"failed", failed},
+    tree["cost"] = {{"evaluations", results.size()}, {"resumed", done.resumed}, {"failed", done.failed},
                     {"ranks", pool.ranks()}, {"threads_per_rank", dealii::MultithreadInfo::n_threads()},
-                    {"seconds", seconds}, {"plan", plan}};
+                    {"seconds", timer.wall_time()}, {"plan", plan}};
     evaluations = {{"points", run.points}, {"outputs", d.outputs}, {"valid", std::vector<int>(d.valid.begin(), d.valid.end())}};
     if (!scene.exact_indices().is_null())
       tree["exact"] = scene.exact_indices();
-    if (reached < results.size())
+    if (done.reached < results.size())
       {
         tree["warnings"] = warnings;
         return tree;
       }
 
-    // The indices.
-    std::vector<ParameterIndices> indices, curve_indices;
-    LocalResult local;
     // One analysis of the reported observables and the curve's times together, then split.
-    std::vector<ReportedObservable> all = reported;
-    all.insert(all.end(), per_time.begin(), per_time.end());
+    std::vector<ReportedObservable> all = reported.observables;
+    all.insert(all.end(), reported.per_time.begin(), reported.per_time.end());
+    std::vector<ParameterIndices> indices;
+    LocalResult local;
     if (o.method == "local")
       {
-        local = local_sensitivities(ranges, o.step, d, all, column_names, o.noise);
+        local = local_sensitivities(ranges, o.step, d, all, reported.column_names, o.noise);
         indices = local.elasticity;
         for (const auto &w : local.step_warnings)
           warnings.push_back(w);
       }
     else
       indices = run.indices(d, all);
-    curve_indices.assign(indices.begin() + reported.size(), indices.end());
-    indices.resize(reported.size());
-    const std::string rank_by = main_index(o.method);
-    for (std::size_t k = 0; k < reported.size(); ++k)
-      {
-        json &obs = tree["indices"][reported[k].name];
-        for (const auto &[index, estimates] : indices[k])
-          for (unsigned int i = 0; i < p; ++i)
-            obs[ranges[i].name][index] = estimate_json(estimates[i]);
-        std::vector<unsigned int> order(p);
-        std::iota(order.begin(), order.end(), 0u);
-        const auto &main = indices[k].at(rank_by);
-        const auto size = [&](unsigned int i) { return std::isfinite(main[i].value) ? std::abs(main[i].value) : -1.0; };
-        std::stable_sort(order.begin(), order.end(), [&](unsigned int a, unsigned int b) { return size(a) > size(b); });
-        for (const unsigned int i : order)
-          tree["ranking"][reported[k].name].push_back(ranges[i].name);
-      }
+    const std::vector<ParameterIndices> curve_indices(indices.begin() + long(reported.observables.size()), indices.end());
+    indices.resize(reported.observables.size());
+    add_indices(tree, indices, reported, ranges, o.method);
     if (!curve.empty())
-      {
-        json &f = tree["functional"][curve.name];
-        f["times_s"] = curve.times_s;
-        for (const auto &[index, unused] : curve_indices[0])
-          for (std::size_t t = 0; t < curve_indices.size(); ++t)
-            {
-              json row = json::array();
-              for (unsigned int i = 0; i < p; ++i)
-                row.push_back(finite_or_null(curve_indices[t].at(index)[i].value));
-              f[index].push_back(row);
-            }
-      }
-    if (o.method == "sobol") // the same estimators on the first N/4 and N/2 rows
-      {
-        const std::size_t N = o.base_samples();
-        tree["convergence"]["samples"] = {N / 4, N / 2, N};
-        std::vector<std::vector<ParameterIndices>> at;
-        for (const std::size_t rows : {N / 4, N / 2})
-          at.push_back(run.indices(d, reported, rows));
-        at.push_back(indices);
-        for (std::size_t k = 0; k < reported.size(); ++k)
-          for (unsigned int i = 0; i < p; ++i)
-            for (const char *index : {"first_order", "total"})
-              {
-                json &c = tree["convergence"][reported[k].name][ranges[i].name][index];
-                for (const auto &level : at)
-                  {
-                    const IndexEstimate &e = level[k].at(index)[i];
-                    c["value"].push_back(finite_or_null(e.value));
-                    c["lower95"].push_back(finite_or_null(e.lower95));
-                    c["upper95"].push_back(finite_or_null(e.upper95));
-                  }
-              }
-      }
+      add_functional(tree, curve, curve_indices, ranges.size());
+    if (o.method == "sobol")
+      add_sobol_convergence(tree, run, d, indices, reported);
     if (o.method == "oat")
-      for (unsigned int i = 0; i < p; ++i)
-        {
-          json &sweep = tree["oat"][ranges[i].name];
-          const unsigned int K = o.base_samples();
-          for (unsigned int k = 0; k < K; ++k)
-            {
-              sweep["values"].push_back(run.points[i * K + k][i]);
-              for (std::size_t c = 0; c < scalars.size(); ++c)
-                sweep[scalars[c].name].push_back(finite_or_null(d.outputs[i * K + k][c]));
-            }
-        }
+      add_oat_sweeps(tree, run, d, scalars);
     if (o.method == "local")
-      {
-        const FitStatistics &F = local.fisher;
-        json &f = tree["fisher"];
-        f["noise_relative"] = o.noise;
-        f["observations"] = local.fisher_columns.size();
-        f["parameters"] = F.names;
-        f["correlation"] = matrix_json(F.correlation);
-        f["eigenvalues"] = json::array();
-        for (Eigen::Index k = 0; k < F.singular_values.size(); ++k)
-          f["eigenvalues"].push_back(F.singular_values(k) * F.singular_values(k));
-        f["eigenvectors"] = matrix_json(F.directions);
-        f["half_width95_decades"] = json::array();
-        for (unsigned int i = 0; i < p; ++i)
-          {
-            f["determined"].push_back(F.determined[i] ? 1 : 0);
-            f["half_width95_decades"].push_back(finite_or_null(F.half_width(i) / std::log(10.0)));
-            if (local.practically_unidentifiable[i])
-              f["unidentifiable"].push_back(ranges[i].name);
-          }
-        for (unsigned int k = 0; k < F.rank; ++k)
-          {
-            char text[512];
-            std::snprintf(text, sizeof text, "%s (95 %% half-width %.3g in ln units)", F.combination(k).c_str(),
-                          F.t_quantile / F.singular_values(k));
-            f["combinations"].push_back(text);
-          }
-        for (unsigned int k = F.rank; k < p; ++k)
-          f["undetermined_combinations"].push_back(F.combination(k));
-        if (!f.contains("unidentifiable"))
-          f["unidentifiable"] = json::array();
-      }
+      add_fisher(tree, local, ranges, o.noise);
     tree["warnings"] = warnings;
     return tree;
   }
