@@ -75,7 +75,7 @@ namespace jointcal
       std::fflush(stdout);
     }
 
-    // Runs run(0 .. n−1) concurrently, one cycle per core (a cycle gains nothing from a second
+    // Runs run(0 .. n−1) concurrently, one cycle per core of this rank (a cycle gains nothing from a second
     // thread: BENCHMARKS.md), journaling each record as soon as it is done. The first failure is
     // rethrown once every running cycle has ended; no cycle starts after it.
     std::vector<json> run_on_threads(const std::size_t n, const std::function<json(std::size_t)> &run,
@@ -103,7 +103,8 @@ namespace jointcal
               next = n;
             }
       };
-      const std::size_t threads = std::min<std::size_t>(n, dealii::MultithreadInfo::n_cores());
+      const std::size_t cores = std::max(1u, dealii::MultithreadInfo::n_cores() / mpi_ranks()); // this rank's share
+      const std::size_t threads = std::min(n, cores);
       std::vector<std::thread> pool;
       for (std::size_t t = 1; t < threads; ++t)
         pool.emplace_back(work);
