@@ -74,7 +74,7 @@ int main(int argc, char **argv)
 {
   // MPI is started only for the commands that spread over ranks and the demo (it runs a growth
   // fit and a sensitivity), or to refuse a one-rank command under a launcher: starting it takes
-  // about 0.35 s, more than a closed-form permeability fit. Without it, mpi_rank() is 0 and
+  // longer than a closed-form permeability fit (BENCHMARKS.md). Without it, mpi_rank() is 0 and
   // mpi_ranks() 1 (EvaluationPool.h).
   const bool distributed = argc > 1 && distributes_over_ranks(argv[1]);
   std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;

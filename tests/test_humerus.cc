@@ -97,8 +97,8 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
       const auto [worst, largest] = exact::distance_from_dilation(p, r.surface, growth);
       std::printf("%s: distance from the dilation %.2g of the largest displacement\n", to_string(supports).c_str(),
                   worst / largest);
-      // Newton stops at 1e-13 of the residual scale (the λ-sized terms): measured 1.4e-13 (averaged)
-      // and 1.8e-13 (pinned) of the largest displacement; at the default 1e-10, 3e-7 and 1e-9.
+      // Newton stops at 1e-13 of the residual scale (the λ-sized terms), which meets this bound with
+      // room (the distance is printed above); the default 1e-10 would not.
       EXPECT_LT(worst, 1e-11 * largest) << to_string(supports) << ": largest displacement " << largest << " um";
       // Stress-free: no pore pressure (a support that constrained the dilation would give p of order
       // λ(ϑ − 1) = 40 kPa).
@@ -165,5 +165,5 @@ TEST(Humerus, GrownEquilibriumOfUniformGrowthIsTheExactFiniteDilation)
   const auto [worst, largest] = exact::distance_from_dilation(p, r.surface, 0.1);
   std::printf("distance from the finite dilation %.2g of the largest displacement\n", worst / largest);
   EXPECT_GT(largest, 100.0); // um: ϑ − 1 = 0.1 over ≈ 1270 um
-  EXPECT_LT(worst, 1e-9 * largest) << "largest displacement " << largest << " um"; // measured 2.3e-11
+  EXPECT_LT(worst, 1e-9 * largest) << "largest displacement " << largest << " um";
 }

@@ -21,10 +21,9 @@ namespace jointcal
     std::string model = "closed-form";       // closed-form | fe (the axisymmetric finite-strain FE model)
     IndentationFeOptions fe;                 // discretisation of the FE model
     double fd_step_log10 = 0.02;             // FE: forward-difference step in log10 units (see FeResidual.h)
-    // How closely the model can follow a real curve [fraction of the peak]. Measured by `jointcal
-    // tradeoff indentation` on the gel curve against a 0.5 µm FE reference: the closed form departs by
-    // up to 1.4 % (2 % assumed, its error grows with a/R), the default FE level by up to 0.48 % (0.5 %
-    // assumed). 0: the model's own figure.
+    // How closely the model can follow a real curve [fraction of the peak]; 0: the model's own figure,
+    // 2 % for the closed form (its error grows with a/R) and 0.5 % for the default FE level, each above
+    // what `jointcal tradeoff indentation` measures against a fine FE reference (BENCHMARKS.md).
     double model_accuracy = 0;
     std::vector<std::string> free = {"K0"};  // any of K0, mu, lambda
     bool absolute_force = false;             // default: peak-normalised curves
