@@ -94,13 +94,14 @@ namespace jointcal
       std::fprintf(out, "warning: %s\n", w.c_str());
   }
 
-  void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
-                                     const PermeabilityFitResult &r)
+  namespace
   {
-    using namespace dealii;
-    write_atomically(file, [&](const std::string &temporary) {
-      HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
-      write_run_record(h5, "fit-permeability");
+    using dealii::HDF5::Group;
+
+    // The result file's groups, one function each.
+
+    void write_inputs(Group &h5, const FitInputs &inputs, const PermeabilityFitOptions &o)
+    {
       auto in = h5.create_group("inputs");
       in.set_attribute("command_line", inputs.command_line);
       in.set_attribute("resolved_parameters", inputs.resolved.dump());
@@ -120,7 +121,12 @@ namespace jointcal
           f.set_attribute("path", inputs.files[i]);
           f.set_attribute("fnv1a64", file_hash(inputs.files[i]));
         }
+    }
 
+    // The optimizer's iterations and, for the FE model, every solve: log10 K0, log10 μ, log10 λ and
+    // its wall time [s] (row-major, 4 per solve).
+    void write_iterations(Group &h5, const PermeabilityFitResult &r)
+    {
       auto it = h5.create_group("iterations");
       std::vector<double> cost, seconds, K0, mu, lambda;
       for (const auto &i : r.iterations)
@@ -133,19 +139,19 @@ namespace jointcal
       it.write_dataset("log10_K0_um2", K0);
       it.write_dataset("log10_mu_kPa", mu);
       it.write_dataset("log10_lambda_kPa", lambda);
+      if (r.fe_solves.empty())
+        return;
+      std::vector<double> rows;
+      for (const auto &e : r.fe_solves)
+        rows.insert(rows.end(), e.begin(), e.end());
+      auto ev = h5.create_group("fe_solves");
+      ev.write_dataset("log10_K0_mu_lambda_seconds", rows);
+      ev.set_attribute("count", static_cast<unsigned int>(r.fe_solves.size()));
+      ev.set_attribute("resumed_from_journal", r.resumed_solves);
+    }
 
-      if (!r.fe_solves.empty())
-        {
-          // Every FE solve: log10 K0, log10 μ, log10 λ, wall time [s] (row-major, 4 per solve).
-          std::vector<double> rows;
-          for (const auto &e : r.fe_solves)
-            rows.insert(rows.end(), e.begin(), e.end());
-          auto ev = h5.create_group("fe_solves");
-          ev.write_dataset("log10_K0_mu_lambda_seconds", rows);
-          ev.set_attribute("count", static_cast<unsigned int>(r.fe_solves.size()));
-          ev.set_attribute("resumed_from_journal", r.resumed_solves);
-        }
-
+    void write_estimates(Group &h5, const PermeabilityFitResult &r)
+    {
       auto est = h5.create_group("estimates");
       est.set_attribute("converged", r.converged ? 1u : 0u);
       est.set_attribute("termination", r.termination);
@@ -185,61 +191,81 @@ namespace jointcal
       for (const auto &w : r.warnings)
         warnings += w + "\n";
       est.set_attribute("warnings", warnings);
+    }
 
+    // One curve: its source, segments, contact point and baseline, the recorded samples, and the
+    // fitted samples with the model.
+    void write_curve(Group &g, const CurveFit &f)
+    {
+      g.set_attribute("name", f.name);
+      g.set_attribute("hold_relaxation", f.hold_relaxation);
+      g.set_attribute("source", f.source);
+      g.set_attribute("format", f.format);
+      for (unsigned int k = 0; k < 4; ++k)
+        {
+          const Segment &s = segment(f.prepared.segments, k);
+          g.set_attribute(std::string(segment_names[k]) + "_start_s", s.start_s);
+          g.set_attribute(std::string(segment_names[k]) + "_end_s", s.end_s);
+          g.set_attribute(std::string(segment_names[k]) + "_samples", unsigned(s.samples()));
+        }
+      g.set_attribute("contact_point_method", to_string(f.prepared.contact_source));
+      g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
+      if (f.prepared.contact_estimate)
+        g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
+      g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
+      g.set_attribute("baseline_source", to_string(f.prepared.baseline_source));
+      std::string notes;
+      for (const auto &n : f.prepared.notes)
+        notes += n + "\n";
+      g.set_attribute("notes", notes);
+      if (!f.contact_effect_log10.empty())
+        g.write_dataset("contact_point_uncertainty95_of_log10_parameters", f.contact_effect_log10);
+      if (!f.prepared.recorded_time_s.empty())
+        {
+          auto recorded = g.create_group("recorded");
+          recorded.write_dataset("time_s", f.prepared.recorded_time_s);
+          recorded.write_dataset("depth_um", f.prepared.recorded_depth_um);
+          std::vector<double> force(f.prepared.recorded_force_nN);
+          for (double &v : force)
+            v *= 1e-3;
+          recorded.write_dataset("force_uN", force);
+        }
+      g.write_dataset("time_s", f.time_s);
+      g.write_dataset("data", f.data);
+      g.write_dataset("model", f.model);
+    }
+
+    void write_profile(Group &h5, const PermeabilityFitResult &r)
+    {
+      auto p = h5.create_group("profile");
+      p.write_dataset("log10_K0_um2", r.profile_log10_K0);
+      p.write_dataset("rss", r.profile_rss);
+      p.set_attribute("threshold", r.profile.threshold);
+      std::vector<double> pieces;
+      for (const auto &[a, b] : r.profile.pieces)
+        pieces.push_back(a), pieces.push_back(b);
+      p.write_dataset("confidence_set", pieces);
+      p.set_attribute("shape", r.profile_shape);
+    }
+  } // namespace
+
+  void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
+                                     const PermeabilityFitResult &r)
+  {
+    write_atomically(file, [&](const std::string &temporary) {
+      dealii::HDF5::File h5(temporary, dealii::HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "fit-permeability");
+      write_inputs(h5, inputs, o);
+      write_iterations(h5, r);
+      write_estimates(h5, r);
       auto curves = h5.create_group("curves");
       for (std::size_t c = 0; c < r.curves.size(); ++c)
         {
           auto g = curves.create_group(std::to_string(c));
-          g.set_attribute("name", r.curves[c].name);
-          g.set_attribute("hold_relaxation", r.curves[c].hold_relaxation);
-          const CurveFit &f = r.curves[c];
-          g.set_attribute("source", f.source);
-          g.set_attribute("format", f.format);
-          for (unsigned int k = 0; k < 4; ++k)
-            {
-              const Segment &s = segment(f.prepared.segments, k);
-              g.set_attribute(std::string(segment_names[k]) + "_start_s", s.start_s);
-              g.set_attribute(std::string(segment_names[k]) + "_end_s", s.end_s);
-              g.set_attribute(std::string(segment_names[k]) + "_samples", unsigned(s.samples()));
-            }
-          g.set_attribute("contact_point_method", to_string(f.prepared.contact_source));
-          g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
-          if (f.prepared.contact_estimate)
-            g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
-          g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
-          g.set_attribute("baseline_source", to_string(f.prepared.baseline_source));
-          std::string notes;
-          for (const auto &n : f.prepared.notes)
-            notes += n + "\n";
-          g.set_attribute("notes", notes);
-          if (!f.contact_effect_log10.empty())
-            g.write_dataset("contact_point_uncertainty95_of_log10_parameters", f.contact_effect_log10);
-          if (!f.prepared.recorded_time_s.empty())
-            {
-              auto recorded = g.create_group("recorded");
-              recorded.write_dataset("time_s", f.prepared.recorded_time_s);
-              recorded.write_dataset("depth_um", f.prepared.recorded_depth_um);
-              std::vector<double> force(f.prepared.recorded_force_nN);
-              for (double &v : force)
-                v *= 1e-3;
-              recorded.write_dataset("force_uN", force);
-            }
-          g.write_dataset("time_s", r.curves[c].time_s);
-          g.write_dataset("data", r.curves[c].data);
-          g.write_dataset("model", r.curves[c].model);
+          write_curve(g, r.curves[c]);
         }
       if (!r.profile_rss.empty())
-        {
-          auto p = h5.create_group("profile");
-          p.write_dataset("log10_K0_um2", r.profile_log10_K0);
-          p.write_dataset("rss", r.profile_rss);
-          p.set_attribute("threshold", r.profile.threshold);
-          std::vector<double> pieces;
-          for (const auto &[a, b] : r.profile.pieces)
-            pieces.push_back(a), pieces.push_back(b);
-          p.write_dataset("confidence_set", pieces);
-          p.set_attribute("shape", r.profile_shape);
-        }
+        write_profile(h5, r);
     });
   }
 
