@@ -104,13 +104,13 @@ namespace jointcal
       std::fprintf(out, "  - %s\n", f.c_str());
   }
 
-  void write_growth_fit_result(const std::string &file, const GrowthFitInputs &in, const GrowthFitResult &r,
-                               const MapDifference &d)
+  namespace
   {
-    using namespace dealii;
-    write_atomically(file, [&](const std::string &temporary) {
-      HDF5::File h5(temporary, HDF5::File::FileAccessMode::create);
-      write_run_record(h5, "fit-growth");
+    using dealii::HDF5::Group;
+
+    // What the fit was given: files with their hashes, the model, the bounds.
+    void write_inputs(Group &h5, const GrowthFitInputs &in, const GrowthFitResult &r)
+    {
       auto g = h5.create_group("inputs");
       g.set_attribute("command_line", in.command_line);
       g.set_attribute("resolved_parameters", in.resolved.dump());
@@ -136,7 +136,11 @@ namespace jointcal
       g.set_attribute("log10_kb_lower", in.options.log10_kb_min), g.set_attribute("log10_kb_upper", in.options.log10_kb_max);
       g.set_attribute("log10_km_lower", in.options.log10_km_min), g.set_attribute("log10_km_upper", in.options.log10_km_max);
       g.set_attribute("units", std::string("k_b 1/s, k_m 1/(kPa s), areas R^2, volumes R^3, times s"));
+    }
 
+    // The group means and standard errors fitted.
+    void write_targets(Group &h5, const GrowthFitInputs &in)
+    {
       auto t = h5.create_group("targets");
       std::vector<double> cm, cs, gm, gs;
       std::string names;
@@ -149,7 +153,11 @@ namespace jointcal
       t.set_attribute("metrics", names);
       t.write_dataset("control_mean", cm), t.write_dataset("control_se", cs);
       t.write_dataset("gsk101_mean", gm), t.write_dataset("gsk101_se", gs);
+    }
 
+    // The response cycles behind the model, with their cost.
+    void write_cycles(Group &h5, const GrowthFitInputs &in)
+    {
       auto c = h5.create_group("cycles");
       for (const auto &cycle : in.cycles)
         {
@@ -160,7 +168,11 @@ namespace jointcal
           k.set_attribute("factorisations", cycle.factorisations);
           k.set_attribute("resumed_from_journal", cycle.resumed ? 1u : 0u);
         }
+    }
 
+    // Every evaluation: of the search, the map and the profiles.
+    void write_evaluations(Group &h5, const GrowthFitResult &r)
+    {
       auto e = h5.create_group("evaluations");
       std::vector<double> lkb, lkm, chi2, seconds, control, gsk101;
       std::vector<unsigned int> stage, resumed, failed;
@@ -179,7 +191,11 @@ namespace jointcal
       e.write_dataset("seconds", seconds), e.write_dataset("stage", stage);
       e.write_dataset("resumed", resumed), e.write_dataset("failed", failed);
       e.write_dataset("control_metrics", control), e.write_dataset("gsk101_metrics", gsk101);
+    }
 
+    // The estimate, its profile sets, the determined combination and the χ² terms.
+    void write_estimates(Group &h5, const GrowthFitResult &r)
+    {
       const GrowthEvaluation &b = r.evaluations[r.best];
       auto s = h5.create_group("estimates");
       s.set_attribute("kb_per_s", std::pow(10.0, b.log10_kb));
@@ -210,7 +226,11 @@ namespace jointcal
       s.set_attribute("findings", findings);
       s.write_dataset("term_predicted", predicted), s.write_dataset("term_measured", measured);
       s.write_dataset("term_se", se);
+    }
 
+    // The χ² map over (k_b, k_m) and the profile of χ² along each.
+    void write_map_and_profiles(Group &h5, const GrowthFitResult &r)
+    {
       if (!r.map_chi2.empty())
         {
           auto m = h5.create_group("chi2_map");
@@ -230,7 +250,11 @@ namespace jointcal
           auto q = p.create_group(k == 0 ? "kb" : "km");
           q.write_dataset("log10_value", x), q.write_dataset("chi2", y), q.write_dataset("log10_other", other);
         }
+    }
 
+    // The predicted mean maps at the estimate and, when given, the measured ones.
+    void write_maps(Group &h5, const GrowthFitResult &r, const MapDifference &d)
+    {
       auto maps = h5.create_group("predicted_maps");
       maps.set_attribute("layout", std::string("h[i * 152 + j]: azimuth bin i (theta = -pi + (i + 1) 2pi/209), "
                                                "height bin j (Y = j 2pi/209); NaN = empty; at the estimate"));
@@ -246,6 +270,22 @@ namespace jointcal
           measured.write_dataset("control", d.measured_control);
           measured.write_dataset("gsk101", d.measured_gsk101);
         }
+    }
+  } // namespace
+
+  void write_growth_fit_result(const std::string &file, const GrowthFitInputs &in, const GrowthFitResult &r,
+                               const MapDifference &d)
+  {
+    write_atomically(file, [&](const std::string &temporary) {
+      dealii::HDF5::File h5(temporary, dealii::HDF5::File::FileAccessMode::create);
+      write_run_record(h5, "fit-growth");
+      write_inputs(h5, in, r);
+      write_targets(h5, in);
+      write_cycles(h5, in);
+      write_evaluations(h5, r);
+      write_estimates(h5, r);
+      write_map_and_profiles(h5, r);
+      write_maps(h5, r, d);
     });
   }
 
