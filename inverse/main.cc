@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -61,6 +62,49 @@ namespace
   bool distributes_over_ranks(const std::string &command)
   {
     return command == "sensitivity" || command == "fit-growth" || command == "tradeoff";
+  }
+
+  // `demo`: every verification scene, then the indentation, humerus and sensitivity demos, and the
+  // index page of their reports.
+  void add_demo_command(CLI::App &app, int &status)
+  {
+    auto directory = std::make_shared<std::string>("jointcal-demo");
+    auto *demo = app.add_subcommand("demo", "the main job on the embedded defaults: every verification scene "
+                                            "against its exact solution, an indentation curve fitted by Ceres, a "
+                                            "humerus growth cycle and shape metrics");
+    demo->add_option("--output", *directory, "directory of the demo's files (default jointcal-demo)");
+    demo->callback([directory, &status]() {
+      const std::string &d = *directory;
+      status = run_verifications(verification_names(), VerificationOptions());
+      status = std::max(status, run_indentation_demo(d));
+      status = std::max(status, run_humerus_demo(d));
+      std::vector<std::string> results = {d + "/gel-export.h5", d + "/permeability-fit.h5", d + "/growth-fit.h5"};
+      status = std::max(status, run_sensitivity_demo(d, results));
+      if (write_report_index(d + "/index.html", results) != 0)
+        status = std::max(status, 1);
+      std::printf("\ndemo files (result, summary, figure, report) in %s/; their reports: %s/index.html\n", d.c_str(),
+                  d.c_str());
+    });
+  }
+
+  // `forward verify NAME`: a verification scene against its exact solution.
+  void add_verify_command(CLI::App &forward, int &status)
+  {
+    struct Settings
+    {
+      std::string name;
+      VerificationOptions options;
+    };
+    auto s = std::make_shared<Settings>();
+    auto *cmd = forward.add_subcommand("verify", "a verification scene against its exact solution");
+    cmd->add_option("NAME", s->name, "terzaghi | mow | mandel | free-growth | confined-growth | unconfined | all")->required();
+    cmd->add_option("--refine", s->options.refinement, "mesh refinement factor (elements x N)")->check(checks::positive());
+    cmd->add_option("--dt-factor", s->options.time_step_factor, "time step x F")->check(checks::positive());
+    cmd->add_option("--output", s->options.output_directory,
+                    "directory for NAME.h5 (every output time) and NAME-NNNN.vtu (ParaView)")->check(CLI::ExistingDirectory);
+    cmd->callback([s, &status]() {
+      status = run_verifications(s->name == "all" ? verification_names() : std::vector<std::string>{s->name}, s->options);
+    });
   }
 
   // Started by mpirun or mpiexec (Open MPI, or a PMI launcher such as MPICH's).
@@ -111,38 +155,10 @@ int main(int argc, char **argv)
     }
 
   int status = 0;
-  VerificationOptions options;
-
-  auto *demo = app.add_subcommand("demo", "the main job on the embedded defaults: every verification scene "
-                                          "against its exact solution, an indentation curve fitted by Ceres, a "
-                                          "humerus growth cycle and shape metrics");
-  std::string demo_directory = "jointcal-demo";
-  demo->add_option("--output", demo_directory, "directory of the demo's files (default jointcal-demo)");
-  demo->callback([&]() {
-    status = run_verifications(verification_names(), options);
-    status = std::max(status, run_indentation_demo(demo_directory));
-    status = std::max(status, run_humerus_demo(demo_directory));
-    const std::string &d = demo_directory;
-    std::vector<std::string> results = {d + "/gel-export.h5", d + "/permeability-fit.h5", d + "/growth-fit.h5"};
-    status = std::max(status, run_sensitivity_demo(demo_directory, results));
-    if (write_report_index(d + "/index.html", results) != 0)
-      status = std::max(status, 1);
-    std::printf("\ndemo files (result, summary, figure, report) in %s/; their reports: %s/index.html\n",
-                demo_directory.c_str(), demo_directory.c_str());
-  });
-
+  add_demo_command(app, status);
   auto *forward = app.add_subcommand("forward", "one forward run");
   forward->require_subcommand(1);
-  auto *verify_cmd = forward->add_subcommand("verify", "a verification scene against its exact solution");
-  std::string name;
-  verify_cmd->add_option("NAME", name, "terzaghi | mow | mandel | free-growth | confined-growth | unconfined | all")->required();
-  verify_cmd->add_option("--refine", options.refinement, "mesh refinement factor (elements x N)")->check(checks::positive());
-  verify_cmd->add_option("--dt-factor", options.time_step_factor, "time step x F")->check(checks::positive());
-  verify_cmd->add_option("--output", options.output_directory,
-                         "directory for NAME.h5 (every output time) and NAME-NNNN.vtu (ParaView)")->check(CLI::ExistingDirectory);
-  verify_cmd->callback([&]() {
-    status = run_verifications(name == "all" ? verification_names() : std::vector<std::string>{name}, options);
-  });
+  add_verify_command(*forward, status);
   add_forward_indentation_command(*forward, status);
   add_forward_humerus_command(*forward, status);
 
