@@ -732,16 +732,18 @@ namespace jointcal
     begin_step(time_ + dt, dt);
     // A failed attempt leaves no trace: the residual scales it raised (of a state far off) would
     // make every later residual look converged.
-    const double scale_u = scale_u_, scale_p = scale_p_;
+    const auto undo_attempt = [this, scale_u = scale_u_, scale_p = scale_p_]() {
+      solution_ = solution_old_;
+      scale_u_ = scale_u, scale_p_ = scale_p;
+    };
     bool converged = false;
     if (extrapolate(dt))
       {
         converged = newton(iterations, true);
         if (!converged) // from the last state instead
           {
-            solution_ = solution_old_;
+            undo_attempt();
             constraints_.distribute(solution_);
-            scale_u_ = scale_u, scale_p_ = scale_p;
             unsigned int more = 0;
             converged = newton(more);
             iterations += more;
@@ -751,8 +753,7 @@ namespace jointcal
       converged = newton(iterations);
     if (!converged)
       {
-        solution_ = solution_old_;
-        scale_u_ = scale_u, scale_p_ = scale_p;
+        undo_attempt();
         factorisation_valid_ = false;
         ++stats_.cutbacks;
         return false;

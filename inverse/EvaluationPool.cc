@@ -23,21 +23,18 @@ namespace jointcal
       e.resumed = resumed, e.done = true;
       return e;
     }
+
+    bool mpi_started()
+    {
+      int started = 0;
+      MPI_Initialized(&started);
+      return started;
+    }
   } // namespace
 
-  unsigned int mpi_rank()
-  {
-    int started = 0;
-    MPI_Initialized(&started);
-    return started ? dealii::Utilities::MPI::this_mpi_process(world) : 0;
-  }
+  unsigned int mpi_rank() { return mpi_started() ? dealii::Utilities::MPI::this_mpi_process(world) : 0; }
 
-  unsigned int mpi_ranks()
-  {
-    int started = 0;
-    MPI_Initialized(&started);
-    return started ? dealii::Utilities::MPI::n_mpi_processes(world) : 1;
-  }
+  unsigned int mpi_ranks() { return mpi_started() ? dealii::Utilities::MPI::n_mpi_processes(world) : 1; }
 
   std::string on_root(const std::function<std::string()> &f)
   {

@@ -7,11 +7,10 @@
 
 namespace jointcal
 {
-  ProfileLikelihood profile_likelihood(std::vector<double> x_, std::vector<double> objective, const double minimum,
-                                       const double rise,
-                                       const ProfileCrossing &crossing)
+  ProfileLikelihood profile_likelihood(std::vector<double> x_values, std::vector<double> objective, const double minimum,
+                                       const double rise, const ProfileCrossing &crossing)
   {
-    ProfileLikelihood p{std::move(x_), std::move(objective)};
+    ProfileLikelihood p{std::move(x_values), std::move(objective)};
     if (p.x.empty())
       return p;
     const auto &x = p.x, &y = p.objective;

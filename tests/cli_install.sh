@@ -22,4 +22,11 @@ grep -q "<img" fit.html
 rm "$share/reports/html_report.py"
 if "$jointcal" report fit.h5 2> err.txt; then echo "report ran without its script" >&2; exit 1; fi
 grep -q "cannot find reports/html_report.py in $share (installed" err.txt
+# Without its resources the tool still starts; a command that needs one names it and exits 2.
+JOINTCAL_DATA_DIR=/nonexistent "$jointcal" stats --help > /dev/null
+status=0
+JOINTCAL_DATA_DIR=/nonexistent "$jointcal" tradeoff indentation --output t.h5 2> err.txt || status=$?
+[ "$status" = 2 ] || { echo "tradeoff without configs/gel.prm: status $status" >&2; exit 1; }
+[ "$(cat err.txt)" = "jointcal: cannot find configs/gel.prm in /nonexistent (JOINTCAL_DATA_DIR; an installed jointcal looks in PREFIX/share/jointcal, or set JOINTCAL_DATA_DIR)" ] ||
+  { echo "tradeoff without configs/gel.prm:"; cat err.txt; exit 1; }
 echo "installed jointcal: ok"

@@ -340,6 +340,7 @@ namespace jointcal
       r.combination = growth_combination(model, std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km));
       r.combination_lower = r.combination_upper = r.combination;
       r.floor = std::numeric_limits<double>::max();
+      const double within_95 = b.chi2 + chi_squared_95(1);
       for (const auto &e : r.evaluations)
         {
           if (!e.error.empty())
@@ -348,7 +349,7 @@ namespace jointcal
               continue;
             }
           r.resumed += e.resumed ? 1 : 0;
-          if (e.chi2 <= b.chi2 + chi_squared_95(1))
+          if (e.chi2 <= within_95)
             {
               const double c = growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km));
               r.combination_lower = std::min(r.combination_lower, c);

@@ -27,7 +27,7 @@ namespace jointcal
   {
     struct IndentationTradeoffSettings
     {
-      std::string config = resource("configs/gel.prm");
+      std::string config; // empty: the bundled configs/gel.prm, found when the command runs (Resources.h)
       std::string levels, output = "tradeoff-indentation.h5", summary, figure = "tradeoff-indentation.png";
       double radius = 25, depth = 5, ramp_rate = 0.1, hold = 180, tolerance = 0.005;
       bool quiet = false;
@@ -94,7 +94,8 @@ namespace jointcal
       require_positive("option --hold [s]", s.hold);
       require_positive("option --tolerance", s.tolerance);
       const std::vector<IndentationLevel> levels = chosen_levels(s.levels);
-      const MaterialParameters m = MaterialParameters::from_file(s.config);
+      const std::string config = s.config.empty() ? resource("configs/gel.prm") : s.config;
+      const MaterialParameters m = MaterialParameters::from_file(config);
       if (!s.quiet)
         std::fprintf(stderr, "indentation tradeoff: %zu levels, reference %s\n", levels.size(),
                      levels.back().name.c_str());
@@ -102,7 +103,7 @@ namespace jointcal
         indentation_tradeoff(m, {0.0, s.ramp_rate, s.depth, s.radius}, s.hold, levels, !s.quiet);
 
       std::printf("indentation: R = %g um, %g um at %g um/s, held %g s; material %s (K0 = %g um^2, D = %.3g um^2/s)\n",
-                  s.radius, s.depth, s.ramp_rate, s.hold, s.config.c_str(), m.initial_permeability,
+                  s.radius, s.depth, s.ramp_rate, s.hold, config.c_str(), m.initial_permeability,
                   m.consolidation_coefficient());
       std::printf("%-13s %9s %7s %13s %13s %15s  %s\n", "level", "time [s]", "dofs", "force error", "shape error",
                   "log10 K0 bias", "what");
@@ -123,7 +124,7 @@ namespace jointcal
 
       if (mpi_rank() != 0) // rank 0 alone writes
         return 0;
-      write_result(s.output, t, s.config);
+      write_result(s.output, t, config);
       std::vector<std::string> outputs = {s.output};
       draw_report_figure("tradeoff_indentation.py", s.output, s.figure, outputs);
       if (!s.summary.empty())
