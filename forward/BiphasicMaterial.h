@@ -16,7 +16,17 @@ namespace jointcal
   using Tensor2 = dealii::Tensor<2, 3>;
   using Vector3 = dealii::Tensor<1, 3>;
 
-  // The coefficients of the Kirchhoff stress and of its spatial tangent at one material point.
+  // The spatial gradient of a test (or trial) function N e_a: G = e_a ⊗ g + h e_θ ⊗ e_θ, with g = ∇ₓN
+  // and h the hoop part (N/r for the radial component of an axisymmetric scene, else 0).
+  struct TestGradient
+  {
+    unsigned int a; // displacement component
+    Vector3 g;
+    double h;
+    double trace() const { return g[a] + h; }
+  };
+
+  // The Kirchhoff stress at one material point and its linearisation.
   // τ = g_ϑ μ b_e + σ_iso I, where b_e = F_e F_eᵀ and g_ϑ = ϑ³ (consistent) or 1 (paper).
   struct StressState
   {
@@ -24,7 +34,58 @@ namespace jointcal
     double shear_weight;  // g_ϑ μ
     double isotropic;     // σ_iso = g_ϑ (f(Je) − μ) − p J   (τ = g_ϑ μ b_e + σ_iso I)
     double volumetric;    // g_ϑ f'(Je) Je − p J           (coefficient of tr(∇δu) tr(∇Δu))
+    double J;             // det F (∂τ/∂p = −J I)
     Tensor2 tau;          // Kirchhoff stress τ
+
+    // The momentum residual's integrand τ : G_i.
+    double residual(const TestGradient &i) const { return (tau * i.g)[i.a] + tau[2][2] * i.h; }
+    // ∂(τ : G_i)/∂p per unit p: −J tr G_i.
+    double pressure_tangent(const TestGradient &i) const { return -J * i.trace(); }
+
+    // The row of the displacement tangent of one test function G_i:
+    //   K_ij = c tr G_i tr G_j − σ_iso G_i : G_jᵀ + g_ϑ μ G_i : (G_j b_e), c = volumetric.
+    class TangentRow
+    {
+    public:
+      TangentRow(const StressState &s, const TestGradient &i)
+        : s_(s), i_(i), tr_i_(i.trace()), bg_i_(s.shear_weight * (s.be * i.g))
+        , hoop_(s.shear_weight * s.be[2][2] - s.isotropic)
+      {}
+      double operator()(const TestGradient &j) const
+      {
+        double v = s_.volumetric * tr_i_ * j.trace() - s_.isotropic * j.g[i_.a] * i_.g[j.a] + hoop_ * i_.h * j.h;
+        if (i_.a == j.a)
+          v += bg_i_ * j.g;
+        return v;
+      }
+      double trace() const { return tr_i_; }
+
+    private:
+      const StressState &s_;
+      const TestGradient &i_;
+      double tr_i_;
+      Vector3 bg_i_;
+      double hoop_; // the hoop–hoop coefficient g_ϑ μ b_e,θθ − σ_iso
+    };
+  };
+
+  // The Darcy term of the Δt-weighted mass balance at one point, ∇ₓN_i · Δt J k ∇ₓp (eqs. 6, 10),
+  // and its linearisation.
+  struct DarcyTerm
+  {
+    Vector3 grad_x_p; // ∇ₓp
+    Vector3 flux;     // −Δt J w = Δt J k ∇ₓp
+    double kJ;        // Δt J k
+    double dkJ;       // Δt d(Jk)/d(tr l) = Δt J (k + Je dk/dJe)
+
+    double residual(const Vector3 &grad_x_N) const { return grad_x_N * flux; }
+    // Its dependence on F, in the direction of the trial G_j.
+    double displacement_tangent(const Vector3 &gi, const TestGradient &j) const
+    {
+      return dkJ * j.trace() * (gi * grad_x_p) - kJ * (gi[j.a] * (j.g * grad_x_p) + (j.g * gi) * grad_x_p[j.a]);
+    }
+    // Its dependence on p, for the trial pressure shape function of spatial gradient lj.
+    double pressure_tangent(const Vector3 &gi, const Vector3 &lj) const { return kJ * (gi * lj); }
   };
 
   class BiphasicMaterial
@@ -62,6 +123,7 @@ namespace jointcal
       s.shear_weight = g * m_.shear_modulus;
       s.isotropic = g * (f - m_.shear_modulus) - p * k.J;
       s.volumetric = g * volumetric_stress_derivative(k.Je) * k.Je - p * k.J;
+      s.J = k.J;
       s.tau = s.shear_weight * k.be_minus_identity + (g * f - p * k.J) * I; // τ = g_ϑ τ_E(F_e) − pJ I (eqs. 7–9)
       return s;
     }
@@ -77,6 +139,29 @@ namespace jointcal
     double permeability_derivative(double Je) const
     {
       return m_.permeability_exponent * permeability(Je) / (Je - m_.initial_solid_fraction);
+    }
+
+    // The Darcy term of a step of length dt [s] at the spatial pressure gradient ∇ₓp.
+    DarcyTerm darcy(const Kinematics &kin, const Vector3 &grad_x_p, double dt) const
+    {
+      const double k = permeability(kin.Je), dk = permeability_derivative(kin.Je);
+      return {grad_x_p, dt * kin.J * k * grad_x_p, dt * kin.J * k, dt * kin.J * (k + dk * kin.Je)};
+    }
+
+    // Seepage velocity w = −k ∇ₓp [µm/s] (eq. 10).
+    Vector3 seepage_velocity(const Kinematics &kin, const Vector3 &grad_x_p) const
+    {
+      return -permeability(kin.Je) * grad_x_p;
+    }
+
+    // The mass balance's storage term g_ϑ (Je − Je,n) and its derivative g_ϑ Je tr G_j (eq. 6).
+    double storage(const Kinematics &kin, double Je_old_minus_one) const
+    {
+      return growth_weight(kin.theta) * (kin.Je_minus_one - Je_old_minus_one);
+    }
+    double storage_tangent(const Kinematics &kin, const TestGradient &j) const
+    {
+      return growth_weight(kin.theta) * kin.Je * j.trace();
     }
 
     // The compaction point: states with Je ≤ n0S are unphysical.

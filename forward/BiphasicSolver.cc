@@ -1,6 +1,7 @@
 #include "forward/BiphasicSolver.h"
 
 #include "forward/AndersonMixing.h"
+#include "forward/CellPoints.h"
 #include "forward/Geometry.h"
 
 #include <deal.II/base/work_stream.h>
@@ -65,31 +66,30 @@ namespace jointcal
   template <int dim>
   struct BiphasicSolver<dim>::ScratchData
   {
-    FEValues<dim> fe_values;
+    CellPoints<dim> points;
     FEFaceValues<dim> face_values;
-    std::vector<Tensor<2, dim>> grad_u;
-    std::vector<Tensor<1, dim>> u;    // displacement (the axisymmetric hoop stretch needs u_r)
-    std::vector<double> p;
-    std::vector<Tensor<1, dim>> grad_p;
-    std::vector<Tensor<1, 3>> grad_x; // spatial shape-function gradients ∇ₓN_i, in 3-D
-    std::vector<double> hoop;         // hoop part of the spatial gradient of N_i e_a (axisymmetric)
+    std::vector<TestGradient> test;   // spatial gradient of each shape function N_i e_a (pressure: g = ∇ₓN_i)
     std::vector<double> value;        // N_i
     std::vector<unsigned int> component;
     std::vector<Tensor<1, dim>> face_u, face_u_old; // on a face with a surface response
     std::vector<double> face_p;
 
     ScratchData(const FiniteElement<dim> &fe, const Quadrature<dim> &qc, const Quadrature<dim - 1> &qf)
-      : fe_values(fe, qc, update_values | update_gradients | update_JxW_values | update_quadrature_points)
+      : points(fe, qc)
       , face_values(fe, qf, update_values | update_quadrature_points | update_normal_vectors | update_JxW_values)
-      , grad_u(qc.size()), u(qc.size()), p(qc.size()), grad_p(qc.size())
-      , grad_x(fe.n_dofs_per_cell()), hoop(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell())
+      , test(fe.n_dofs_per_cell()), value(fe.n_dofs_per_cell())
       , component(fe.n_dofs_per_cell()), face_u(qf.size()), face_u_old(qf.size()), face_p(qf.size())
     {
       for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-        component[i] = fe.system_to_component_index(i).first;
+        {
+          component[i] = fe.system_to_component_index(i).first;
+          test[i].a = component[i] < dim ? component[i] : 0;
+          test[i].h = 0;
+        }
     }
     ScratchData(const ScratchData &s)
-      : ScratchData(s.fe_values.get_fe(), s.fe_values.get_quadrature(), s.face_values.get_quadrature()) {}
+      : ScratchData(s.points.fe_values().get_fe(), s.points.fe_values().get_quadrature(), s.face_values.get_quadrature())
+    {}
   };
 
   template <int dim>
@@ -108,18 +108,15 @@ namespace jointcal
   struct BiphasicSolver<dim>::PointTerms
   {
     Kinematics kin;
-    StressState st;
-    double g, k, dk;       // growth weight g_ϑ, permeability k(Je) and dk/dJe
-    Tensor<1, 3> grad_x_p; // ∇ₓp
-    Tensor<1, 3> flux;     // −Δt J w = Δt J k ∇ₓp
+    StressState stress;
+    DarcyTerm darcy;
+    double storage; // g_ϑ (Je − Je,n)
     double JxW;
   };
 
-  // Residual and tangent in spatial form. With G_i the spatial gradient of the test function N_i e_a
-  // (G_i = e_a ⊗ ∇ₓN_i, plus h_i e_θ ⊗ e_θ for the radial component of an axisymmetric scene):
-  //   R_u,i = τ : G_i,
-  //   K_ij  = c tr G_i tr G_j − σ_iso G_i : G_jᵀ + g_ϑ μ G_i : (G_j b_e),
-  // with c = g_ϑ f'(Je) Je − pJ (the linearisation of τ = g_ϑ μ b_e + σ_iso I).
+  // Residual and tangent in spatial form, at each point from the material's stress and Darcy term and
+  // their linearisations (forward/BiphasicMaterial.h), with G_i the spatial gradient of the test
+  // function N_i e_a.
   template <int dim>
   bool BiphasicSolver<dim>::assemble(const Vector<double> &state, const bool with_jacobian)
   {
@@ -156,27 +153,22 @@ namespace jointcal
                                           ScratchData &s, CopyData &c) const
   {
     using G = Geometry<dim>;
-    const FEValuesExtractors::Vector u(0);
-    const FEValuesExtractors::Scalar pe(dim);
     const unsigned int n = fe_.n_dofs_per_cell();
-    c.matrix = 0;
+    if (with_jacobian)
+      c.matrix = 0;
     c.rhs = 0;
     c.admissible = true;
     std::fill(std::begin(c.surface_force), std::end(c.surface_force), 0.0);
     cell->get_dof_indices(c.dofs);
-    s.fe_values.reinit(cell);
-    s.fe_values[u].get_function_gradients(state, s.grad_u);
-    if (G::axisymmetric)
-      s.fe_values[u].get_function_values(state, s.u);
-    s.fe_values[pe].get_function_values(state, s.p);
-    s.fe_values[pe].get_function_gradients(state, s.grad_p);
+    s.points.reinit(cell, state);
+    const FEValues<dim> &fv = s.points.fe_values();
     const auto &comp = s.component;
 
     for (unsigned int q = 0; q < n_q_; ++q)
       {
         const PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
-        const Point<dim> &X = s.fe_values.quadrature_point(q);
-        const Kinematics kin(G::displacement_gradient(s.grad_u[q], s.u[q], X), h.theta);
+        const Point<dim> &X = s.points.point(q);
+        const Kinematics kin = s.points.kinematics(q, h.theta);
         if (!material_.admissible(kin.Je))
           {
             c.admissible = false;
@@ -184,14 +176,17 @@ namespace jointcal
             return;
           }
         const Tensor<2, 3> FinvT = transpose(invert(kin.F));
-        const PointTerms p = point_terms(kin, FinvT, s.p[q], s.grad_p[q], h.theta, s.fe_values.JxW(q) * G::measure(X));
+        const PointTerms p{kin, material_.stress(kin, s.points.pressure(q)),
+                           material_.darcy(kin, s.points.spatial_pressure_gradient(q, FinvT), dt_),
+                           material_.storage(kin, h.Je_old_minus_one), s.points.volume(q)};
         for (unsigned int i = 0; i < n; ++i)
           {
-            s.grad_x[i] = FinvT * G::embed(s.fe_values.shape_grad(i, q));
-            s.value[i] = s.fe_values.shape_value(i, q);
-            s.hoop[i] = comp[i] < dim ? G::hoop(comp[i], s.value[i], s.u[q], X) : 0.0;
+            s.test[i].g = FinvT * G::embed(fv.shape_grad(i, q));
+            s.value[i] = fv.shape_value(i, q);
+            if (G::axisymmetric && comp[i] < dim)
+              s.test[i].h = G::hoop(comp[i], s.value[i], s.points.displacement(q), X);
           }
-        add_point_residual(p, h, s, c);
+        add_point_residual(p, s, c);
         if (with_jacobian)
           add_point_tangent(p, s, c);
       }
@@ -209,28 +204,16 @@ namespace jointcal
         assemble_face(cell, f, state, with_jacobian, s, c);
   }
 
+  // Residual: momentum τ : G_i (eq. 5) and Δt × mass balance (eq. 6, storage weighted by g_ϑ).
   template <int dim>
-  typename BiphasicSolver<dim>::PointTerms BiphasicSolver<dim>::point_terms(const Kinematics &kin, const Tensor<2, 3> &FinvT,
-                                                                           const double p, const Tensor<1, dim> &grad_p,
-                                                                           const double theta, const double JxW) const
-  {
-    const Tensor<1, 3> grad_x_p = FinvT * Geometry<dim>::embed(grad_p);
-    const double k = material_.permeability(kin.Je);
-    return {kin, material_.stress(kin, p), material_.growth_weight(theta), k, material_.permeability_derivative(kin.Je),
-            grad_x_p, dt_ * kin.J * k * grad_x_p, JxW};
-  }
-
-  // Residual: momentum (eq. 5) and Δt × mass balance (eq. 6, storage weighted by g_ϑ).
-  template <int dim>
-  void BiphasicSolver<dim>::add_point_residual(const PointTerms &p, const PointHistory &h, const ScratchData &s,
-                                               CopyData &c) const
+  void BiphasicSolver<dim>::add_point_residual(const PointTerms &p, const ScratchData &s, CopyData &c) const
   {
     const auto &comp = s.component;
     for (unsigned int i = 0; i < comp.size(); ++i)
       if (comp[i] < dim)
-        c.rhs(i) += ((p.st.tau * s.grad_x[i])[comp[i]] + p.st.tau[2][2] * s.hoop[i]) * p.JxW;
+        c.rhs(i) += p.stress.residual(s.test[i]) * p.JxW;
       else
-        c.rhs(i) += (s.value[i] * p.g * (p.kin.Je_minus_one - h.Je_old_minus_one) + s.grad_x[i] * p.flux) * p.JxW;
+        c.rhs(i) += (s.value[i] * p.storage + p.darcy.residual(s.test[i].g)) * p.JxW;
   }
 
   // Tangent: the displacement block below the diagonal (symmetric), ∂R_u/∂p, and the mass balance's
@@ -240,53 +223,29 @@ namespace jointcal
   {
     const auto &comp = s.component;
     const unsigned int n = comp.size();
-    const StressState &st = p.st;
-    const double J = p.kin.J, Je = p.kin.Je;
-    const double dkJ = dt_ * J * (p.k + p.dk * Je); // Δt d(Jk)/d(tr l)
-    const double kJ = dt_ * J * p.k;
-    const double be_hoop = st.shear_weight * st.be[2][2] - st.isotropic;
     const double JxW = p.JxW;
     for (unsigned int i = 0; i < n; ++i)
       {
-        const Tensor<1, 3> &gi = s.grad_x[i];
-        const double hi = s.hoop[i];
+        const TestGradient &Gi = s.test[i];
         if (comp[i] < dim)
           {
-            const unsigned int a = comp[i];
-            const double tr_i = gi[a] + hi;
-            const Tensor<1, 3> bgi = st.shear_weight * (st.be * gi);
+            const StressState::TangentRow row(p.stress, Gi);
+            const double dp = p.stress.pressure_tangent(Gi);
             for (unsigned int j = 0; j <= i; ++j)
-              if (comp[j] < dim)
-                {
-                  const Tensor<1, 3> &lj = s.grad_x[j];
-                  const unsigned int b = comp[j];
-                  double v = st.volumetric * tr_i * (lj[b] + s.hoop[j]) - st.isotropic * lj[a] * gi[b] +
-                             be_hoop * hi * s.hoop[j];
-                  if (a == b)
-                    v += bgi * lj;
-                  c.matrix(i, j) += v * JxW;
-                }
-              else // ∂R_u/∂p = −J tr G_i N_j
-                c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
+              c.matrix(i, j) += (comp[j] < dim ? row(s.test[j]) : dp * s.value[j]) * JxW;
             for (unsigned int j = i + 1; j < n; ++j)
               if (comp[j] == dim)
-                c.matrix(i, j) -= J * tr_i * s.value[j] * JxW;
+                c.matrix(i, j) += dp * s.value[j] * JxW;
           }
         else
           for (unsigned int j = 0; j < n; ++j)
             {
-              const Tensor<1, 3> &lj = s.grad_x[j];
+              const TestGradient &Gj = s.test[j];
               if (comp[j] < dim)
-                {
-                  const unsigned int b = comp[j];
-                  const double tr_j = lj[b] + s.hoop[j];
-                  // storage g_ϑ Je tr G_j and the Darcy term's dependence on F
-                  const double v = s.value[i] * p.g * Je * tr_j + dkJ * tr_j * (gi * p.grad_x_p) -
-                                   kJ * (gi[b] * (lj * p.grad_x_p) + (lj * gi) * p.grad_x_p[b]);
-                  c.matrix(i, j) += v * JxW;
-                }
+                c.matrix(i, j) +=
+                  (s.value[i] * material_.storage_tangent(p.kin, Gj) + p.darcy.displacement_tangent(Gi.g, Gj)) * JxW;
               else
-                c.matrix(i, j) += kJ * (gi * lj) * JxW;
+                c.matrix(i, j) += p.darcy.pressure_tangent(Gi.g, Gj.g) * JxW;
             }
       }
   }
@@ -684,34 +643,25 @@ namespace jointcal
   template <int dim>
   void BiphasicSolver<dim>::commit_step(const bool growth_window)
   {
-    FEValues<dim> fe_values(fe_, cell_quadrature_, update_values | update_gradients | update_quadrature_points);
-    const FEValuesExtractors::Vector u(0);
-    const FEValuesExtractors::Scalar pe(dim);
-    std::vector<Tensor<2, dim>> grad_u(n_q_);
-    std::vector<Tensor<1, dim>> u_values(n_q_);
-    std::vector<double> p(n_q_);
+    CellPoints<dim> points(fe_, cell_quadrature_);
     for (const auto &cell : dof_.active_cell_iterators())
       {
-        fe_values.reinit(cell);
-        fe_values[u].get_function_gradients(solution_, grad_u);
-        if (Geometry<dim>::axisymmetric)
-          fe_values[u].get_function_values(solution_, u_values);
-        fe_values[pe].get_function_values(solution_, p);
+        points.reinit(cell, solution_);
         for (unsigned int q = 0; q < n_q_; ++q)
           {
             PointHistory &h = history_[cell->active_cell_index() * n_q_ + q];
-            const Kinematics kin(Geometry<dim>::displacement_gradient(grad_u[q], u_values[q], fe_values.quadrature_point(q)),
-                                 h.theta);
+            const Kinematics kin = points.kinematics(q, h.theta);
+            const double p = points.pressure(q);
             if (growth_window) // the stimulus is integrated even at k_b = k_m = 0 (it drives the growth levels)
               {
-                const GrowthPointState state{p[q], kin.Je_minus_one, h.Je_old_minus_one, dt_};
+                const GrowthPointState state{p, kin.Je_minus_one, h.Je_old_minus_one, dt_};
                 h.stimulus_integral += dt_ * growth_.stimulus(state);
                 if (growth_.grows())
                   h.theta += dt_ * growth_.rate(state); // Δϑ = Δt (k_b + k_m⟨Ξ⟩), used from the next step on
               }
             h.Je_old_minus_one = kin.Je_minus_one; // with the ϑ of this step (MODEL.md: Je,n = J_n/ϑ_n³)
             h.Je = kin.Je;
-            h.pressure = p[q];
+            h.pressure = p;
           }
       }
   }

@@ -114,16 +114,14 @@ namespace jointcal
     void residual_norms(const dealii::Vector<double> &r, double &ru, double &rp) const;
 
     // --- assembly, cell by cell (WorkStream) ---
-    struct ScratchData; // per-thread FE values, and the values and shape gradients at one point
+    struct ScratchData; // per-thread cell points, and the values and shape gradients at one point
     struct CopyData;    // one cell's matrix, residual, surface force and admissibility
-    struct PointTerms;  // kinematics, stress and Darcy flux at one quadrature point
+    struct PointTerms;  // kinematics, stress, Darcy term and storage at one quadrature point
     using CellIterator = typename dealii::DoFHandler<dim>::active_cell_iterator;
     // One cell's residual (and tangent) at `state`: its quadrature points, then its boundary faces.
     void assemble_cell(const CellIterator &cell, const dealii::Vector<double> &state, bool with_jacobian, ScratchData &s,
                        CopyData &c) const;
-    PointTerms point_terms(const Kinematics &kin, const dealii::Tensor<2, 3> &FinvT, double p,
-                           const dealii::Tensor<1, dim> &grad_p, double theta, double JxW) const;
-    void add_point_residual(const PointTerms &p, const PointHistory &h, const ScratchData &s, CopyData &c) const;
+    void add_point_residual(const PointTerms &p, const ScratchData &s, CopyData &c) const;
     void add_point_tangent(const PointTerms &p, const ScratchData &s, CopyData &c) const;
     // A boundary face's dead traction and surface response (contact, drainage).
     void assemble_face(const CellIterator &cell, unsigned int face, const dealii::Vector<double> &state,

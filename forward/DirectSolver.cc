@@ -3,6 +3,7 @@
 #include <suitesparse/umfpack.h>
 
 #include <algorithm>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
@@ -15,14 +16,17 @@ namespace jointcal
     void check(int status, const char *what)
     {
       if (status != UMFPACK_OK)
-        throw std::runtime_error(std::string("UMFPACK ") + what + " failed with status " + std::to_string(status) +
-                                 (status == UMFPACK_WARNING_singular_matrix ? " (singular matrix: a support or drainage condition is missing)" : ""));
+        throw std::runtime_error(
+          std::string("UMFPACK ") + what + " failed with status " + std::to_string(status) +
+          (status == UMFPACK_WARNING_singular_matrix ? " (singular matrix: a support or drainage condition is missing)"
+           : status == UMFPACK_ERROR_out_of_memory   ? " (out of memory: the factors do not fit)"
+                                                     : ""));
     }
   } // namespace
 
   DirectSolver::DirectSolver() : control_(UMFPACK_CONTROL)
   {
-    umfpack_dl_defaults(control_.data());
+    umfpack_di_defaults(control_.data());
     control_[UMFPACK_IRSTEP] = 0;
     control_[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS;
   }
@@ -31,25 +35,30 @@ namespace jointcal
   {
     release_numeric();
     if (symbolic_)
-      umfpack_dl_free_symbolic(&symbolic_);
+      umfpack_di_free_symbolic(&symbolic_);
   }
 
   void DirectSolver::release_numeric()
   {
     if (numeric_)
-      umfpack_dl_free_numeric(&numeric_);
+      umfpack_di_free_numeric(&numeric_);
     numeric_ = nullptr;
   }
 
   void DirectSolver::analyse(const dealii::SparseMatrix<double> &A)
   {
     const std::size_t n = A.m();
+    // 32-bit indices: the factors' index patterns take half the memory, and a solve, which is
+    // memory-bound, reads less.
+    if (A.n_nonzero_elements() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      throw std::runtime_error("the matrix has " + std::to_string(A.n_nonzero_elements()) +
+                               " entries, more than UMFPACK's 32-bit indices can hold");
     starts_.assign(n + 1, 0);
     columns_.clear();
     position_.clear();
     for (std::size_t row = 0; row < n; ++row)
       {
-        std::vector<std::pair<std::int64_t, std::size_t>> entries; // (column, deal.II entry index)
+        std::vector<std::pair<int, std::size_t>> entries; // (column, deal.II entry index)
         std::size_t k = position_.size();
         for (auto it = A.begin(row); it != A.end(row); ++it, ++k)
           entries.emplace_back(it->column(), k);
@@ -72,7 +81,7 @@ namespace jointcal
     // and a different ordering changes the results in their last digits.
     static std::mutex metis;
     const std::lock_guard<std::mutex> lock(metis);
-    check(umfpack_dl_symbolic(n, n, starts_.data(), columns_.data(), values_.data(), &symbolic_, control_.data(),
+    check(umfpack_di_symbolic(n, n, starts_.data(), columns_.data(), values_.data(), &symbolic_, control_.data(),
                               info.data()),
           "symbolic analysis");
   }
@@ -86,7 +95,7 @@ namespace jointcal
       values_[position_[k]] = it->value();
     release_numeric();
     std::vector<double> info(UMFPACK_INFO);
-    check(umfpack_dl_numeric(starts_.data(), columns_.data(), values_.data(), symbolic_, &numeric_, control_.data(),
+    check(umfpack_di_numeric(starts_.data(), columns_.data(), values_.data(), symbolic_, &numeric_, control_.data(),
                              info.data()),
           "numeric factorisation");
   }
@@ -96,7 +105,7 @@ namespace jointcal
     x_.resize(b.size());
     std::vector<double> info(UMFPACK_INFO);
     // The stored arrays are Aᵀ in compressed columns, so A x = b is UMFPACK's transposed system.
-    check(umfpack_dl_solve(UMFPACK_At, starts_.data(), columns_.data(), values_.data(), x_.data(), b.begin(),
+    check(umfpack_di_solve(UMFPACK_At, starts_.data(), columns_.data(), values_.data(), x_.data(), b.begin(),
                            numeric_, control_.data(), info.data()),
           "solve");
     std::copy(x_.begin(), x_.end(), b.begin());

@@ -6,7 +6,6 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
-#include <cstdint>
 #include <vector>
 
 namespace jointcal
@@ -29,7 +28,7 @@ namespace jointcal
     void release_numeric();
 
     // Rows of A with sorted columns (UMFPACK reads them as the columns of Aᵀ).
-    std::vector<std::int64_t> starts_, columns_;
+    std::vector<int> starts_, columns_;
     std::vector<double> values_;
     std::vector<std::size_t> position_; // deal.II's entry k goes to values_[position_[k]]
     void *symbolic_ = nullptr, *numeric_ = nullptr;

@@ -1,9 +1,8 @@
 #include "forward/output/FieldOutput.h"
 
-#include "forward/Geometry.h"
+#include "forward/CellPoints.h"
 #include "forward/output/AtomicFile.h"
 
-#include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>
 
@@ -20,28 +19,19 @@ namespace jointcal
     Vector<double> theta(n_cells), Je(n_cells), stimulus(n_cells);
     std::vector<Vector<double>> seepage(3, Vector<double>(n_cells));
 
-    FEValues<dim> fv(solver.fe(), solver.quadrature(),
-                     update_values | update_gradients | update_JxW_values | update_quadrature_points);
-    const FEValuesExtractors::Vector u(0);
-    const FEValuesExtractors::Scalar pe(dim);
-    std::vector<Tensor<2, dim>> grad_u(n_q);
-    std::vector<Tensor<1, dim>> u_values(n_q), grad_p(n_q);
+    CellPoints<dim> points(solver.fe(), solver.quadrature());
     for (const auto &cell : solver.dof_handler().active_cell_iterators())
       {
-        fv.reinit(cell);
-        fv[u].get_function_gradients(solver.solution(), grad_u);
-        if (Geometry<dim>::axisymmetric)
-          fv[u].get_function_values(solver.solution(), u_values);
-        fv[pe].get_function_gradients(solver.solution(), grad_p);
+        points.reinit(cell, solver.solution());
         const unsigned int c = cell->active_cell_index();
         double volume = 0;
         for (unsigned int q = 0; q < n_q; ++q)
           {
             const PointHistory &h = solver.history(c, q);
-            const Kinematics k(Geometry<dim>::displacement_gradient(grad_u[q], u_values[q], fv.quadrature_point(q)), h.theta);
+            const Kinematics k = points.kinematics(q, h.theta);
             const Tensor<1, 3> w =
-              -solver.material().permeability(k.Je) * (transpose(invert(k.F)) * Geometry<dim>::embed(grad_p[q]));
-            const double dV = fv.JxW(q) * Geometry<dim>::measure(fv.quadrature_point(q));
+              solver.material().seepage_velocity(k, points.spatial_pressure_gradient(q, transpose(invert(k.F))));
+            const double dV = points.volume(q);
             volume += dV;
             theta(c) += h.theta * dV;
             Je(c) += k.Je * dV;

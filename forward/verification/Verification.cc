@@ -1,5 +1,6 @@
 #include "forward/verification/Verification.h"
 
+#include "forward/CellPoints.h"
 #include "forward/ParameterFile.h"
 #include "forward/output/FieldOutput.h"
 #include "forward/output/ResultFile.h"
@@ -240,20 +241,14 @@ namespace jointcal
     void for_each_point(const BiphasicSolver<3> &s,
                         const std::function<void(const Kinematics &, double, const PointHistory &)> &f)
     {
-      FEValues<3> fv(s.fe(), s.quadrature(), update_values | update_gradients);
-      const FEValuesExtractors::Vector u(0);
-      const FEValuesExtractors::Scalar pe(pressure_component);
-      std::vector<Tensor<2, 3>> grad(s.quadrature().size());
-      std::vector<double> p(s.quadrature().size());
+      CellPoints<3> points(s.fe(), s.quadrature());
       for (const auto &cell : s.dof_handler().active_cell_iterators())
         {
-          fv.reinit(cell);
-          fv[u].get_function_gradients(s.solution(), grad);
-          fv[pe].get_function_values(s.solution(), p);
-          for (unsigned int q = 0; q < grad.size(); ++q)
+          points.reinit(cell, s.solution());
+          for (unsigned int q = 0; q < points.size(); ++q)
             {
               const PointHistory &h = s.history(cell->active_cell_index(), q);
-              f(Kinematics(grad[q], h.theta), p[q], h);
+              f(points.kinematics(q, h.theta), points.pressure(q), h);
             }
         }
     }
