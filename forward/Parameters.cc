@@ -77,30 +77,154 @@ namespace jointcal
     };
   } // namespace
 
+  namespace
+  {
+    // Declares each entry with the value of the member it is bound to as its default.
+    class Declaring
+    {
+    public:
+      explicit Declaring(ParameterHandler &prm) : prm_(prm) {}
+      template <class Body>
+      void section(const std::string &name, const Body &body)
+      {
+        prm_.enter_subsection(name);
+        body();
+        prm_.leave_subsection();
+      }
+      void number(const std::string &name, const double &v, const std::string &doc = "")
+      {
+        prm_.declare_entry(name, number_text(v), Double(), doc);
+      }
+      void flag(const std::string &name, const bool &v, const std::string &doc = "")
+      {
+        prm_.declare_entry(name, v ? "true" : "false", Bool(), doc);
+      }
+      void whole(const std::string &name, const unsigned int &v, int lo, int hi, const std::string &doc = "")
+      {
+        prm_.declare_entry(name, number_text(v), Integer(lo, hi), doc);
+      }
+      void choice(const std::string &name, const std::string &v, const std::string &choices, const std::string &doc)
+      {
+        prm_.declare_entry(name, v, Selection(choices), doc);
+      }
+      // A flag written as one of two words.
+      void either(const std::string &name, const bool &v, const std::string &yes, const std::string &no,
+                  const std::string &doc)
+      {
+        prm_.declare_entry(name, v ? yes : no, Selection(yes + "|" + no), doc);
+      }
+
+    private:
+      ParameterHandler &prm_;
+    };
+
+    // Reads each entry into the member it is bound to, refusing by name what deal.II would convert wrongly.
+    class Reading
+    {
+    public:
+      explicit Reading(ParameterHandler &prm) : prm_(prm) {}
+      template <class Body>
+      void section(const std::string &name, const Body &body)
+      {
+        const SectionReader reader(prm_, name);
+        reader_ = &reader;
+        body();
+        reader_ = nullptr;
+      }
+      void number(const std::string &name, double &v, const std::string & = "") { v = reader_->number(name); }
+      void flag(const std::string &name, bool &v, const std::string & = "") { v = reader_->flag(name); }
+      void whole(const std::string &name, unsigned int &v, int, int, const std::string & = "")
+      {
+        v = static_cast<unsigned int>(reader_->whole(name));
+      }
+      void choice(const std::string &name, std::string &v, const std::string &, const std::string &)
+      {
+        v = reader_->text(name);
+      }
+      void either(const std::string &name, bool &v, const std::string &yes, const std::string &, const std::string &)
+      {
+        v = reader_->text(name) == yes;
+      }
+
+    private:
+      ParameterHandler &prm_;
+      const SectionReader *reader_ = nullptr;
+    };
+
+    // Each parameter struct's entries as one list, for declaring (P const) and for reading.
+    template <class P, class List>
+    void material_entries(P &m, List &&list)
+    {
+      list.section("Material", [&] {
+        list.number("shear modulus [kPa]", m.shear_modulus, "neo-Hookean μ");
+        list.number("Lame lambda [kPa]", m.lame_lambda, "first Lamé parameter λ");
+        list.number("initial solid fraction", m.initial_solid_fraction, "n0S in (0, 1)");
+        list.number("initial permeability [um^2]", m.initial_permeability, "intrinsic K0");
+        list.number("fluid viscosity [kPa s]", m.fluid_viscosity,
+                    "μ_f; water at 25 °C is 8.9e-7 kPa s, the paper's runs used 0.89");
+        list.number("permeability exponent", m.permeability_exponent, "κ");
+      });
+    }
+
+    template <class P, class List>
+    void growth_entries(P &g, List &&list)
+    {
+      list.section("Growth", [&] {
+        list.choice("law", g.law, "none|constant|pressure|seepage divergence",
+                    "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
+        list.number("biological rate [1/s]", g.biological_rate, "k_b");
+        list.number("mechanical rate [1/(kPa s)]", g.mechanical_rate,
+                    "k_m (dimensionless for the seepage-divergence stimulus)");
+        list.either("volume convention", g.consistent_volume, "consistent", "paper",
+                    "consistent: energy per grown volume (ϑ³ weights); paper: without them");
+      });
+    }
+
+    template <class P, class List>
+    void solver_entries(P &s, List &&list)
+    {
+      list.section("Time stepping", [&] {
+        list.number("time step [s]", s.time_step);
+        list.flag("adaptive", s.adaptive_time_step,
+                  "grow the step after easy Newton solves (steps are always cut back on failure)");
+        list.number("min time step [s]", s.min_time_step);
+        list.number("max time step [s]", s.max_time_step);
+        list.number("step growth factor", s.step_growth_factor);
+        list.whole("max cutbacks", s.max_cutbacks, 0, 60);
+        list.whole("easy iterations", s.easy_iterations, 1, 1000,
+                   "a step that converged within this many Newton iterations is easy");
+        list.flag("extrapolate", s.extrapolate, "start each step's Newton from the last step's rate of change");
+      });
+      list.section("Newton", [&] {
+        list.whole("max iterations", s.max_newton_iterations, 1, 1000);
+        list.number("residual tolerance", s.residual_tolerance);
+        list.whole("max line search halvings", s.max_line_search_halvings, 0, 60);
+        list.flag("reuse factorisation", s.reuse_factorisation,
+                  "modified Newton: refactorise only when the contraction rate degrades");
+        list.number("max contraction", s.max_contraction);
+        list.flag("residual line search", s.residual_line_search,
+                  "also halve (up to 4 times) a fresh step that increases the residual");
+        list.whole("anderson depth", s.anderson_depth, 0, 20,
+                   "stale modified-Newton steps mixed with this many previous ones (0: none)");
+        list.whole("krylov iterations", s.krylov_iterations, 0, 1000,
+                   "GMRES iterations with the stale factors before refactorising (0: refactorise at once)");
+        list.number("krylov tolerance", s.krylov_tolerance, "relative to the right-hand side");
+      });
+      list.section("Discretisation", [&] {
+        list.whole("quadrature order", s.quadrature_order, 2, 10);
+        list.whole("displacement degree", s.displacement_degree, 2, 4, "pressure degree is one lower (Taylor–Hood)");
+      });
+    }
+  } // namespace
+
   void MaterialParameters::declare(ParameterHandler &prm, const MaterialParameters &d)
   {
-    prm.enter_subsection("Material");
-    prm.declare_entry("shear modulus [kPa]", number_text(d.shear_modulus), Double(), "neo-Hookean μ");
-    prm.declare_entry("Lame lambda [kPa]", number_text(d.lame_lambda), Double(), "first Lamé parameter λ");
-    prm.declare_entry("initial solid fraction", number_text(d.initial_solid_fraction), Double(), "n0S in (0, 1)");
-    prm.declare_entry("initial permeability [um^2]", number_text(d.initial_permeability), Double(), "intrinsic K0");
-    prm.declare_entry("fluid viscosity [kPa s]", number_text(d.fluid_viscosity), Double(),
-                      "μ_f; water at 25 °C is 8.9e-7 kPa s, the paper's runs used 0.89");
-    prm.declare_entry("permeability exponent", number_text(d.permeability_exponent), Double(), "κ");
-    prm.leave_subsection();
+    material_entries(d, Declaring(prm));
   }
 
   void MaterialParameters::parse(ParameterHandler &prm)
   {
-    {
-      const SectionReader m(prm, "Material");
-      shear_modulus = m.number("shear modulus [kPa]");
-      lame_lambda = m.number("Lame lambda [kPa]");
-      initial_solid_fraction = m.number("initial solid fraction");
-      initial_permeability = m.number("initial permeability [um^2]");
-      fluid_viscosity = m.number("fluid viscosity [kPa s]");
-      permeability_exponent = m.number("permeability exponent");
-    }
+    material_entries(*this, Reading(prm));
     validate();
   }
 
@@ -135,26 +259,12 @@ namespace jointcal
 
   void GrowthParameters::declare(ParameterHandler &prm, const GrowthParameters &d)
   {
-    prm.enter_subsection("Growth");
-    prm.declare_entry("law", d.law, Selection("none|constant|pressure|seepage divergence"),
-                      "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
-    prm.declare_entry("biological rate [1/s]", number_text(d.biological_rate), Double(), "k_b");
-    prm.declare_entry("mechanical rate [1/(kPa s)]", number_text(d.mechanical_rate), Double(),
-                      "k_m (dimensionless for the seepage-divergence stimulus)");
-    prm.declare_entry("volume convention", d.consistent_volume ? "consistent" : "paper", Selection("consistent|paper"),
-                      "consistent: energy per grown volume (ϑ³ weights); paper: without them");
-    prm.leave_subsection();
+    growth_entries(d, Declaring(prm));
   }
 
   void GrowthParameters::parse(ParameterHandler &prm)
   {
-    {
-      const SectionReader g(prm, "Growth");
-      law = g.text("law");
-      biological_rate = g.number("biological rate [1/s]");
-      mechanical_rate = g.number("mechanical rate [1/(kPa s)]");
-      consistent_volume = g.text("volume convention") == "consistent";
-    }
+    growth_entries(*this, Reading(prm));
     validate();
   }
 
@@ -166,71 +276,12 @@ namespace jointcal
 
   void SolverParameters::declare(ParameterHandler &prm, const SolverParameters &d)
   {
-    prm.enter_subsection("Time stepping");
-    prm.declare_entry("time step [s]", number_text(d.time_step), Double());
-    prm.declare_entry("adaptive", d.adaptive_time_step ? "true" : "false", Bool(),
-                      "grow the step after easy Newton solves (steps are always cut back on failure)");
-    prm.declare_entry("min time step [s]", number_text(d.min_time_step), Double());
-    prm.declare_entry("max time step [s]", number_text(d.max_time_step), Double());
-    prm.declare_entry("step growth factor", number_text(d.step_growth_factor), Double());
-    prm.declare_entry("max cutbacks", number_text(d.max_cutbacks), Integer(0, 60));
-    prm.declare_entry("easy iterations", number_text(d.easy_iterations), Integer(1, 1000),
-                      "a step that converged within this many Newton iterations is easy");
-    prm.declare_entry("extrapolate", d.extrapolate ? "true" : "false", Bool(),
-                      "start each step's Newton from the last step's rate of change");
-    prm.leave_subsection();
-    prm.enter_subsection("Newton");
-    prm.declare_entry("max iterations", number_text(d.max_newton_iterations), Integer(1, 1000));
-    prm.declare_entry("residual tolerance", number_text(d.residual_tolerance), Double());
-    prm.declare_entry("max line search halvings", number_text(d.max_line_search_halvings), Integer(0, 60));
-    prm.declare_entry("reuse factorisation", d.reuse_factorisation ? "true" : "false", Bool(),
-                      "modified Newton: refactorise only when the contraction rate degrades");
-    prm.declare_entry("max contraction", number_text(d.max_contraction), Double());
-    prm.declare_entry("residual line search", d.residual_line_search ? "true" : "false", Bool(),
-                      "also halve (up to 4 times) a fresh step that increases the residual");
-    prm.declare_entry("anderson depth", number_text(d.anderson_depth), Integer(0, 20),
-                      "stale modified-Newton steps mixed with this many previous ones (0: none)");
-    prm.declare_entry("krylov iterations", number_text(d.krylov_iterations), Integer(0, 1000),
-                      "GMRES iterations with the stale factors before refactorising (0: refactorise at once)");
-    prm.declare_entry("krylov tolerance", number_text(d.krylov_tolerance), Double(), "relative to the right-hand side");
-    prm.leave_subsection();
-    prm.enter_subsection("Discretisation");
-    prm.declare_entry("quadrature order", number_text(d.quadrature_order), Integer(2, 10));
-    prm.declare_entry("displacement degree", number_text(d.displacement_degree), Integer(2, 4),
-                      "pressure degree is one lower (Taylor–Hood)");
-    prm.leave_subsection();
+    solver_entries(d, Declaring(prm));
   }
 
   void SolverParameters::parse(ParameterHandler &prm)
   {
-    {
-      const SectionReader t(prm, "Time stepping");
-      time_step = t.number("time step [s]");
-      adaptive_time_step = t.flag("adaptive");
-      min_time_step = t.number("min time step [s]");
-      max_time_step = t.number("max time step [s]");
-      step_growth_factor = t.number("step growth factor");
-      max_cutbacks = t.whole("max cutbacks");
-      easy_iterations = t.whole("easy iterations");
-      extrapolate = t.flag("extrapolate");
-    }
-    {
-      const SectionReader n(prm, "Newton");
-      max_newton_iterations = n.whole("max iterations");
-      residual_tolerance = n.number("residual tolerance");
-      max_line_search_halvings = n.whole("max line search halvings");
-      reuse_factorisation = n.flag("reuse factorisation");
-      max_contraction = n.number("max contraction");
-      residual_line_search = n.flag("residual line search");
-      anderson_depth = n.whole("anderson depth");
-      krylov_iterations = n.whole("krylov iterations");
-      krylov_tolerance = n.number("krylov tolerance");
-    }
-    {
-      const SectionReader d(prm, "Discretisation");
-      quadrature_order = d.whole("quadrature order");
-      displacement_degree = d.whole("displacement degree");
-    }
+    solver_entries(*this, Reading(prm));
     validate();
   }
 
