@@ -22,6 +22,17 @@ namespace jointcal
            : status == UMFPACK_ERROR_out_of_memory   ? " (out of memory: the factors do not fit)"
                                                      : ""));
     }
+
+    // What UMFPACK calls keeps state in globals, so that two threads must not be in it at once:
+    // METIS (the symbolic analysis) its random state, which would change the ordering and with it
+    // the results in their last digits; the BLAS of the numeric factorisation (Debian's
+    // single-threaded OpenBLAS is not safe to call from two threads: concurrent response cycles gave
+    // different results from run to run). Solves call no BLAS and run concurrently.
+    std::mutex &shared_state()
+    {
+      static std::mutex m;
+      return m;
+    }
   } // namespace
 
   DirectSolver::DirectSolver() : control_(UMFPACK_CONTROL)
@@ -77,10 +88,7 @@ namespace jointcal
     for (auto it = A.begin(); it != A.end(); ++it, ++k)
       values_[position_[k]] = it->value();
     std::vector<double> info(UMFPACK_INFO);
-    // METIS keeps its random state in globals: orderings made on two threads at once would race,
-    // and a different ordering changes the results in their last digits.
-    static std::mutex metis;
-    const std::lock_guard<std::mutex> lock(metis);
+    const std::lock_guard<std::mutex> lock(shared_state());
     check(umfpack_di_symbolic(n, n, starts_.data(), columns_.data(), values_.data(), &symbolic_, control_.data(),
                               info.data()),
           "symbolic analysis");
@@ -95,6 +103,7 @@ namespace jointcal
       values_[position_[k]] = it->value();
     release_numeric();
     std::vector<double> info(UMFPACK_INFO);
+    const std::lock_guard<std::mutex> lock(shared_state());
     check(umfpack_di_numeric(starts_.data(), columns_.data(), values_.data(), symbolic_, &numeric_, control_.data(),
                              info.data()),
           "numeric factorisation");

@@ -11,7 +11,6 @@ add_library(jointcal_inverse
   statistics/GroupTests.cc
   statistics/MorphometricsTable.cc
   statistics/GroupStatistics.cc
-  statistics/StatsCommand.cc
   indentation/IndentationCurve.cc
   indentation/IndentationReader.cc
   indentation/CurveColumns.cc
@@ -23,26 +22,15 @@ add_library(jointcal_inverse
   indentation/SyntheticCurve.cc
   indentation/FeResidual.cc
   indentation/PermeabilityFitOutput.cc
-  indentation/FitPermeabilityCommand.cc
-  indentation/ForwardIndentationCommand.cc
-  IndentationDemo.cc
-  HumerusDemo.cc
-  SensitivityDemo.cc
-  humerus/ForwardHumerusCommand.cc
   humerus/GrowthTargets.cc
   humerus/HumerusConfiguration.cc
-  humerus/HumerusSceneOptions.cc
   humerus/ResponseCycles.cc
   humerus/GrowthModel.cc
   humerus/GrowthObjective.cc
   humerus/GrowthFit.cc
   humerus/GrowthFitOutput.cc
-  humerus/FitGrowthCommand.cc
-  morphometrics/MorphometricsCommand.cc
   tradeoff/IndentationTradeoff.cc
-  tradeoff/TradeoffCommand.cc
   tradeoff/HumerusTradeoff.cc
-  report/ReportCommand.cc
   sensitivity/ParameterRange.cc
   sensitivity/IndexEstimate.cc
   sensitivity/SobolIndices.cc
@@ -54,7 +42,21 @@ add_library(jointcal_inverse
   sensitivity/HumerusSensitivity.cc
   sensitivity/SensitivityAnalysis.cc
   sensitivity/SensitivityPrintout.cc
-  sensitivity/SensitivityCommand.cc
+  # the command-line layer
+  cli/HumerusSceneOptions.cc
+  cli/ForwardIndentationCommand.cc
+  cli/FitPermeabilityCommand.cc
+  cli/ForwardHumerusCommand.cc
+  cli/FitGrowthCommand.cc
+  cli/MorphometricsCommand.cc
+  cli/StatsCommand.cc
+  cli/SensitivityCommand.cc
+  cli/TradeoffCommand.cc
+  cli/HumerusTradeoffCommand.cc
+  cli/ReportCommand.cc
+  cli/IndentationDemo.cc
+  cli/HumerusDemo.cc
+  cli/SensitivityDemo.cc
 )
 jointcal_target(jointcal_inverse)
 target_link_libraries(jointcal_inverse jointcal_forward Ceres::ceres Eigen3::Eigen NLopt::nlopt_cxx nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -71,7 +73,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 target_include_directories(jointcal_inverse PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(jointcal_inverse PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(jointcal main.cc)
+add_executable(jointcal cli/main.cc)
 set_target_properties(jointcal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 jointcal_target(jointcal)
 target_link_libraries(jointcal jointcal_inverse NLopt::nlopt_cxx CLI11::CLI11)

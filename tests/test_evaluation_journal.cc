@@ -121,7 +121,7 @@ TEST(EvaluationJournal, AResumedFeFitRepeatsNoSolve)
   m.initial_permeability = 3e-3;
 
   PermeabilityFitOptions o;
-  o.model = "fe";
+  o.model = IndentationModelKind::fe;
   o.fe.geometry.contact_element_um = 1.0;
   o.fe.geometry.sample_radius_um = o.fe.geometry.sample_thickness_um = 40;
   o.fe.time_step = 0.2;

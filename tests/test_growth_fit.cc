@@ -251,7 +251,7 @@ TEST_F(GrowthFitTest, FailingForwardModelIsReportedWithItsMessage)
   HumerusCycleParameters real = scene;
   real.mesh = JOINTCAL_SHARED_DATA "/humerus/humerus_mesh_17dpa_coarse.inp";
   GrowthModelSettings level_b;
-  level_b.fidelity = "equilibrium";
+  level_b.fidelity = GrowthFidelity::equilibrium;
   const GrowthModel mismatched(model->response(), level_b, real, MaterialParameters{}, growth, solver);
   GrowthFitOptions o = quick_options();
   o.global_evaluations = 3, o.local_evaluations = 0, o.profile_points = 0;

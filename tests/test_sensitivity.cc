@@ -98,7 +98,7 @@ TEST(Sensitivity, ClosedFormElasticitiesMeetTheDrainedAndUndrainedLimits)
       const std::string csv = "parameter,unit,nominal,lower,upper,scale,reason\n" + std::string(K0_row) +
                               "mu,kPa,100,10,1000,log,r\nlambda,kPa,100,10,1000,log,r\n"
                               "radius,um,239,100,500,linear,r\ndepth,um,4.4,2,8,linear,r\n";
-      const json tree = analyse(IndentationSensitivity("closed-form", 60, {}), "limits", quiet("local"), csv);
+      const json tree = analyse(IndentationSensitivity(IndentationModelKind::closed_form, 60, {}), "limits", quiet("local"), csv);
       const bool drained = K0 > 1;
       const double e_mu = drained ? 1 + mu / (lambda + mu) - 2 * mu / (lambda + 2 * mu) : 1.0;
       const double e_lambda = drained ? lambda / (lambda + mu) - lambda / (lambda + 2 * mu) : 0.0;

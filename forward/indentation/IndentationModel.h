@@ -7,10 +7,25 @@
 #include "forward/MaterialParameters.h"
 #include "forward/indentation/IndentationScene.h"
 
+#include "forward/Words.h"
+
 #include <vector>
 
 namespace jointcal
 {
+  // The indentation models: the closed-form master curve (linear poroelastic, the ramp superposed)
+  // and the axisymmetric finite-strain FE model.
+  enum class IndentationModelKind
+  {
+    closed_form,
+    fe
+  };
+  inline const Words<IndentationModelKind> &indentation_models()
+  {
+    static const Words<IndentationModelKind> words{{"closed-form", IndentationModelKind::closed_form}, {"fe", IndentationModelKind::fe}};
+    return words;
+  }
+
   struct IndentationFeOptions
   {
     IndentationGeometry geometry;

@@ -80,7 +80,7 @@ namespace jointcal
   {
     const GrowthEvaluation &b = r.evaluations[r.best];
     std::fprintf(out, "\ngrowth fit (%s objective, fidelity %s, horizon S = %g cycles, SE per %s; targets: %s)\n",
-                 r.objective.c_str(), in.model.fidelity.c_str(), in.model.horizon_cycles, in.targets.unit.c_str(),
+                 r.objective.c_str(), word(growth_fidelities(), in.model.fidelity).c_str(), in.model.horizon_cycles, in.targets.unit.c_str(),
                  in.targets.source.c_str());
     std::fprintf(out, "  k_b = %.4g 1/s   k_m = %.4g 1/(kPa s)   chi2 = %.4g with %u degrees of freedom (p = %.3g)\n",
                  std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.chi2, r.degrees_of_freedom, r.p_value);
@@ -125,7 +125,7 @@ namespace jointcal
       g.set_attribute("targets", in.targets.source);
       g.set_attribute("se_unit", in.targets.unit);
       g.set_attribute("objective", r.objective);
-      g.set_attribute("fidelity", in.model.fidelity);
+      g.set_attribute("fidelity", word(growth_fidelities(), in.model.fidelity));
       g.set_attribute("horizon_cycles", in.model.horizon_cycles);
       g.set_attribute("lattice", in.model.lattice);
       g.set_attribute("reference_kb_per_s", in.reference_kb);
@@ -314,7 +314,7 @@ namespace jointcal
             {"resolved_parameters", in.resolved},
             {"status", r.failed < r.evaluations.size() ? "converged search" : "failed"},
             {"objective", r.objective},
-            {"fidelity", in.model.fidelity},
+            {"fidelity", word(growth_fidelities(), in.model.fidelity)},
             {"horizon_cycles", in.model.horizon_cycles},
             {"se_unit", in.targets.unit},
             {"targets", in.targets.source},

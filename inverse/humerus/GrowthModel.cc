@@ -13,8 +13,6 @@ namespace jointcal
 {
   void GrowthModelSettings::validate() const
   {
-    if (fidelity != "extrapolated" && fidelity != "equilibrium" && fidelity != "epochs")
-      throw InputError("option --fidelity: unknown level '" + fidelity + "' (known: extrapolated, equilibrium, epochs)");
     if (epochs == 0)
       throw InputError("option --epochs: at least one epoch");
     if (!(horizon_cycles > 0) || !std::isfinite(horizon_cycles))
@@ -30,7 +28,7 @@ namespace jointcal
     return {{"scene", identity(scene)},
             {"configuration", identity(c)},
             {"reference_rates", {{"kb_per_s", reference_kb}, {"km_per_kPa_s", reference_km}}},
-            {"model", {{"fidelity", model.fidelity},
+            {"model", {{"fidelity", word(growth_fidelities(), model.fidelity)},
                        {"horizon_cycles", model.horizon_cycles},
                        {"epochs", model.epochs},
                        {"lattice", model.lattice},
@@ -68,9 +66,9 @@ namespace jointcal
 
   SurfaceSample GrowthModel::grown_surface(const double kb, const double km) const
   {
-    if (settings_.fidelity == "extrapolated")
+    if (settings_.fidelity == GrowthFidelity::extrapolated)
       return extrapolated_shape(response_, kb, km, settings_.horizon_cycles);
-    if (settings_.fidelity == "equilibrium")
+    if (settings_.fidelity == GrowthFidelity::equilibrium)
       return grown_equilibrium(scene_, material_, growth_, solver_, growth_increment(response_, kb, km),
                                settings_.horizon_cycles, extrapolated_dofs(response_, kb, km, settings_.horizon_cycles))
         .surface;

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "forward/Words.h"
+
 #include <array>
 #include <map>
 #include <string>
@@ -20,9 +22,25 @@
 
 namespace jointcal
 {
+  // The growth levels (DESIGN.md): (a) the response cycles extrapolated linearly, (b) one grown
+  // equilibrium, (c) epochs of cycles on the grown shape.
+  enum class GrowthFidelity
+  {
+    extrapolated,
+    equilibrium,
+    epochs
+  };
+  inline const Words<GrowthFidelity> &growth_fidelities()
+  {
+    static const Words<GrowthFidelity> words{{"extrapolated", GrowthFidelity::extrapolated},
+                                             {"equilibrium", GrowthFidelity::equilibrium},
+                                             {"epochs", GrowthFidelity::epochs}};
+    return words;
+  }
+
   struct GrowthModelSettings
   {
-    std::string fidelity = "extrapolated"; // extrapolated (level a) | equilibrium (level b) | epochs (level c)
+    GrowthFidelity fidelity = GrowthFidelity::extrapolated;
     double horizon_cycles = 3600;          // S: the paper's "one hour" of 1-s cycles
     unsigned int epochs = 4;               // E of level (c)
     unsigned int lattice = 11;             // samples per quadrilateral edge (MORPHOMETRICS.md step 1)

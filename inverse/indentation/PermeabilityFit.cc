@@ -104,8 +104,6 @@ namespace jointcal
 
   void PermeabilityFitOptions::validate() const
   {
-    if (model != "closed-form" && model != "fe")
-      throw InputError("option --model: unknown model '" + model + "' (known: closed-form, fe)");
     if (!(fd_step_log10 > 0 && fd_step_log10 < 1))
       throw InputError("option --fd-step: must lie in (0, 1) (log10 units)");
     if (free.empty())
@@ -426,7 +424,7 @@ namespace jointcal
       if (k.at_bound)
         result.warnings.push_back("the K0 estimate lies at its bound: the reported interval is the profile's");
       // The interval covers the noise only; a model error shifts K0 by (error)/(sensitivity).
-      const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == "fe" ? 0.005 : 0.02);
+      const double accuracy = o.model_accuracy > 0 ? o.model_accuracy : (o.model == IndentationModelKind::fe ? 0.005 : 0.02);
       const double shift = result.max_sensitivity > 0 ? accuracy / result.max_sensitivity : INFINITY;
       k.lower_with_model = k.lower * std::pow(10.0, -shift);
       k.upper_with_model = k.upper * std::pow(10.0, shift);
@@ -437,7 +435,7 @@ namespace jointcal
                         "K0 is weakly identified: the curve moves by at most %.2g %% of the peak per decade of K0, so a "
                         "model error of %.2g %% of the peak (the %s model's accuracy) moves log10 K0 by about %.2g "
                         "decades, more than its statistical interval (%.2g decades)",
-                        100 * result.max_sensitivity, 100 * accuracy, o.model.c_str(), shift, decades);
+                        100 * result.max_sensitivity, 100 * accuracy, word(indentation_models(), o.model).c_str(), shift, decades);
           result.warnings.push_back(w);
         }
     }

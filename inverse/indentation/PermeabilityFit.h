@@ -18,7 +18,7 @@ namespace jointcal
 {
   struct PermeabilityFitOptions
   {
-    std::string model = "closed-form";       // closed-form | fe (the axisymmetric finite-strain FE model)
+    IndentationModelKind model = IndentationModelKind::closed_form;
     IndentationFeOptions fe;                 // discretisation of the FE model
     double fd_step_log10 = 0.02;             // FE: forward-difference step in log10 units (see FeResidual.h)
     // How closely the model can follow a real curve [fraction of the peak]; 0: the model's own figure,

@@ -44,7 +44,7 @@ namespace jointcal
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out)
   {
     std::fprintf(out, "permeability fit (%s model, %s force, %zu curve%s, %u samples): %s after %zu iterations, %.2f s\n",
-                 o.model.c_str(), o.absolute_force ? "absolute" : "peak-normalised", r.curves.size(),
+                 word(indentation_models(), o.model).c_str(), o.absolute_force ? "absolute" : "peak-normalised", r.curves.size(),
                  r.curves.size() == 1 ? "" : "s", r.statistics.observations, r.converged ? "converged" : "NOT converged",
                  r.iterations.empty() ? 0 : r.iterations.size() - 1, r.seconds);
     for (const auto &e : r.estimates)
@@ -54,7 +54,7 @@ namespace jointcal
       else
         std::fprintf(out, "  %-28s = %-11.4g %-12s not determined by these data\n", e.name.c_str(), e.value, e.unit.c_str());
     if (!r.estimates.empty() && r.estimates.front().name == "K0" && r.estimates.front().upper_with_model > 0)
-      std::fprintf(out, "  %-28s   with the model's accuracy (%s): [%.4g, %.4g]\n", "K0", o.model.c_str(),
+      std::fprintf(out, "  %-28s   with the model's accuracy (%s): [%.4g, %.4g]\n", "K0", word(indentation_models(), o.model).c_str(),
                    r.estimates.front().lower_with_model, r.estimates.front().upper_with_model);
     std::fprintf(out, "  assumed fluid viscosity mu_f = %.4g kPa s\n", r.material.fluid_viscosity);
     std::fprintf(out, "  RMS residual %.3g %% of the peak force; residual SD %.3g %%\n", 100 * r.rms_residual,
@@ -111,7 +111,7 @@ namespace jointcal
           in.set_attribute("configuration_file", inputs.configuration_file);
           write_file_hash(in, "configuration_file", inputs.configuration_file);
         }
-      in.set_attribute("model", o.model);
+      in.set_attribute("model", word(indentation_models(), o.model));
       in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
       in.set_attribute("loss", o.loss);
       in.set_attribute("units", std::string("um, s, kPa, nN; curves in units of the measured peak force"));

@@ -25,9 +25,9 @@ namespace jointcal
   PermeabilityProblem::PermeabilityProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
                                            const PermeabilityFitOptions &o)
     : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
-    , scales(curves.size(), 1.0), problem(problem_options(o.model == "fe" ? nullptr : &peaks)), rule(o.quadrature_points)
+    , scales(curves.size(), 1.0), problem(problem_options(o.model == IndentationModelKind::fe ? nullptr : &peaks)), rule(o.quadrature_points)
   {
-    const bool fe = o.model == "fe";
+    const bool fe = o.model == IndentationModelKind::fe;
     if (fe && !o.journal.empty())
       journal = std::make_unique<EvaluationJournal>(o.journal, fe_journal_inputs(curves, m, o.fe), o.resume);
     for (std::size_t c = 0; c < curves.size(); ++c)

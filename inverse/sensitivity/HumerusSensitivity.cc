@@ -35,9 +35,8 @@ namespace jointcal
   {
     scene_.validate();
     model_.validate();
-    if (model_.fidelity != "extrapolated" && model_.fidelity != "equilibrium")
-      throw InputError("option --level: the humerus scene has levels extrapolated (a) and equilibrium (b), not '" +
-                       model_.fidelity + "'");
+    if (model_.fidelity == GrowthFidelity::epochs)
+      throw InputError("option --level: the humerus scene has levels extrapolated (a) and equilibrium (b), not 'epochs'");
   }
 
   std::vector<std::string> HumerusSensitivity::parameters() const

@@ -22,7 +22,7 @@ namespace jointcal
                        const GrowthModelSettings &model, double reference_kb, double reference_km, bool progress);
 
     std::string name() const override { return "humerus"; }
-    std::string level() const override { return model_.fidelity; }
+    std::string level() const override { return word(growth_fidelities(), model_.fidelity); }
     std::vector<std::string> parameters() const override;
     std::vector<Observable> observables() const override;
     std::vector<double> evaluate(const ParameterValues &p) const override;

@@ -33,15 +33,13 @@ namespace jointcal
     }
   } // namespace
 
-  IndentationSensitivity::IndentationSensitivity(const std::string &level, const double hold_s,
+  IndentationSensitivity::IndentationSensitivity(const IndentationModelKind level, const double hold_s,
                                                  const IndentationFeOptions &fe)
     : level_(level), hold_s_(hold_s), fe_(fe)
   {
-    if (level != "closed-form" && level != "fe")
-      throw InputError("option --level: the indentation scene has levels closed-form and fe, not '" + level + "'");
     if (!(hold_s > 0) || !std::isfinite(hold_s))
       throw InputError("option --hold: the hold must last a positive number of seconds");
-    if (level == "fe")
+    if (level == IndentationModelKind::fe)
       fe_.validate();
     // 8 times on the nominal ramp, 24 on the hold, geometrically spaced from its start.
     for (int k = 1; k <= 8; ++k)
@@ -57,7 +55,7 @@ namespace jointcal
 
   std::vector<std::string> IndentationSensitivity::unseen() const
   {
-    if (level_ == "closed-form") // linear, small-strain: no solid fraction, constant permeability
+    if (level_ == IndentationModelKind::closed_form) // linear, small-strain: no solid fraction, constant permeability
       return {"n0S", "kappa"};
     return {};
   }
@@ -88,7 +86,7 @@ namespace jointcal
     std::function<double(double)> force;
     IndentationForceCurve fe_curve;
     const UnitInterval rule(48);
-    if (level_ == "fe")
+    if (level_ == IndentationModelKind::fe)
       {
         m.validate();
         fe_curve = fe_indentation_curve(m, h, hold_s_, fe_);
@@ -107,9 +105,9 @@ namespace jointcal
 
   nlohmann::json IndentationSensitivity::inputs() const
   {
-    nlohmann::json j = {{"scene", "indentation"}, {"level", level_}, {"hold_s", hold_s_}, {"times_s", times_s_},
+    nlohmann::json j = {{"scene", "indentation"}, {"level", level()}, {"hold_s", hold_s_}, {"times_s", times_s_},
                         {"quadrature_points", 48}};
-    if (level_ == "fe")
+    if (level_ == IndentationModelKind::fe)
       j["fe"] = identity(fe_);
     return j;
   }

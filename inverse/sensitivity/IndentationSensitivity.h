@@ -16,11 +16,10 @@ namespace jointcal
   class IndentationSensitivity : public SensitivityScene
   {
   public:
-    // level: closed-form | fe
-    IndentationSensitivity(const std::string &level, double hold_s, const IndentationFeOptions &fe);
+    IndentationSensitivity(IndentationModelKind level, double hold_s, const IndentationFeOptions &fe);
 
     std::string name() const override { return "indentation"; }
-    std::string level() const override { return level_; }
+    std::string level() const override { return word(indentation_models(), level_); }
     std::vector<std::string> parameters() const override;
     std::vector<std::string> unseen() const override;
     std::vector<Observable> observables() const override;
@@ -31,7 +30,7 @@ namespace jointcal
     std::string default_ranges_source() const override { return "configs/sensitivity-indentation.csv (embedded)"; }
 
   private:
-    std::string level_;
+    IndentationModelKind level_;
     double hold_s_;
     IndentationFeOptions fe_;
     std::vector<double> times_s_;

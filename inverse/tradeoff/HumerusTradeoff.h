@@ -8,8 +8,6 @@
 #include "inverse/humerus/GrowthModel.h"
 #include "inverse/humerus/HumerusConfiguration.h"
 
-#include <CLI/CLI.hpp>
-
 #include <string>
 #include <vector>
 
@@ -33,5 +31,4 @@ namespace jointcal
                                    const GrowthModelSettings &model, const std::vector<std::string> &levels,
                                    const GrowthTargets &targets, double kb, double km, bool progress);
 
-  void add_humerus_tradeoff_command(CLI::App &tradeoff, int &status);
 } // namespace jointcal

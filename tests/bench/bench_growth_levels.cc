@@ -49,7 +49,7 @@ int main(int argc, char **argv)
   const GrowthTargets targets = embedded_growth_targets("limb");
   std::vector<GrowthFitResult> fits;
   std::vector<GrowthModel> models;
-  for (const char *level : {"extrapolated", "equilibrium"})
+  for (const GrowthFidelity level : {GrowthFidelity::extrapolated, GrowthFidelity::equilibrium})
     {
       GrowthModelSettings s;
       s.fidelity = level;
@@ -68,7 +68,7 @@ int main(int argc, char **argv)
       const GrowthEvaluation &b = r.evaluations[r.best];
       std::printf("fit at level %s: k_b = %.4g 1/s, k_m = %.4g 1/(kPa s), chi2 = %.5g; %zu evaluations (%u + %u), "
                   "%.1f s (%.3f s per evaluation)\n",
-                  models[l].settings().fidelity.c_str(), std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.chi2,
+                  word(growth_fidelities(), models[l].settings().fidelity).c_str(), std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.chi2,
                   r.evaluations.size(), r.global_evaluations, r.local_evaluations, timer.wall_time(),
                   timer.wall_time() / r.evaluations.size());
     }

@@ -54,7 +54,7 @@ namespace
         const ParameterEstimate e = fit_permeability({curve(truth, 100 + d)}, truth, o).estimates.front();
         inside += e.lower <= truth.initial_permeability && truth.initial_permeability <= e.upper;
       }
-    std::printf("| %s | %s | %zu | %.4g | [%.4g, %.4g] (%s) | %.3f s | %.2f s | %u/%u |\n", o.model.c_str(), label,
+    std::printf("| %s | %s | %zu | %.4g | [%.4g, %.4g] (%s) | %.3f s | %.2f s | %u/%u |\n", word(indentation_models(), o.model).c_str(), label,
                 c.fitted_samples(), k.value, k.lower, k.upper, k.interval.c_str(), lm, all, inside, draws);
   }
 
@@ -66,7 +66,7 @@ namespace
       prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
     MaterialParameters start = gel;
     start.initial_permeability = 1e-2;
-    if (o.model == "fe")
+    if (o.model == IndentationModelKind::fe)
       o.scan_points = 6, o.profile_points = 11;
     const PermeabilityFitResult r = fit_permeability(curves, start, o);
     const ParameterEstimate &k = r.estimates.front();
@@ -90,7 +90,7 @@ int main(int argc, char **argv)
               "RMS residual | evaluations (FE: solves) | time |\n|---|---|---|---|---|---|---|\n");
   run_on_bundled_gel("closed form", gel, {});
   PermeabilityFitOptions fe;
-  fe.model = "fe";
+  fe.model = IndentationModelKind::fe;
   fe.fe.geometry.contact_element_um = 4;
   run_on_bundled_gel("FE, fe-coarse level (4 um elements)", gel, fe);
   fe.fe.geometry.contact_element_um = 2;

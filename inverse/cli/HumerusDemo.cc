@@ -1,6 +1,6 @@
-#include "inverse/HumerusDemo.h"
+#include "inverse/cli/HumerusDemo.h"
 
-#include "inverse/humerus/FitGrowthCommand.h"
+#include "inverse/cli/FitGrowthCommand.h"
 
 #include <cstdio>
 #include <filesystem>

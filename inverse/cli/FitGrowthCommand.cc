@@ -1,13 +1,13 @@
-#include "inverse/humerus/FitGrowthCommand.h"
+#include "inverse/cli/FitGrowthCommand.h"
 
 #include "forward/output/RunRecord.h"
 #include "forward/ParameterFile.h"
 #include "inverse/EvaluationPool.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/OptionChecks.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/GrowthFitOutput.h"
 #include "inverse/humerus/HumerusConfiguration.h"
-#include "inverse/humerus/HumerusSceneOptions.h"
+#include "inverse/cli/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
@@ -55,7 +55,7 @@ namespace jointcal
                       {"--summary", s.summary}, {"--figure", s.figure}});
     s.scene.validate();
     s.model.validate();
-    if (s.model.fidelity == "epochs")
+    if (s.model.fidelity == GrowthFidelity::epochs)
       throw InputError("option --fidelity: 'epochs' (level c) takes 2E cycles per shape; it checks an optimum "
                        "(jointcal tradeoff humerus --fit RESULT.h5) and is not used inside the search");
     log10_range(s.kb_range, "--kb-range", s.fit.log10_kb_min, s.fit.log10_kb_max);
@@ -137,7 +137,7 @@ namespace jointcal
     add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
     cmd->add_option("--permeability-from", s->permeability_from, "K0 from a fit-permeability result file (HDF5)");
-    cmd->add_option("--fidelity", s->model.fidelity, "extrapolated (level a, default) | equilibrium (level b); "
+    add_choice(*cmd, "--fidelity", s->model.fidelity, growth_fidelities(), "extrapolated (level a, default) | equilibrium (level b); "
                                                      "level c (epochs) checks an optimum in `tradeoff humerus`");
     cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] of the grown shape (default 3600)")
       ->check(checks::positive());

@@ -1,4 +1,4 @@
-#include "inverse/morphometrics/MorphometricsCommand.h"
+#include "inverse/cli/MorphometricsCommand.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
@@ -6,7 +6,7 @@
 #include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/RunOutputs.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/OptionChecks.h"
 
 #include <deal.II/base/hdf5.h>
 

@@ -5,6 +5,7 @@
 // let NaN through, hence these.
 
 #include "forward/ParameterFile.h" // parse_number
+#include "forward/Words.h"
 
 #include <CLI/CLI.hpp>
 
@@ -43,3 +44,23 @@ namespace jointcal::checks
     return number("a number in " + range.str(), range.str(), [low, high](double x) { return x >= low && x <= high; });
   }
 } // namespace jointcal::checks
+
+namespace jointcal
+{
+  // An option whose value is one of an enum's words; any other is refused naming the option and the
+  // words it knows ("--model: unknown value 'x' (known: closed-form, fe)").
+  template <class E>
+  CLI::Option *add_choice(CLI::App &cmd, const std::string &name, E &value, const Words<E> &words,
+                          const std::string &description)
+  {
+    return cmd
+      .add_option_function<std::string>(
+        name,
+        [&value, words, name](const std::string &text) {
+          if (!from_word(words, text, value))
+            throw CLI::ValidationError(name, "unknown value '" + text + "' (known: " + known_words(words) + ")");
+        },
+        description)
+      ->type_name("WORD");
+  }
+} // namespace jointcal

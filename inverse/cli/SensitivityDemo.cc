@@ -1,6 +1,6 @@
-#include "inverse/SensitivityDemo.h"
+#include "inverse/cli/SensitivityDemo.h"
 
-#include "inverse/sensitivity/SensitivityCommand.h"
+#include "inverse/cli/SensitivityCommand.h"
 
 #include <algorithm>
 #include <cstdio>

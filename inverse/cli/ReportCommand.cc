@@ -1,4 +1,4 @@
-#include "inverse/report/ReportCommand.h"
+#include "inverse/cli/ReportCommand.h"
 
 #include "forward/output/RunRecord.h"
 #include "inverse/Resources.h"

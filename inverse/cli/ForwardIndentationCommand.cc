@@ -1,4 +1,4 @@
-#include "inverse/indentation/ForwardIndentationCommand.h"
+#include "inverse/cli/ForwardIndentationCommand.h"
 
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
@@ -6,7 +6,7 @@
 #include "forward/output/AtomicFile.h"
 #include "forward/output/RunRecord.h"
 #include "inverse/indentation/SyntheticCurve.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/OptionChecks.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -25,7 +25,7 @@ namespace jointcal
         write_run_record(h5, "forward indentation");
         auto in = h5.create_group("inputs");
         in.set_attribute("command_line", command_line);
-        in.set_attribute("model", s.model);
+        in.set_attribute("model", word(indentation_models(), s.model));
         in.set_attribute("settings", settings);
         in.set_attribute("curve_file", s.csv);
         in.set_attribute("curve_format", s.format);
@@ -52,27 +52,25 @@ namespace jointcal
     s.material.validate();
     require_positive("option --radius", s.radius);
     s.sampling.validate();
-    if (s.model != "closed-form" && s.model != "fe")
-      throw InputError("option --model: unknown model '" + s.model + "' (known: closed-form, fe)");
     if (s.format != "csv" && s.format != "triboscan")
       throw InputError("option --format: unknown format '" + s.format + "' (known: csv, triboscan)");
     const MaterialParameters &m = s.material;
     const RampHoldHistory h{s.sampling.approach_s, s.sampling.ramp_rate_um_per_s, s.sampling.hold_depth_um, s.radius};
     const UnitInterval rule(48);
     IndentationForceCurve fe;
-    if (s.model == "fe")
+    if (s.model == IndentationModelKind::fe)
       {
         fe = fe_indentation_curve(m, h, s.sampling.hold_s, s.fe);
         std::printf("FE model: %u dofs, %u steps, %u Newton iterations, %u cut-backs, %.1f s\n", fe.dofs,
                     fe.statistics.steps, fe.statistics.newton_iterations, fe.statistics.cutbacks, fe.seconds);
       }
     const IndentationCurve c = synthetic_curve(s.name, s.sampling, s.radius, [&](double t) {
-      if (s.model == "fe")
+      if (s.model == IndentationModelKind::fe)
         return fe.force_at(t - h.contact_time_s);
       return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
     });
     char fe_settings[256] = "";
-    if (s.model == "fe")
+    if (s.model == IndentationModelKind::fe)
       std::snprintf(fe_settings, sizeof fe_settings,
                     "; FE sample radius %g um, thickness %g um, contact element %g um, grading %g, first step %g s, "
                     "%u + %u force samples",
@@ -86,7 +84,7 @@ namespace jointcal
                   "R = %g um, approach %g s from %g um, ramp %g um/s to %g um, hold %g s, unloading %g s, %g Hz, force "
                   "noise SD %g of the peak, depth noise SD %g um, baseline %g uN drifting %g uN/s, recorded depth = true "
                   "depth + %g um, seed %u%s",
-                  s.model.c_str(), m.initial_permeability, m.shear_modulus, m.lame_lambda, m.fluid_viscosity,
+                  word(indentation_models(), s.model).c_str(), m.initial_permeability, m.shear_modulus, m.lame_lambda, m.fluid_viscosity,
                   m.poisson_ratio(), m.consolidation_coefficient(), s.radius, sa.approach_s, sa.approach_start_depth_um,
                   sa.ramp_rate_um_per_s, sa.hold_depth_um, sa.hold_s, sa.unload_s, sa.rate_hz, sa.noise,
                   sa.depth_noise_um, 1e-3 * sa.baseline_nN, 1e-3 * sa.drift_nN_per_s, sa.depth_offset_um, sa.seed,
@@ -112,7 +110,8 @@ namespace jointcal
   {
     auto s = std::make_shared<ForwardIndentationSettings>();
     auto *cmd = forward.add_subcommand("indentation", "a ramp-hold spherical indentation curve, sampled with noise, as CSV");
-    cmd->add_option("--model", s->model, "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
+    add_choice(*cmd, "--model", s->model, indentation_models(),
+               "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
     cmd->add_option("--output,--csv", s->csv, "output file (the project CSV or, with --format triboscan, the export)")
       ->required();
     cmd->add_option("--result", s->result, "HDF5 result: the run record, the settings and the curve");

@@ -1,4 +1,4 @@
-#include "inverse/indentation/FitPermeabilityCommand.h"
+#include "inverse/cli/FitPermeabilityCommand.h"
 
 #include "inverse/InputIdentity.h"
 #include "forward/output/RunRecord.h"
@@ -7,7 +7,7 @@
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/OptionChecks.h"
 #include "forward/output/AtomicFile.h"
 
 #include <fstream>
@@ -47,15 +47,15 @@ namespace jointcal
     require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
     PermeabilityFitOptions o = s.options;
     o.free = split_list(s.free);
-    if (o.model == "fe" && !s.scan_given)
+    if (o.model == IndentationModelKind::fe && !s.scan_given)
       o.scan_points = 6;
-    if (o.model == "fe" && !s.profile_given)
+    if (o.model == IndentationModelKind::fe && !s.profile_given)
       o.profile_points = 11;
     o.progress = !s.quiet;
-    if (o.model == "fe")
+    if (o.model == IndentationModelKind::fe)
       o.journal = s.output + ".journal";
     o.resume = s.resume;
-    if (s.resume && o.model != "fe")
+    if (s.resume && o.model != IndentationModelKind::fe)
       std::fprintf(stderr, "note: --resume applies to FE fits only; a closed-form fit is not journaled\n");
     o.validate();
     o.fe.validate();
@@ -79,11 +79,11 @@ namespace jointcal
 
     FitInputs inputs{s.files, "", invocation(), s.config, {}};
     const MaterialParameters start = material_from(s.config, inputs.configuration);
-    inputs.resolved = {{"material", identity(start)}, {"model", o.model}};
-    if (o.model == "fe")
+    inputs.resolved = {{"material", identity(start)}, {"model", word(indentation_models(), o.model)}};
+    if (o.model == IndentationModelKind::fe)
       inputs.resolved["fe"] = identity(o.fe);
     if (!s.quiet)
-      std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), o.model.c_str());
+      std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), word(indentation_models(), o.model).c_str());
     const PermeabilityFitResult r = fit_permeability(curves, start, o);
     print_permeability_fit(r, o, stdout);
     if (r.resumed_solves > 0)
@@ -108,7 +108,8 @@ namespace jointcal
                                         "(data/README.md)")
       ->required()->check(CLI::ExistingFile);
     cmd->add_option("--config", s->config, "parameter file (.prm): start values and the fluid viscosity")->check(CLI::ExistingFile);
-    cmd->add_option("--model", s->options.model, "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
+    add_choice(*cmd, "--model", s->options.model, indentation_models(),
+               "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
     cmd->add_option("--free", s->free, "parameters to fit, comma-separated: K0, mu, lambda (default K0)");
     cmd->add_flag("--absolute", s->options.absolute_force, "fit absolute forces instead of peak-normalised curves");
     cmd->add_option("--loss", s->options.loss, "none | huber | cauchy (robust loss)");

@@ -1,4 +1,4 @@
-#include "inverse/sensitivity/SensitivityCommand.h"
+#include "inverse/cli/SensitivityCommand.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/output/RunRecord.h"
@@ -7,13 +7,13 @@
 #include "inverse/RunOutputs.h"
 #include "inverse/Version.h"
 #include "inverse/humerus/HumerusConfiguration.h"
-#include "inverse/humerus/HumerusSceneOptions.h"
-#include "inverse/report/ReportCommand.h"
+#include "inverse/cli/HumerusSceneOptions.h"
+#include "inverse/cli/ReportCommand.h"
 #include "inverse/sensitivity/AnalyticScenes.h"
 #include "inverse/sensitivity/HumerusSensitivity.h"
 #include "inverse/sensitivity/IndentationSensitivity.h"
 #include "inverse/sensitivity/SensitivityAnalysis.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/OptionChecks.h"
 #include "forward/output/AtomicFile.h"
 
 #include <cmath>
@@ -34,10 +34,18 @@ namespace jointcal
           return std::make_unique<SobolGScene>();
         }
       if (s.scene == "indentation")
-        return std::make_unique<IndentationSensitivity>(s.level.empty() ? "closed-form" : s.level, s.hold_s, s.fe);
+        {
+          IndentationModelKind level = IndentationModelKind::closed_form;
+          if (!s.level.empty() && !from_word(indentation_models(), s.level, level))
+            throw InputError("option --level: the indentation scene has levels closed-form and fe, not '" + s.level + "'");
+          return std::make_unique<IndentationSensitivity>(level, s.hold_s, s.fe);
+        }
       if (s.scene == "humerus")
         {
-          s.model.fidelity = s.level.empty() ? "extrapolated" : s.level;
+          if (!s.level.empty() && (!from_word(growth_fidelities(), s.level, s.model.fidelity) ||
+                                   s.model.fidelity == GrowthFidelity::epochs))
+            throw InputError("option --level: the humerus scene has levels extrapolated (a) and equilibrium (b), not '" +
+                             s.level + "'");
           HumerusConfiguration c = read_humerus_configuration(s.config);
           if (c.growth.law != "pressure" && c.growth.law != "seepage divergence")
             throw InputError("Growth/law: the humerus scene needs a mechanical stimulus ('pressure' or 'seepage "

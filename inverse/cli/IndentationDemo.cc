@@ -1,9 +1,9 @@
-#include "inverse/IndentationDemo.h"
+#include "inverse/cli/IndentationDemo.h"
 
 #include "forward/ParameterFile.h"
 #include "inverse/Resources.h"
-#include "inverse/indentation/FitPermeabilityCommand.h"
-#include "inverse/indentation/ForwardIndentationCommand.h"
+#include "inverse/cli/FitPermeabilityCommand.h"
+#include "inverse/cli/ForwardIndentationCommand.h"
 
 #include <cstdio>
 #include <filesystem>

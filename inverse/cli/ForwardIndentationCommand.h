@@ -16,7 +16,8 @@ namespace jointcal
 {
   struct ForwardIndentationSettings
   {
-    std::string model = "closed-form", csv, name = "A", format = "csv"; // csv | triboscan
+    IndentationModelKind model = IndentationModelKind::closed_form;
+    std::string csv, name = "A", format = "csv"; // csv | triboscan
     std::string result; // HDF5 result of the run (empty: none)
     MaterialParameters material;
     Sampling sampling;

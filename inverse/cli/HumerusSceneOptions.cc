@@ -1,5 +1,5 @@
-#include "inverse/humerus/HumerusSceneOptions.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/HumerusSceneOptions.h"
+#include "inverse/cli/OptionChecks.h"
 
 #include <map>
 

@@ -1,4 +1,4 @@
-#include "inverse/tradeoff/TradeoffCommand.h"
+#include "inverse/cli/TradeoffCommand.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/output/AtomicFile.h"
@@ -6,9 +6,9 @@
 #include "inverse/EvaluationPool.h"
 #include "inverse/Resources.h"
 #include "inverse/RunOutputs.h"
-#include "inverse/tradeoff/HumerusTradeoff.h"
+#include "inverse/cli/HumerusTradeoffCommand.h"
 #include "inverse/tradeoff/IndentationTradeoff.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/OptionChecks.h"
 
 
 #include <deal.II/base/mpi.h>

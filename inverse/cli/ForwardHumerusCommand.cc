@@ -1,7 +1,7 @@
-#include "inverse/humerus/ForwardHumerusCommand.h"
+#include "inverse/cli/ForwardHumerusCommand.h"
 #include "inverse/humerus/HumerusConfiguration.h"
-#include "inverse/humerus/HumerusSceneOptions.h"
-#include "inverse/OptionChecks.h"
+#include "inverse/cli/HumerusSceneOptions.h"
+#include "inverse/cli/OptionChecks.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"

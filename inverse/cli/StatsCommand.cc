@@ -1,4 +1,4 @@
-#include "inverse/statistics/StatsCommand.h"
+#include "inverse/cli/StatsCommand.h"
 
 #include "forward/ParameterFile.h"
 #include "inverse/RunOutputs.h"

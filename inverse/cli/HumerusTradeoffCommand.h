@@ -1,0 +1,9 @@
+#pragma once
+// `jointcal tradeoff humerus`: registered under the `tradeoff` command.
+
+#include <CLI/CLI.hpp>
+
+namespace jointcal
+{
+  void add_humerus_tradeoff_command(CLI::App &tradeoff, int &status);
+} // namespace jointcal
