@@ -51,6 +51,9 @@ namespace jointcal
         : s_(s), i_(i), tr_i_(i.trace()), bg_i_(s.shear_weight * (s.be * i.g))
         , hoop_(s.shear_weight * s.be[2][2] - s.isotropic)
       {}
+      // It keeps references: not of temporaries.
+      TangentRow(StressState &&, const TestGradient &) = delete;
+      TangentRow(const StressState &, TestGradient &&) = delete;
       double operator()(const TestGradient &j) const
       {
         double v = s_.volumetric * tr_i_ * j.trace() - s_.isotropic * j.g[i_.a] * i_.g[j.a] + hoop_ * i_.h * j.h;
@@ -58,7 +61,6 @@ namespace jointcal
           v += bg_i_ * j.g;
         return v;
       }
-      double trace() const { return tr_i_; }
 
     private:
       const StressState &s_;

@@ -83,7 +83,7 @@ namespace jointcal
       for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
         {
           component[i] = fe.system_to_component_index(i).first;
-          test[i].a = component[i] < dim ? component[i] : 0;
+          test[i].a = component[i] < dim ? component[i] : 0; // a pressure function uses g only, never trace()
           test[i].h = 0;
         }
     }

@@ -126,7 +126,7 @@ namespace jointcal
       template <class Body>
       void section(const std::string &name, const Body &body)
       {
-        const SectionReader reader(prm_, name);
+        const SectionReader reader(prm_, name); // entered for the body's entries
         reader_ = &reader;
         body();
         reader_ = nullptr;

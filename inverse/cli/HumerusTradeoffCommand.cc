@@ -65,6 +65,9 @@ namespace jointcal
         levels.push_back(l);
       if (levels.empty())
         throw InputError("option --levels: give at least one level");
+      for (const auto &l : levels) // before the response cycles, not after them
+        if (GrowthFidelity f; !from_word(growth_fidelities(), l, f))
+          throw InputError("option --levels: unknown level '" + l + "' (known: " + known_words(growth_fidelities()) + ")");
       const GrowthTargets targets = embedded_growth_targets(s.se_unit);
       const HumerusTradeoff t = humerus_tradeoff(s.scene, c, s.model, levels, targets, kb, km, !s.quiet);
 
