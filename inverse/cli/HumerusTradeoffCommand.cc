@@ -59,15 +59,13 @@ namespace jointcal
       if (!s.fit.empty())
         std::tie(kb, km) = rates_from(s.fit);
       kb = s.kb.value_or(kb), km = s.km.value_or(km);
-      std::vector<std::string> levels;
+      std::vector<GrowthFidelity> levels; // read before the response cycles run
       std::stringstream list(s.levels);
       for (std::string l; std::getline(list, l, ',');)
-        levels.push_back(l);
+        if (!from_word(growth_fidelities(), l, levels.emplace_back()))
+          throw InputError("option --levels: unknown level '" + l + "' (known: " + known_words(growth_fidelities()) + ")");
       if (levels.empty())
         throw InputError("option --levels: give at least one level");
-      for (const auto &l : levels) // before the response cycles, not after them
-        if (GrowthFidelity f; !from_word(growth_fidelities(), l, f))
-          throw InputError("option --levels: unknown level '" + l + "' (known: " + known_words(growth_fidelities()) + ")");
       const GrowthTargets targets = embedded_growth_targets(s.se_unit);
       const HumerusTradeoff t = humerus_tradeoff(s.scene, c, s.model, levels, targets, kb, km, !s.quiet);
 

@@ -1,6 +1,5 @@
 #include "inverse/tradeoff/HumerusTradeoff.h"
 
-#include "forward/ParameterFile.h"
 #include "inverse/humerus/ResponseCycles.h"
 
 #include <deal.II/base/timer.h>
@@ -11,7 +10,7 @@
 namespace jointcal
 {
   HumerusTradeoff humerus_tradeoff(const HumerusCycleParameters &scene, const HumerusConfiguration &c,
-                                   const GrowthModelSettings &settings, const std::vector<std::string> &levels,
+                                   const GrowthModelSettings &settings, const std::vector<GrowthFidelity> &levels,
                                    const GrowthTargets &targets, const double kb, const double km, const bool progress)
   {
     HumerusTradeoff t;
@@ -24,17 +23,17 @@ namespace jointcal
     for (const auto &level : levels)
       {
         GrowthModelSettings s = settings;
-        if (!from_word(growth_fidelities(), level, s.fidelity))
-          throw InputError("option --levels: unknown level '" + level + "' (known: " + known_words(growth_fidelities()) + ")");
+        s.fidelity = level;
         s.validate();
+        const std::string name = word(growth_fidelities(), level);
         const GrowthModel model(response, s, scene, c.material, c.growth, c.solver);
         if (progress)
-          std::printf("level %s ...\n", level.c_str()), std::fflush(stdout);
+          std::printf("level %s ...\n", name.c_str()), std::fflush(stdout);
         timer.restart();
         const GroupPrediction p = model.predict(kb, km);
-        t.levels.push_back({level, p.control.metrics, p.gsk101.metrics, timer.wall_time(), 0});
+        t.levels.push_back({name, p.control.metrics, p.gsk101.metrics, timer.wall_time(), 0});
         if (progress)
-          std::printf("level %s: %.1f s\n", level.c_str(), t.levels.back().seconds), std::fflush(stdout);
+          std::printf("level %s: %.1f s\n", name.c_str(), t.levels.back().seconds), std::fflush(stdout);
       }
     const HumerusLevelResult &reference = t.levels.back();
     for (auto &l : t.levels)

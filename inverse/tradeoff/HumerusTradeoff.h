@@ -28,7 +28,7 @@ namespace jointcal
   };
 
   HumerusTradeoff humerus_tradeoff(const HumerusCycleParameters &scene, const HumerusConfiguration &c,
-                                   const GrowthModelSettings &model, const std::vector<std::string> &levels,
+                                   const GrowthModelSettings &model, const std::vector<GrowthFidelity> &levels,
                                    const GrowthTargets &targets, double kb, double km, bool progress);
 
 } // namespace jointcal
