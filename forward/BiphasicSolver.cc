@@ -431,213 +431,273 @@ namespace jointcal
     return s.str();
   }
 
+  // One time step's Newton iteration: the iterate's residual norms, this iteration's direction and
+  // how it was made, and what the modified Newton carries from one iteration to the next.
+  template <int dim>
+  struct BiphasicSolver<dim>::NewtonState
+  {
+    double ru = 0, rp = 0;     // block residual norms at the iterate
+    double ru_t = 0, rp_t = 0; // at the trial point
+    double alpha = 1;          // step length along the update
+    bool jacobian_here;        // the assembled Jacobian is the iterate's
+    bool fresh = false;        // the update is a step of the current Jacobian (new factors or GMRES)
+    bool krylov = false;       // ... made by GMRES
+    bool mixed = false;        // ... an Anderson-mixed step of stale factors
+    dealii::Vector<double> update, plain, trial, current_residual, weighted;
+    AndersonMixing mixing;
+    unsigned int short_steps = 0;     // consecutive iterations whose admissible step was under 1/32
+    unsigned int slow_iterations = 0; // consecutive iterations that contracted by less than max_contraction
+    std::vector<double> residual_history; // max of the block residuals relative to their scales
+
+    NewtonState(const types::global_dof_index n, const bool jacobian_here, const unsigned int anderson_depth)
+      : jacobian_here(jacobian_here)
+      , update(n), plain(n), trial(n), current_residual(n), weighted(n)
+      , mixing(anderson_depth)
+    {}
+    // The stale factors' own step instead of the mixed one.
+    void plain_step()
+    {
+      update = plain;
+      mixing.reset();
+      mixed = false;
+      alpha = 1.0;
+    }
+  };
+
+  // Converged when each block is below the tolerance relative to the largest residual or term size
+  // of that block seen in the run.
+  template <int dim>
+  bool BiphasicSolver<dim>::converged(const double ru, const double rp) const
+  {
+    const double tol = prm_.residual_tolerance;
+    return ru <= tol * scale_u_ && rp <= tol * scale_p_;
+  }
+
+  // Contraction: new/old of the larger block residual relative to its scale. (A ratio per block
+  // misreads a block that starts near zero, e.g. the mass balance after a load change, as
+  // divergence, and refactorises for nothing.)
+  template <int dim>
+  double BiphasicSolver<dim>::contraction(const NewtonState &n, const double ru_t, const double rp_t) const
+  {
+    return std::max(ru_t / scale_u_, rp_t / scale_p_) / std::max(n.ru / scale_u_, n.rp / scale_p_);
+  }
+
   template <int dim>
   bool BiphasicSolver<dim>::newton(unsigned int &iterations, const bool correct_once)
   {
-    const bool reuse = prm_.reuse_factorisation;
-    bool jacobian_here = !factorisation_reusable();
     iterations = 0;
     failure_.clear();
     failed_at_start_ = false;
     smallest_Je_ = 1;
-    unsigned int short_steps = 0; // consecutive iterations whose admissible step was under 1/32
-    unsigned int slow_iterations = 0; // consecutive iterations that contracted by less than max_contraction
-    std::vector<double> residual_history;   // max of the block residuals relative to their scales
-    if (!assemble(solution_, jacobian_here))
+    NewtonState n(dof_.n_dofs(), !factorisation_reusable(), prm_.reuse_factorisation ? prm_.anderson_depth : 0);
+    if (!assemble(solution_, n.jacobian_here))
       {
         failure_ = "at the start of the step (after the growth of the last one) " + inadmissible_reason();
         failed_at_start_ = true;
         return false;
       }
+    residual_norms(residual_, n.ru, n.rp);
+    scale_u_ = std::max(scale_u_, n.ru);
+    scale_p_ = std::max(scale_p_, n.rp);
 
-    double ru, rp;
-    residual_norms(residual_, ru, rp);
-    scale_u_ = std::max(scale_u_, ru);
-    scale_p_ = std::max(scale_p_, rp);
-    const double tol = prm_.residual_tolerance;
-    // Converged when each block is below the tolerance relative to the largest residual or
-    // term size of that block seen in the run.
-    const auto converged = [&](double a, double b) { return a <= tol * scale_u_ && b <= tol * scale_p_; };
-    // Contraction: new/old of the larger block residual relative to its scale. (A ratio per block
-    // misreads a block that starts near zero, e.g. the mass balance after a load change, as
-    // divergence, and refactorises for nothing.)
-    const auto contraction = [&](double a, double b) {
-      return std::max(a / scale_u_, b / scale_p_) / std::max(ru / scale_u_, rp / scale_p_);
-    };
-
-    Vector<double> update(dof_.n_dofs()), trial(dof_.n_dofs()), current_residual(dof_.n_dofs());
-    Vector<double> plain(dof_.n_dofs()), weighted(dof_.n_dofs());
-    AndersonMixing mixing(prm_.reuse_factorisation ? prm_.anderson_depth : 0);
     for (;; ++iterations)
       {
         // An extrapolated start is corrected at least once: a residual below the tolerance does not
         // see the error of a soft mode (e.g. of pinned supports), which one Newton step removes.
-        if (converged(ru, rp) && !(correct_once && iterations == 0))
+        if (converged(n.ru, n.rp) && !(correct_once && iterations == 0))
           return true;
         if (iterations == prm_.max_newton_iterations)
           {
             std::ostringstream s;
-            s << "Newton did not converge in " << iterations << " iterations (relative residuals " << ru / scale_u_
-              << " and " << rp / scale_p_ << ", tolerance " << tol << ")";
+            s << "Newton did not converge in " << iterations << " iterations (relative residuals " << n.ru / scale_u_
+              << " and " << n.rp / scale_p_ << ", tolerance " << prm_.residual_tolerance << ")";
             failure_ = s.str();
             return false;
           }
-
-        bool fresh = false, krylov = false;
-        const auto refresh = [&]() {
-          if (!jacobian_here)
-            assemble(solution_, true);
-          factorise();
-          mixing.reset(); // its differences belong to the old factors
-          jacobian_here = false;
-          fresh = true;
-        };
-        if (!factorisation_reusable())
-          refresh();
-        current_residual = residual_;
-        update = residual_;
-        update *= -1.0;
-        solve_linear(update);
-        // Stale factors: the step mixed with the last ones (AndersonMixing).
-        plain = update;
-        for (types::global_dof_index i = 0; i < weighted.size(); ++i)
-          weighted(i) = current_residual(i) / (i < n_u_ ? scale_u_ : scale_p_);
-        mixing.mix(weighted, update);
-        bool mixed = !fresh && mixing.size() > 0;
-
-        // Backtracking keeps every quadrature point on the admissible side of the compaction
-        // point. A stale factorisation whose step does not contract is replaced at once.
-        double alpha = 1.0, ru_t = 0, rp_t = 0;
-        bool accepted = false;
-        unsigned int residual_halvings = 0;
-        for (unsigned int halvings = 0; halvings <= prm_.max_line_search_halvings;)
-          {
-            trial = solution_;
-            trial.add(alpha, update);
-            const bool assemble_matrix = !reuse && alpha == 1.0;
-            if (assemble(trial, assemble_matrix))
-              {
-                residual_norms(residual_, ru_t, rp_t);
-                const bool grew = !(contraction(ru_t, rp_t) < 1.0) && !converged(ru_t, rp_t);
-                if (fresh && grew && prm_.residual_line_search && residual_halvings < 4)
-                  {
-                    // A fresh Newton step that increases the residual (e.g. a contact zone changing
-                    // within the iteration) is shortened a few times before it is taken anyway.
-                    if (prm_.verbose)
-                      std::fprintf(stderr, "      step %.3g increases the residual: halved\n", alpha);
-                    alpha *= 0.5;
-                    ++residual_halvings;
-                    ++stats_.line_search_halvings;
-                    continue;
-                  }
-                if (mixed && grew)
-                  {
-                    // The mixed step does not contract: the plain one of the stale factors instead.
-                    if (prm_.verbose)
-                      std::fprintf(stderr, "      mixed step does not contract: plain step\n");
-                    update = plain;
-                    mixing.reset();
-                    mixed = false;
-                    alpha = 1.0;
-                    continue;
-                  }
-                if (fresh || !grew)
-                  {
-                    accepted = std::isfinite(ru_t) && std::isfinite(rp_t);
-                    if (!accepted)
-                      failure_ = "the residual is not finite (an ill-conditioned or singular system)";
-                    jacobian_here = assemble_matrix;
-                    break;
-                  }
-                // Stale factors, no contraction: the Newton step of the Jacobian at the current point,
-                // by GMRES preconditioned with the stale factors (a few modes that changed are all
-                // it has to correct); refactorise only if that does not converge.
-                if (prm_.verbose)
-                  std::fprintf(stderr, "      stale factorisation: |R_u| = %.3e, |R_p| = %.3e (contraction %.3g)\n",
-                               ru_t, rp_t, contraction(ru_t, rp_t));
-                assemble(solution_, true); // the Jacobian (and again the residual) at the current point
-                update = current_residual;
-                update *= -1.0;
-                krylov = krylov_step(update);
-                if (!krylov)
-                  {
-                    jacobian_here = true;
-                    refresh();
-                    update = current_residual;
-                    update *= -1.0;
-                    solve_linear(update);
-                  }
-                fresh = true; // a step of the current Jacobian
-                alpha = 1.0;
-                continue;
-              }
-            if (mixed) // an inadmissible mixed step: the plain one instead
-              {
-                update = plain;
-                mixing.reset();
-                mixed = false;
-                continue;
-              }
-            if (prm_.verbose)
-              std::fprintf(stderr, "      step %.3g crosses the compaction point: halved\n", alpha);
-            alpha *= 0.5;
-            ++halvings;
-            ++stats_.line_search_halvings;
-          }
-        if (!accepted)
+        newton_direction(n);
+        if (!line_search(n))
           {
             if (failure_.empty())
               {
                 std::ostringstream s;
-                s << "every step length down to " << 2 * alpha << " of the Newton step is inadmissible: "
+                s << "every step length down to " << 2 * n.alpha << " of the Newton step is inadmissible: "
                   << inadmissible_reason();
                 failure_ = s.str();
               }
             if (prm_.verbose)
               std::fprintf(stderr, "    t = %.6g s  it %u  no admissible step (|R_u| = %.3e, |R_p| = %.3e)\n",
-                           time_ + dt_, iterations + 1, ru, rp);
+                           time_ + dt_, iterations + 1, n.ru, n.rp);
             return false;
           }
-
-        // Newton steps that keep crossing the limit and are cut to a sliver make no headway: a
-        // shorter time step is the better remedy, and sooner.
-        short_steps = alpha < 1.0 / 32 ? short_steps + 1 : 0;
-        if (short_steps == 3)
-          {
-            std::ostringstream s;
-            s << "three Newton steps in a row had to be cut below 1/32 of their length: " << inadmissible_reason();
-            failure_ = s.str();
-            return false;
-          }
-        // A residual no smaller than eight iterations ago: Newton is not converging from here.
-        residual_history.push_back(std::max(ru_t / scale_u_, rp_t / scale_p_));
-        const std::size_t k = residual_history.size();
-        if (k > 8 && !(residual_history[k - 1] < residual_history[k - 9]))
-          {
-            std::ostringstream s;
-            s << "Newton stagnates: the residual is no smaller after 8 more iterations (relative " << residual_history[k - 1]
-              << ")";
-            failure_ = s.str();
-            return false;
-          }
-        const double rate = contraction(ru_t, rp_t);
-        if (prm_.verbose)
-          std::fprintf(stderr, "    t = %.6g s  it %u  |R_u| = %.3e  |R_p| = %.3e  step %.3g  contraction %.3g%s\n",
-                       time_ + dt_, iterations + 1, ru_t, rp_t, alpha, rate,
-                       krylov ? "  (GMRES step)" : fresh ? "  (new factorisation)" : mixed ? "  (mixed)" : "");
-        update *= alpha;
-        mixing.moved(update);
-        solution_ = trial;
-        ru = ru_t;
-        rp = rp_t;
-        ++stats_.newton_iterations;
-        // Refactorise at once when the residual grew, and after two slow iterations in a row: one alone
-        // is often the first of a step, whose residual is the part the predictor missed, and the
-        // mixing speeds up the next.
-        slow_iterations = rate > prm_.max_contraction ? slow_iterations + 1 : 0;
-        if (reuse && (rate > 1 || slow_iterations == 2))
-          factorisation_valid_ = false;
+        if (!making_headway(n))
+          return false;
+        take_step(n, iterations);
       }
+  }
+
+  // New factors of the Jacobian at the iterate (assembled first unless it is there already).
+  template <int dim>
+  void BiphasicSolver<dim>::refactorise(NewtonState &n)
+  {
+    if (!n.jacobian_here)
+      assemble(solution_, true);
+    factorise();
+    n.mixing.reset(); // its differences belong to the old factors
+    n.jacobian_here = false;
+    n.fresh = true;
+  }
+
+  // The update −J⁻¹R of the factors (new ones when the old cannot be reused), mixed with the last
+  // steps when the factors are stale (AndersonMixing).
+  template <int dim>
+  void BiphasicSolver<dim>::newton_direction(NewtonState &n)
+  {
+    n.fresh = false;
+    n.krylov = false;
+    if (!factorisation_reusable())
+      refactorise(n);
+    n.current_residual = residual_;
+    n.update = residual_;
+    n.update *= -1.0;
+    solve_linear(n.update);
+    n.plain = n.update;
+    for (types::global_dof_index i = 0; i < n.weighted.size(); ++i)
+      n.weighted(i) = n.current_residual(i) / (i < n_u_ ? scale_u_ : scale_p_);
+    n.mixing.mix(n.weighted, n.update);
+    n.mixed = !n.fresh && n.mixing.size() > 0;
+  }
+
+  // Stale factors whose step does not contract: the Newton step of the Jacobian at the iterate, by
+  // GMRES preconditioned with the stale factors (a few modes that changed are all it has to
+  // correct); new factors only if that does not converge.
+  template <int dim>
+  void BiphasicSolver<dim>::current_jacobian_step(NewtonState &n)
+  {
+    assemble(solution_, true); // the Jacobian (and again the residual) at the iterate
+    n.update = n.current_residual;
+    n.update *= -1.0;
+    n.krylov = krylov_step(n.update);
+    if (!n.krylov)
+      {
+        n.jacobian_here = true;
+        refactorise(n);
+        n.update = n.current_residual;
+        n.update *= -1.0;
+        solve_linear(n.update);
+      }
+    n.fresh = true;
+    n.alpha = 1.0;
+  }
+
+  // Backtracking along the update keeps every quadrature point on the admissible side of the
+  // compaction point; stale factors whose step does not contract are replaced at once. True with
+  // the accepted trial point in n.trial; false with n.alpha the last length tried (failure_ says
+  // why if the residual is not finite).
+  template <int dim>
+  bool BiphasicSolver<dim>::line_search(NewtonState &n)
+  {
+    n.alpha = 1.0;
+    unsigned int residual_halvings = 0;
+    for (unsigned int halvings = 0; halvings <= prm_.max_line_search_halvings;)
+      {
+        n.trial = solution_;
+        n.trial.add(n.alpha, n.update);
+        const bool assemble_matrix = !prm_.reuse_factorisation && n.alpha == 1.0;
+        if (!assemble(n.trial, assemble_matrix))
+          {
+            if (n.mixed) // an inadmissible mixed step: the plain one instead
+              {
+                n.plain_step();
+                continue;
+              }
+            if (prm_.verbose)
+              std::fprintf(stderr, "      step %.3g crosses the compaction point: halved\n", n.alpha);
+            n.alpha *= 0.5;
+            ++halvings;
+            ++stats_.line_search_halvings;
+            continue;
+          }
+        residual_norms(residual_, n.ru_t, n.rp_t);
+        const bool grew = !(contraction(n, n.ru_t, n.rp_t) < 1.0) && !converged(n.ru_t, n.rp_t);
+        if (n.fresh && grew && prm_.residual_line_search && residual_halvings < 4)
+          {
+            // A fresh Newton step that increases the residual (e.g. a contact zone changing within
+            // the iteration) is shortened a few times before it is taken anyway.
+            if (prm_.verbose)
+              std::fprintf(stderr, "      step %.3g increases the residual: halved\n", n.alpha);
+            n.alpha *= 0.5;
+            ++residual_halvings;
+            ++stats_.line_search_halvings;
+            continue;
+          }
+        if (n.mixed && grew)
+          {
+            if (prm_.verbose)
+              std::fprintf(stderr, "      mixed step does not contract: plain step\n");
+            n.plain_step();
+            continue;
+          }
+        if (n.fresh || !grew)
+          {
+            n.jacobian_here = assemble_matrix;
+            if (std::isfinite(n.ru_t) && std::isfinite(n.rp_t))
+              return true;
+            failure_ = "the residual is not finite (an ill-conditioned or singular system)";
+            return false;
+          }
+        if (prm_.verbose)
+          std::fprintf(stderr, "      stale factorisation: |R_u| = %.3e, |R_p| = %.3e (contraction %.3g)\n", n.ru_t,
+                       n.rp_t, contraction(n, n.ru_t, n.rp_t));
+        current_jacobian_step(n);
+      }
+    return false;
+  }
+
+  // False (failure_ says why) when the iteration makes no headway and a shorter time step is the
+  // better remedy, and sooner: three steps in a row cut to a sliver by the compaction point, or a
+  // residual no smaller than eight iterations ago.
+  template <int dim>
+  bool BiphasicSolver<dim>::making_headway(NewtonState &n)
+  {
+    n.short_steps = n.alpha < 1.0 / 32 ? n.short_steps + 1 : 0;
+    if (n.short_steps == 3)
+      {
+        failure_ = "three Newton steps in a row had to be cut below 1/32 of their length: " + inadmissible_reason();
+        return false;
+      }
+    n.residual_history.push_back(std::max(n.ru_t / scale_u_, n.rp_t / scale_p_));
+    const std::size_t k = n.residual_history.size();
+    if (k > 8 && !(n.residual_history[k - 1] < n.residual_history[k - 9]))
+      {
+        std::ostringstream s;
+        s << "Newton stagnates: the residual is no smaller after 8 more iterations (relative "
+          << n.residual_history[k - 1] << ")";
+        failure_ = s.str();
+        return false;
+      }
+    return true;
+  }
+
+  // The trial point becomes the iterate. Stale factors are given up at once when the residual grew,
+  // and after two slow iterations in a row: one alone is often the first of a step, whose residual
+  // is the part the predictor missed, and the mixing speeds up the next.
+  template <int dim>
+  void BiphasicSolver<dim>::take_step(NewtonState &n, const unsigned int iterations)
+  {
+    const double rate = contraction(n, n.ru_t, n.rp_t);
+    if (prm_.verbose)
+      std::fprintf(stderr, "    t = %.6g s  it %u  |R_u| = %.3e  |R_p| = %.3e  step %.3g  contraction %.3g%s\n",
+                   time_ + dt_, iterations + 1, n.ru_t, n.rp_t, n.alpha, rate,
+                   n.krylov ? "  (GMRES step)" : n.fresh ? "  (new factorisation)" : n.mixed ? "  (mixed)" : "");
+    n.update *= n.alpha;
+    n.mixing.moved(n.update);
+    solution_ = n.trial;
+    n.ru = n.ru_t;
+    n.rp = n.rp_t;
+    ++stats_.newton_iterations;
+    n.slow_iterations = rate > prm_.max_contraction ? n.slow_iterations + 1 : 0;
+    if (prm_.reuse_factorisation && (rate > 1 || n.slow_iterations == 2))
+      factorisation_valid_ = false;
   }
 
   template <int dim>

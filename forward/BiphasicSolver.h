@@ -93,8 +93,18 @@ namespace jointcal
     dealii::types::global_dof_index n_displacement_dofs() const { return n_u_; }
 
   private:
+    // --- Newton, in stages ---
+    struct NewtonState; // the iterate's residual norms, the direction, and the modified Newton's memory
     // false leaves the reason in failure_; correct_once: take at least one Newton step.
     bool newton(unsigned int &iterations, bool correct_once = false);
+    bool converged(double ru, double rp) const;
+    double contraction(const NewtonState &n, double ru_t, double rp_t) const;
+    void newton_direction(NewtonState &n);
+    void refactorise(NewtonState &n);
+    void current_jacobian_step(NewtonState &n);
+    bool line_search(NewtonState &n);
+    bool making_headway(NewtonState &n);
+    void take_step(NewtonState &n, unsigned int iterations);
     // Why the last assembly found a state inadmissible (an inverted element or the compaction point).
     std::string inadmissible_reason() const;
     // Modified Newton may keep the factors: they exist and were made with this step length (to

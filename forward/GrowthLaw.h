@@ -49,12 +49,13 @@ namespace jointcal
 
   inline GrowthLaw make_growth_law(const GrowthParameters &g)
   {
-    if (g.law == "constant")
-      return {g.biological_rate, 0.0, no_stimulus};
-    if (g.law == "pressure")
-      return {g.biological_rate, g.mechanical_rate, pore_pressure};
-    if (g.law == "seepage divergence")
-      return {g.biological_rate, g.mechanical_rate, seepage_divergence};
+    switch (g.law)
+      {
+        case GrowthLawKind::constant: return {g.biological_rate, 0.0, no_stimulus};
+        case GrowthLawKind::pressure: return {g.biological_rate, g.mechanical_rate, pore_pressure};
+        case GrowthLawKind::seepage_divergence: return {g.biological_rate, g.mechanical_rate, seepage_divergence};
+        case GrowthLawKind::none: break;
+      }
     return {0.0, 0.0, no_stimulus};
   }
 } // namespace jointcal

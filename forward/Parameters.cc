@@ -103,9 +103,13 @@ namespace jointcal
       {
         prm_.declare_entry(name, number_text(v), Integer(lo, hi), doc);
       }
-      void choice(const std::string &name, const std::string &v, const std::string &choices, const std::string &doc)
+      template <class E>
+      void choice(const std::string &name, const E &v, const Words<E> &words, const std::string &doc)
       {
-        prm_.declare_entry(name, v, Selection(choices), doc);
+        std::string choices;
+        for (const auto &[w, value] : words)
+          choices += (choices.empty() ? "" : "|") + w;
+        prm_.declare_entry(name, word(words, v), Selection(choices), doc);
       }
       // A flag written as one of two words.
       void either(const std::string &name, const bool &v, const std::string &yes, const std::string &no,
@@ -137,9 +141,11 @@ namespace jointcal
       {
         v = static_cast<unsigned int>(reader_->whole(name));
       }
-      void choice(const std::string &name, std::string &v, const std::string &, const std::string &)
+      template <class E>
+      void choice(const std::string &name, E &v, const Words<E> &words, const std::string &)
       {
-        v = reader_->text(name);
+        if (!from_word(words, reader_->text(name), v)) // the Selection pattern lets only these through
+          throw std::logic_error("parameter '" + name + "': a selection outside its words");
       }
       void either(const std::string &name, bool &v, const std::string &yes, const std::string &, const std::string &)
       {
@@ -170,7 +176,7 @@ namespace jointcal
     void growth_entries(P &g, List &&list)
     {
       list.section("Growth", [&] {
-        list.choice("law", g.law, "none|constant|pressure|seepage divergence",
+        list.choice("law", g.law, growth_laws(),
                     "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
         list.number("biological rate [1/s]", g.biological_rate, "k_b");
         list.number("mechanical rate [1/(kPa s)]", g.mechanical_rate,

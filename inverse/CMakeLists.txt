@@ -4,6 +4,7 @@ add_library(jointcal_inverse
   EvaluationJournal.cc
   InputIdentity.cc
   EvaluationPool.cc
+  JournaledCache.cc
   ResultTree.cc
   CsvCells.cc
   RunOutputs.cc

@@ -81,12 +81,8 @@ namespace jointcal
 
   EvaluationPool::EvaluationPool(const std::string &journal_path, const nlohmann::json &identity, const bool resume)
     : rank_(mpi_rank()), ranks_(mpi_ranks()),
-      journal_path_(journal_path), journal_(journal_path, identity, resume)
-  {
-    for (const json &r : journal_.resumed())
-      if (r.contains("key"))
-        resumed_[r["key"].dump()] = r;
-  }
+      journal_path_(journal_path), journal_(journal_path, identity, resume), cache_(&journal_, {"key"})
+  {}
 
   std::vector<PooledEvaluation> EvaluationPool::evaluate(const std::vector<json> &keys,
                                                          const std::vector<std::string> &groups,
@@ -101,12 +97,12 @@ namespace jointcal
     std::vector<std::pair<std::size_t, std::size_t>> copies;
     for (std::size_t i = 0; i < keys.size(); ++i)
       {
-        const std::string key = keys[i].dump();
-        if (const auto r = resumed_.find(key); r != resumed_.end())
+        if (const JournaledCache::Entry *e = cache_.find({{"key", keys[i]}}))
           {
-            out[i] = from_record(r->second, true);
+            out[i] = from_record(e->record, e->resumed);
             continue;
           }
+        const std::string key = keys[i].dump();
         if (const auto c = first_of_key.find(key); c != first_of_key.end())
           {
             copies.emplace_back(i, c->second);
@@ -157,7 +153,7 @@ namespace jointcal
         for (std::size_t t = 0; t < round; ++t)
           for (std::size_t k = 0; k < tasks[start + t].size(); ++k)
             {
-              out[tasks[start + t][k]] = from_record(done[t][k], false);
+              out[tasks[start + t][k]] = from_record(cache_.store(done[t][k], false).record, false);
               journaled.push_back(done[t][k]);
             }
         journal_.append_all(journaled);

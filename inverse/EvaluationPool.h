@@ -10,6 +10,7 @@
 // round (doubling while a round takes under a second), so that the journal's writes stay few.
 
 #include "inverse/EvaluationJournal.h"
+#include "inverse/JournaledCache.h"
 
 #include <nlohmann/json.hpp>
 
@@ -38,7 +39,7 @@ namespace jointcal
     unsigned int rank() const { return rank_; }
     unsigned int ranks() const { return ranks_; }
     bool root() const { return rank_ == 0; }
-    std::size_t journaled() const { return resumed_.size(); }
+    std::size_t journaled() const { return cache_.resumed(); }
     const std::string &journal_path() const { return journal_path_; }
 
     // Evaluates f(i) for every key i not in the journal. groups[i] (may be empty) keeps tasks
@@ -53,7 +54,7 @@ namespace jointcal
     unsigned int rank_ = 0, ranks_ = 1;
     std::string journal_path_;
     EvaluationJournal journal_;
-    std::map<std::string, nlohmann::json> resumed_; // key dump → record
+    JournaledCache cache_; // by "key"
   };
 
   // f(i) for every i < n spread over the MPI ranks (rank r does the i with i mod ranks = r); every

@@ -16,7 +16,7 @@ namespace jointcal
 
   nlohmann::json identity(const GrowthParameters &g)
   {
-    return {{"law", g.law},
+    return {{"law", word(growth_laws(), g.law)},
             {"biological_rate_per_s", g.biological_rate},
             {"mechanical_rate", g.mechanical_rate},
             {"consistent_volume", g.consistent_volume}};
@@ -57,7 +57,7 @@ namespace jointcal
       vertices.push_back({v[0], v[1], v[2]});
     return {{"mesh", p.mesh.empty() ? std::string("(idealised humerus)") : "FNV-1a " + file_hash(p.mesh)},
             {"grid_scale", p.grid_scale},
-            {"drainage", p.drainage},
+            {"drainage", word(humerus_drainages(), p.drainage)},
             {"cycles", p.cycles},
             {"load_end_s", p.load_end_s},
             {"time_step_s", p.time_step_s},
@@ -66,7 +66,7 @@ namespace jointcal
             {"q_min_kPa", p.q_min_kPa},
             {"radius_patch", patch(p.radius_patch)},
             {"ulna_patch", patch(p.ulna_patch)},
-            {"supports", to_string(p.supports)},
+            {"supports", word(humerus_supports(), p.supports)},
             {"support_offset_um", p.support_offset_um},
             {"moved_vertices", vertices}};
   }

@@ -43,7 +43,8 @@ expect_error() { # expected message, then the command's options
   fi
   grep -qF -- "$message" "$out/err.txt" || { echo "expected '$message', got:"; cat "$out/err.txt"; exit 1; }
 }
-expect_error "option --objective: unknown objective 'relative' (known: absolute, treatment-effect)" --objective relative
+expect_error "--objective: unknown value 'relative' (known: absolute, treatment-effect)" --objective relative
+expect_error "--se-unit: unknown value 'mouse' (known: limb, animal)" --se-unit mouse
 expect_error "option --kb-range: give two positive rates, lower,upper" --kb-range 1e-3,1e-5
 expect_error "option --fidelity: 'epochs' (level c) takes 2E cycles per shape" --fidelity epochs
 expect_error "--horizon: must be a positive finite number, not '-1'" --horizon -1

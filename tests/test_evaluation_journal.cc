@@ -4,6 +4,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
 #include "inverse/EvaluationJournal.h"
+#include "inverse/JournaledCache.h"
 #include "inverse/Version.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
@@ -59,6 +60,38 @@ TEST(EvaluationJournal, ResumesTheFinishedRecordsAndDropsATornOne)
   EXPECT_EQ(EvaluationJournal(file, inputs, true).resumed().size(), 3u);
   EXPECT_TRUE(EvaluationJournal(file, inputs, false).resumed().empty()); // a new run replaces it
   EXPECT_EQ(lines_of(file).size(), 1u);
+}
+
+// Two caches share one journal, each finding its own records by its key fields; an evaluation is
+// done once per key, and a resumed run finds it (a key of a double read back matches exactly).
+TEST(JournaledCache, EvaluatesEachKeyOnceAndFindsItsOwnRecordsOnResume)
+{
+  const std::string file = temporary("cache.jsonl");
+  const nlohmann::json inputs = {{"data", "abc"}};
+  int evaluations = 0;
+  const auto evaluate = [&evaluations]() {
+    ++evaluations;
+    return nlohmann::json{{"value", 1.0 / 3.0}};
+  };
+  {
+    EvaluationJournal journal(file, inputs, false);
+    JournaledCache points(&journal, {"x"}), cycles(&journal, {"cycle", "kb"});
+    EXPECT_FALSE(points.get({{"x", {0.1, 1e-5 / 3}}}, evaluate).resumed);
+    EXPECT_FALSE(points.get({{"x", {0.1, 1e-5 / 3}}}, evaluate).resumed); // this run's: not again
+    cycles.get({{"cycle", "mechanical"}, {"kb", 0.1}}, evaluate);
+    EXPECT_EQ(evaluations, 2);
+    EXPECT_EQ(points.find({{"x", {0.1, 1e-5 / 3 * (1 + 1e-15)}}}), nullptr);
+  }
+  EvaluationJournal journal(file, inputs, true);
+  ASSERT_EQ(journal.resumed().size(), 2u);
+  JournaledCache points(&journal, {"x"}), cycles(&journal, {"cycle", "kb"});
+  EXPECT_EQ(points.resumed(), 1u);
+  EXPECT_EQ(cycles.resumed(), 1u);
+  const JournaledCache::Entry &e = points.get({{"x", {0.1, 1e-5 / 3}}}, evaluate);
+  EXPECT_TRUE(e.resumed);
+  EXPECT_EQ(e.record.at("value").get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(evaluations, 2);
+  EXPECT_EQ(cycles.find({{"cycle", "mechanical"}, {"kb", 0.2}}), nullptr);
 }
 
 TEST(EvaluationJournal, RefusesAJournalOfOtherInputs)

@@ -167,7 +167,7 @@ namespace
   GrowthParameters pressure_growth(double km = 1e-5)
   {
     GrowthParameters g;
-    g.law = "pressure", g.mechanical_rate = km;
+    g.law = GrowthLawKind::pressure, g.mechanical_rate = km;
     return g;
   }
   SolverParameters cycle_solver(const HumerusCycleParameters &p)
@@ -207,7 +207,7 @@ namespace
     HumerusCycleParameters p = real_coarse(20);
     p.q_max_kPa = p.q_min_kPa = 0;
     GrowthParameters g;
-    g.law = "constant";
+    g.law = GrowthLawKind::constant;
     g.biological_rate = (theta - 1) / (19 * p.time_step_s); // 19 growing steps
     SolverParameters s = cycle_solver(p);
     s.residual_tolerance = 1e-12;

@@ -32,7 +32,7 @@ namespace
     static void SetUpTestSuite()
     {
       scene.time_step_s = 0.25;
-      growth.law = "pressure";
+      growth.law = GrowthLawKind::pressure;
       solver.adaptive_time_step = false;
       solver.reuse_factorisation = true;
       solver.time_step = scene.time_step_s;
@@ -47,7 +47,7 @@ namespace
     {
       const GroupPrediction p = model->predict(kb, km);
       GrowthTargets t;
-      t.source = "synthetic", t.unit = "limb";
+      t.source = "synthetic", t.unit = SampleUnit::limb;
       for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
         {
           t.control[k] = {10, p.control.metrics[k], std::max(0.005, 0.05 * p.control.metrics[k])};
@@ -77,18 +77,18 @@ namespace
 
 TEST(GrowthTargets, EmbeddedSummaryIsTheStatisticsOfTheMeasuredLimbs)
 {
-  for (const char *unit : {"limb", "animal"})
+  for (const SampleUnit unit : {SampleUnit::limb, SampleUnit::animal})
     {
       const GrowthTargets embedded = embedded_growth_targets(unit), table = read_growth_targets(measured, unit);
       for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
         for (const auto &[a, b] : {std::pair{embedded.control[k], table.control[k]}, std::pair{embedded.gsk101[k], table.gsk101[k]}})
           {
-            EXPECT_EQ(a.n, b.n) << unit << " " << GrowthTargets::metrics[k];
-            EXPECT_NEAR(a.mean, b.mean, 1e-13 * std::abs(b.mean)) << unit << " " << GrowthTargets::metrics[k];
-            EXPECT_NEAR(a.se, b.se, 1e-12 * b.se) << unit << " " << GrowthTargets::metrics[k];
+            EXPECT_EQ(a.n, b.n) << word(sample_units(), unit) << " " << GrowthTargets::metrics[k];
+            EXPECT_NEAR(a.mean, b.mean, 1e-13 * std::abs(b.mean)) << word(sample_units(), unit) << " " << GrowthTargets::metrics[k];
+            EXPECT_NEAR(a.se, b.se, 1e-12 * b.se) << word(sample_units(), unit) << " " << GrowthTargets::metrics[k];
           }
     }
-  const GrowthTargets t = embedded_growth_targets("limb");
+  const GrowthTargets t = embedded_growth_targets(SampleUnit::limb);
   EXPECT_EQ(t.gsk101[0].n, 12u);
   EXPECT_NEAR(t.gsk101[0].mean, 1.019, 5e-4); // MODEL.md: GSK101 lateral area 1.02 ± 0.07 (SE)
   EXPECT_NEAR(t.gsk101[0].se, 0.0728, 5e-5);
@@ -100,7 +100,7 @@ TEST(GrowthTargets, BadTargetsNameTheFileLineOrOption)
   const std::string missing = write_file("missing.csv", header + "control,lateral_epicondyle_area,limb,10,1.4,0.2,0.07\n");
   try
     {
-      read_growth_targets(missing, "limb");
+      read_growth_targets(missing, SampleUnit::limb);
       FAIL();
     }
   catch (const InputError &e)
@@ -110,21 +110,12 @@ TEST(GrowthTargets, BadTargetsNameTheFileLineOrOption)
   const std::string bad = write_file("bad-se.csv", header + "control,lateral_epicondyle_area,limb,10,1.4,0.2,0\n");
   try
     {
-      read_growth_targets(bad, "limb");
+      read_growth_targets(bad, SampleUnit::limb);
       FAIL();
     }
   catch (const InputError &e)
     {
       EXPECT_EQ(std::string(e.what()), bad + ":2: column 'se': the standard error must be positive");
-    }
-  try
-    {
-      embedded_growth_targets("mouse");
-      FAIL();
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_EQ(std::string(e.what()), "option --se-unit: unknown unit 'mouse' (known: limb, animal)");
     }
 }
 
@@ -134,25 +125,16 @@ TEST(GrowthObjective, AbsoluteAndTreatmentEffectTerms)
   for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
     t.control[k] = {10, 1.0 + k, 0.1}, t.gsk101[k] = {12, 0.5 + k, 0.2};
   const MetricValues control{{1.2, 2.0, 3.0, 4.0}}, gsk101{{0.0, 1.5, 2.5, 3.5}};
-  const auto absolute = chi_square_terms("absolute", control, gsk101, t);
+  const auto absolute = chi_square_terms(GrowthObjective::absolute, control, gsk101, t);
   ASSERT_EQ(absolute.size(), 8u);
   EXPECT_EQ(absolute[1].name, "gsk101 lateral_epicondyle_area");
   // (0.2/0.1)² + (0.5/0.2)² (a feature not found counts as 0): the rest are exact.
   EXPECT_NEAR(chi_square(absolute), 4.0 + 6.25, 1e-12);
-  const auto effect = chi_square_terms("treatment-effect", control, gsk101, t);
+  const auto effect = chi_square_terms(GrowthObjective::treatment_effect, control, gsk101, t);
   ASSERT_EQ(effect.size(), 4u);
   // Δpredicted 1.2 against Δmeasured 0.5, SE √(0.1² + 0.2²) = √0.05.
   EXPECT_NEAR(chi_square(effect), 0.7 * 0.7 / 0.05, 1e-12);
   EXPECT_NEAR(effect[0].se, std::sqrt(0.05), 1e-15);
-  try
-    {
-      chi_square_terms("relative", control, gsk101, t);
-      FAIL();
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_EQ(std::string(e.what()), "option --objective: unknown objective 'relative' (known: absolute, treatment-effect)");
-    }
 }
 
 // MODEL.md scene 1 (i): biological growth with these supports is close to a uniform dilation, which

@@ -84,7 +84,7 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
       p.load_end_s = 0.05; // 5 steps, 4 of them growing, then one no-load step
       MaterialParameters m;
       GrowthParameters g;
-      g.law = "constant";
+      g.law = GrowthLawKind::constant;
       g.biological_rate = 1e-2; // ϑ − 1 = 4 × 0.01 s × 1e-2 /s = 4e-4
       SolverParameters s;
       s.adaptive_time_step = false;
@@ -95,15 +95,15 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
       for (const double theta : r.theta)
         EXPECT_NEAR(theta - 1, growth, 1e-15);
       const auto [worst, largest] = exact::distance_from_dilation(p, r.surface, growth);
-      std::printf("%s: distance from the dilation %.2g of the largest displacement\n", to_string(supports).c_str(),
+      std::printf("%s: distance from the dilation %.2g of the largest displacement\n", word(humerus_supports(), supports).c_str(),
                   worst / largest);
       // Newton stops at 1e-13 of the residual scale (the λ-sized terms), which meets this bound with
       // room (the distance is printed above); the default 1e-10 would not.
-      EXPECT_LT(worst, 1e-11 * largest) << to_string(supports) << ": largest displacement " << largest << " um";
+      EXPECT_LT(worst, 1e-11 * largest) << word(humerus_supports(), supports) << ": largest displacement " << largest << " um";
       // Stress-free: no pore pressure (a support that constrained the dilation would give p of order
       // λ(ϑ − 1) = 40 kPa).
       for (const auto &history : r.tracked_pressure)
-        EXPECT_LT(std::abs(history.back()), 1e-6 * m.lame_lambda * growth) << to_string(supports);
+        EXPECT_LT(std::abs(history.back()), 1e-6 * m.lame_lambda * growth) << word(humerus_supports(), supports);
     }
 }
 
@@ -123,7 +123,7 @@ TEST(Humerus, AveragedSupportsSpreadTheLateralReaction)
       p.supports = supports;
       p.time_step_s = 0.05;
       GrowthParameters g;
-      g.law = "pressure";
+      g.law = GrowthLawKind::pressure;
       SolverParameters s;
       s.adaptive_time_step = false;
       s.reuse_factorisation = true;
@@ -142,7 +142,7 @@ TEST(Humerus, AveragedSupportsSpreadTheLateralReaction)
       ratio[supports == HumerusSupports::pinned] = bottom_largest / peak.cell_mean;
       std::printf("%s: largest integral of <p> dt %.3g kPa s at (%.0f, %.0f, %.0f) um, in the bottom cells %.3g, largest "
                   "cell mean %.3g kPa s\n",
-                  to_string(supports).c_str(), peak.point_value, peak.point[0], peak.point[1], peak.point[2],
+                  word(humerus_supports(), supports).c_str(), peak.point_value, peak.point[0], peak.point[1], peak.point[2],
                   bottom_largest, peak.cell_mean);
     }
   EXPECT_LT(ratio[0], 1.5);

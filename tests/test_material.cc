@@ -56,22 +56,22 @@ TEST(Material, GrowthWeightDependsOnConvention)
 TEST(GrowthLaw, OnlyCompressionGrowsTissue)
 {
   GrowthParameters g;
-  g.law = "pressure";
+  g.law = GrowthLawKind::pressure;
   g.biological_rate = 2e-5;
   g.mechanical_rate = 1e-5;
   const GrowthLaw law = make_growth_law(g);
   EXPECT_DOUBLE_EQ(law.rate({10.0, 0, 0, 0.01}), 2e-5 + 1e-4);
   EXPECT_DOUBLE_EQ(law.rate({-10.0, 0, 0, 0.01}), 2e-5);
-  g.law = "constant";
+  g.law = GrowthLawKind::constant;
   EXPECT_DOUBLE_EQ(make_growth_law(g).rate({10.0, 0, 0, 0.01}), 2e-5);
-  g.law = "none";
+  g.law = GrowthLawKind::none;
   EXPECT_FALSE(make_growth_law(g).grows());
 }
 
 TEST(GrowthLaw, SeepageDivergenceIsTheRateOfSolidCompression)
 {
   GrowthParameters g;
-  g.law = "seepage divergence";
+  g.law = GrowthLawKind::seepage_divergence;
   g.biological_rate = 0;
   g.mechanical_rate = 2.0;
   const GrowthLaw law = make_growth_law(g);
@@ -84,7 +84,7 @@ TEST(GrowthLaw, ConfinedGrowthPastTheCompactionPointStopsWithAClearMessage)
 {
   // Confined growth has a solution only while ϑ < n0S^(−1/3) = 1.805; ask for ϑ = 2.
   GrowthParameters g;
-  g.law = "constant";
+  g.law = GrowthLawKind::constant;
   g.biological_rate = 0.1;
   const UniformGrowthScene scene(true, 1, 1.0, 10);
   SolverParameters s;

@@ -108,7 +108,7 @@ TEST(Parameters, ShippedPaperConfigurationParses)
   GrowthParameters g;
   g.parse(prm);
   EXPECT_NEAR(m.poisson_ratio(), 0.490196, 1e-6);
-  EXPECT_EQ(g.law, "pressure");
+  EXPECT_EQ(g.law, GrowthLawKind::pressure);
 }
 
 // A parameter file changes only what it sets: the humerus commands' own defaults (pressure-driven
@@ -121,7 +121,7 @@ TEST(Parameters, FileAppliesOnTopOfTheCommandDefaults)
   const HumerusConfiguration d = humerus_defaults();
   EXPECT_EQ(c.material.shear_modulus, 3000.0);
   EXPECT_EQ(c.material.lame_lambda, d.material.lame_lambda);
-  EXPECT_EQ(c.growth.law, "pressure");
+  EXPECT_EQ(c.growth.law, GrowthLawKind::pressure);
   EXPECT_EQ(c.growth.biological_rate, d.growth.biological_rate);
   EXPECT_FALSE(c.solver.adaptive_time_step);
   EXPECT_TRUE(c.solver.reuse_factorisation);

@@ -149,7 +149,7 @@ TEST(PermeabilityFit, RobustLossResistsOutliers)
   o.scan_points = 0;
   o.profile_points = 0;
   const double plain = std::log10(estimate(fit_permeability({c}, gel(), o), "K0").value / 1e-3);
-  o.loss = "huber";
+  o.loss = RobustLoss::huber;
   o.loss_scale = 0.004; // two noise SDs
   const double robust = std::log10(estimate(fit_permeability({c}, gel(), o), "K0").value / 1e-3);
   EXPECT_LT(std::abs(robust), 0.5 * std::abs(plain));

@@ -33,7 +33,7 @@ namespace
     return run_sensitivity(scene, ranges, o, pool, evaluations);
   }
 
-  SensitivityOptions quiet(const std::string &method)
+  SensitivityOptions quiet(const SensitivityMethod method)
   {
     SensitivityOptions o;
     o.method = method, o.progress = false;
@@ -48,7 +48,7 @@ namespace
   // Every exact index inside its bootstrap interval and within 0.02 of its estimate (N = 2^14).
   void expect_exact_indices(const SensitivityScene &scene, const std::string &name)
   {
-    SensitivityOptions o = quiet("sobol");
+    SensitivityOptions o = quiet(SensitivityMethod::sobol);
     o.samples = 1 << 14, o.bootstrap = 300;
     const json tree = analyse(scene, name, o);
     const json exact = scene.exact_indices();
@@ -74,7 +74,7 @@ TEST(Sensitivity, SobolGFunctionIndicesMeetTheExactValues) { expect_exact_indice
 // μ* ranks the g-function's inputs by their a_i: x1 (a = 0) > x2 (1) > x3 (4.5) > x4 (9) > x5…x8 (99).
 TEST(Sensitivity, MorrisRanksTheGFunctionByItsCoefficients)
 {
-  SensitivityOptions o = quiet("morris");
+  SensitivityOptions o = quiet(SensitivityMethod::morris);
   o.trajectories = 40;
   const json tree = analyse(SobolGScene(), "morris-g", o);
   const json &ranking = tree["ranking"]["y"];
@@ -98,7 +98,7 @@ TEST(Sensitivity, ClosedFormElasticitiesMeetTheDrainedAndUndrainedLimits)
       const std::string csv = "parameter,unit,nominal,lower,upper,scale,reason\n" + std::string(K0_row) +
                               "mu,kPa,100,10,1000,log,r\nlambda,kPa,100,10,1000,log,r\n"
                               "radius,um,239,100,500,linear,r\ndepth,um,4.4,2,8,linear,r\n";
-      const json tree = analyse(IndentationSensitivity(IndentationModelKind::closed_form, 60, {}), "limits", quiet("local"), csv);
+      const json tree = analyse(IndentationSensitivity(IndentationModelKind::closed_form, 60, {}), "limits", quiet(SensitivityMethod::local), csv);
       const bool drained = K0 > 1;
       const double e_mu = drained ? 1 + mu / (lambda + mu) - 2 * mu / (lambda + 2 * mu) : 1.0;
       const double e_lambda = drained ? lambda / (lambda + mu) - lambda / (lambda + 2 * mu) : 0.0;
@@ -167,11 +167,9 @@ TEST(Sensitivity, BadOptionsAreRefusedByName)
     return std::string("no error");
   };
   SensitivityOptions o;
-  o.method = "fast";
-  EXPECT_EQ(message(o), "option --method: 'fast' is not one of local, oat, morris, sobol");
-  o = {}, o.samples = 8;
+  o.samples = 8;
   EXPECT_EQ(message(o), "option --samples: Sobol' indices need at least 16 base samples");
-  o = {}, o.method = "morris", o.samples = 64;
+  o = {}, o.method = SensitivityMethod::morris, o.samples = 64;
   EXPECT_EQ(message(o), "option --samples: applies to the sobol and oat methods only, not morris");
   o = {}, o.bootstrap = 10;
   EXPECT_EQ(message(o), "option --bootstrap: the 95 % intervals need at least 100 resamples");
@@ -249,13 +247,13 @@ TEST(Sensitivity, HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective)
   HumerusCycleParameters scene;
   scene.time_step_s = 0.25;
   HumerusConfiguration c;
-  c.growth.law = "pressure";
+  c.growth.law = GrowthLawKind::pressure;
   c.solver.adaptive_time_step = false, c.solver.reuse_factorisation = true, c.solver.time_step = scene.time_step_s;
   const double kb = 2e-5, km = 1e-5, h = 0.02;
   const HumerusSensitivity humerus(scene, c, GrowthModelSettings{}, kb, km, false);
   const std::string csv = "parameter,unit,nominal,lower,upper,scale,reason\n"
                           "kb,1/s,2e-5,1e-6,1e-4,log,r\nkm,1/(kPa s),1e-5,1e-6,1e-4,log,r\n";
-  SensitivityOptions o = quiet("local");
+  SensitivityOptions o = quiet(SensitivityMethod::local);
   o.step = h;
   const json tree = analyse(humerus, "humerus-local", o, csv);
 
@@ -264,7 +262,7 @@ TEST(Sensitivity, HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective)
                           GrowthModelSettings{}, scene, c.material, c.growth, c.solver);
   const GroupPrediction p0 = model.predict(kb, km);
   GrowthTargets targets; // measured = 1.2 × predicted, SE 10 %: a slope to match
-  targets.source = "synthetic", targets.unit = "limb";
+  targets.source = "synthetic", targets.unit = SampleUnit::limb;
   for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
     {
       targets.control[k] = {10, 1.2 * p0.control.metrics[k] + 0.01, 0.1 * p0.control.metrics[k] + 0.01};
@@ -272,7 +270,7 @@ TEST(Sensitivity, HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective)
     }
   const auto chi2 = [&](double b, double m) {
     const GroupPrediction g = model.predict(b, m);
-    return chi_square(chi_square_terms("absolute", g.control.metrics, g.gsk101.metrics, targets));
+    return chi_square(chi_square_terms(GrowthObjective::absolute, g.control.metrics, g.gsk101.metrics, targets));
   };
   for (const std::string parameter : {"kb", "km"})
     {

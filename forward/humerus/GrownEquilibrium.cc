@@ -43,7 +43,7 @@ namespace jointcal
     dealii::Timer timer;
     const UnloadedHumerus scene(p);
     GrowthParameters imposed = g;
-    imposed.law = "none"; // ϑ is set here, not grown by a law
+    imposed.law = GrowthLawKind::none; // ϑ is set here, not grown by a law
     SolverParameters own = sp;
     own.extrapolate = false; // each increment starts from the caller's predictor
     BiphasicSolver<3> solver(scene, m, imposed, own);

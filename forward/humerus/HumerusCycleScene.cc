@@ -12,13 +12,9 @@ namespace jointcal
 {
   using namespace dealii;
 
-  std::string to_string(const HumerusSupports s) { return s == HumerusSupports::averaged ? "averaged" : "pinned"; }
-
   void HumerusCycleParameters::validate() const
   {
     require_positive("Humerus/Grid scale", grid_scale);
-    if (drainage != "shaft and head" && drainage != "everywhere" && drainage != "bottom")
-      throw InputError("parameter 'Humerus/Drainage' = '" + drainage + "' must be shaft and head, everywhere or bottom");
     if (cycles == 0)
       throw InputError("parameter 'Humerus/Cycles' = 0 must be at least 1");
     require_positive("Humerus/Load end [s]", load_end_s);
@@ -104,12 +100,12 @@ namespace jointcal
           c.add_line(vertex_dof(dof, centre, d));
         c.add_line(vertex_dof(dof, anti_rotation, ux));
       }
-    if (p_.drainage != "bottom")
+    if (p_.drainage != HumerusDrainage::bottom)
       {
         drain(dof, humerus_boundary::shaft, c);
         drain(dof, humerus_boundary::head, c);
       }
-    if (p_.drainage != "shaft and head")
+    if (p_.drainage != HumerusDrainage::shaft_and_head)
       drain(dof, humerus_boundary::bottom, c);
   }
 

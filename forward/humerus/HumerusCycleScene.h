@@ -11,6 +11,7 @@
 // in the undrained bottom, kept to show the difference).
 
 #include "forward/Scene.h"
+#include "forward/Words.h"
 
 #include <deal.II/base/point.h>
 
@@ -36,13 +37,32 @@ namespace jointcal
     averaged,
     pinned
   };
-  std::string to_string(HumerusSupports s);
+  inline const Words<HumerusSupports> &humerus_supports()
+  {
+    static const Words<HumerusSupports> words{{"averaged", HumerusSupports::averaged}, {"pinned", HumerusSupports::pinned}};
+    return words;
+  }
+
+  // The faces with p = 0.
+  enum class HumerusDrainage
+  {
+    shaft_and_head, // over an undrained bottom (the default)
+    everywhere,
+    bottom
+  };
+  inline const Words<HumerusDrainage> &humerus_drainages()
+  {
+    static const Words<HumerusDrainage> words{{"shaft and head", HumerusDrainage::shaft_and_head},
+                                              {"everywhere", HumerusDrainage::everywhere},
+                                              {"bottom", HumerusDrainage::bottom}};
+    return words;
+  }
 
   struct HumerusCycleParameters
   {
     std::string mesh;                 // Abaqus .inp in µm; empty: the idealised humerus (in final µm)
     double grid_scale = 2.5;          // coordinates × this (the real mesh only)
-    std::string drainage = "shaft and head"; // | everywhere | bottom (the faces with p = 0)
+    HumerusDrainage drainage = HumerusDrainage::shaft_and_head;
     unsigned int cycles = 1;          // N within the loading time
     double load_end_s = 1.0;          // T
     double time_step_s = 0.01;

@@ -72,10 +72,6 @@ namespace jointcal
       return s;
     }
 
-    ceres::LossFunction *loss(const std::string &name, double radius)
-    {
-      return name == "huber" ? new ceres::HuberLoss(0.05 * radius) : nullptr;
-    }
 
     // (x0, y0, R) of the shaft points below z_max − R_guess.
     void fit_cylinder(const std::vector<Point<3>> &p, double z_max, const SurfaceMapOptions &o, double axis[2],
@@ -88,11 +84,11 @@ namespace jointcal
       if (shaft.size() < 3)
         throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
       ceres::Problem problem;
-      if (o.cylinder_loss == "none")
+      if (o.cylinder_loss == CylinderLoss::none)
         problem.AddResidualBlock(new RadialResiduals(std::move(shaft)), nullptr, axis, &R);
       else
         for (const auto &xy : shaft)
-          problem.AddResidualBlock(new RadialResiduals({xy}), loss(o.cylinder_loss, R), axis, &R);
+          problem.AddResidualBlock(new RadialResiduals({xy}), new ceres::HuberLoss(0.05 * R), axis, &R);
       solve(problem);
     }
 

@@ -8,6 +8,8 @@
 // proximo-distal coordinate Y_j = j s (j = 0 … 151; Y ≤ 3 on the shaft, 3 + elevation on the cap).
 // A point goes to the bin whose coordinates are nearest (bins centred on them).
 
+#include "forward/Words.h"
+
 #include <deal.II/base/point.h>
 
 #include <string>
@@ -28,11 +30,23 @@ namespace jointcal
   // 2.985: h at the pole is not 0), so a given frame takes the cap centre from H, not from step 4.
   inline BulletFrame map_frame(double shaft_height) { return {1.0, 0.0, 0.0, shaft_height}; }
 
+  // The loss of the cylinder fit (step 3): least squares, or Huber's with scale 0.05 R.
+  enum class CylinderLoss
+  {
+    none,
+    huber
+  };
+  inline const Words<CylinderLoss> &cylinder_losses()
+  {
+    static const Words<CylinderLoss> words{{"none", CylinderLoss::none}, {"huber", CylinderLoss::huber}};
+    return words;
+  }
+
   struct SurfaceMapOptions
   {
     double trim_fraction = 0.02;  // of the z-extent, cut at the proximal end (FE 0.02, segmented 0.2)
     double shaft_height = 3.0;    // H, radii of shaft under the cap
-    std::string cylinder_loss = "none"; // none | huber (scale 0.05 R) for the cylinder fit
+    CylinderLoss cylinder_loss = CylinderLoss::none;
     bool tilt_diagnostic = true;  // also fit a free-axis cylinder and report its tilt (a check, not used)
     BulletFrame frame;            // radius > 0: use this frame instead of fitting steps 3–4
   };

@@ -256,7 +256,7 @@ namespace jointcal
     GrowthParameters constant_growth(double kb, bool consistent)
     {
       GrowthParameters g;
-      g.law = "constant";
+      g.law = GrowthLawKind::constant;
       g.biological_rate = kb;
       g.consistent_volume = consistent;
       return g;

@@ -66,9 +66,9 @@ namespace jointcal
                                                     : read_growth_targets(s.targets, s.se_unit);
 
     HumerusConfiguration c = read_humerus_configuration(s.config);
-    if (c.growth.law != "pressure" && c.growth.law != "seepage divergence")
+    if (!c.growth.mechanical())
       throw InputError("Growth/law: the fit needs a mechanical stimulus ('pressure' or 'seepage divergence'), not '" +
-                       c.growth.law + "'");
+                       word(growth_laws(), c.growth.law) + "'");
     GrowthFitInputs in;
     if (!s.permeability_from.empty())
       {
@@ -101,7 +101,7 @@ namespace jointcal
 
     in.command_line = invocation(), in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
     in.resolved = inputs; // every input of the cycles and shapes, as resolved from defaults, file and options
-    in.supports = to_string(s.scene.supports), in.drainage = s.scene.drainage;
+    in.supports = word(humerus_supports(), s.scene.supports), in.drainage = word(humerus_drainages(), s.scene.drainage);
     in.targets = targets, in.model = s.model, in.options = s.fit;
     in.reference_kb = reference_kb, in.reference_km = reference_km;
     in.permeability_um2 = c.material.initial_permeability;
@@ -132,8 +132,8 @@ namespace jointcal
     cmd->add_option("--targets", s->targets, "per-limb morphometrics CSV (e.g. ../shared/data/morphometrics/"
                                              "humeri_morphometrics.csv) or a group summary CSV (default: the embedded "
                                              "configs/growth-targets.csv)")->check(CLI::ExistingFile);
-    cmd->add_option("--se-unit", s->se_unit, "sampling unit of the standard errors: limb (default) | animal");
-    cmd->add_option("--objective", s->fit.objective, "absolute (default) | treatment-effect");
+    add_choice(*cmd, "--se-unit", s->se_unit, sample_units(), "sampling unit of the standard errors: limb (default) | animal");
+    add_choice(*cmd, "--objective", s->fit.objective, growth_objectives(), "absolute (default) | treatment-effect");
     add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth law, Newton")->check(CLI::ExistingFile);
     cmd->add_option("--permeability-from", s->permeability_from, "K0 from a fit-permeability result file (HDF5)");

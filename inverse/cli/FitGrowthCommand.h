@@ -17,7 +17,8 @@ namespace jointcal
     HumerusCycleParameters scene;
     GrowthModelSettings model;
     GrowthFitOptions fit;
-    std::string targets, se_unit = "limb", config, permeability_from, mean_maps;
+    std::string targets, config, permeability_from, mean_maps;
+    SampleUnit se_unit = SampleUnit::limb;
     std::vector<double> kb_range, km_range;           // [1/s], [1/(kPa·s)]; empty: the defaults
     std::optional<double> reference_kb, reference_km; // rates of the response cycles; unset: the configuration's
     std::string output = "growth-fit.h5", summary, figure = "growth-fit.png";

@@ -112,7 +112,7 @@ namespace jointcal
                "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
     cmd->add_option("--free", s->free, "parameters to fit, comma-separated: K0, mu, lambda (default K0)");
     cmd->add_flag("--absolute", s->options.absolute_force, "fit absolute forces instead of peak-normalised curves");
-    cmd->add_option("--loss", s->options.loss, "none | huber | cauchy (robust loss)");
+    add_choice(*cmd, "--loss", s->options.loss, robust_losses(), "none | huber | cauchy (robust loss)");
     cmd->add_option("--loss-scale", s->options.loss_scale, "robust-loss scale [fraction of the peak force]")
       ->check(checks::positive());
     cmd->add_option("--metadata", s->metadata, "JSON sidecar with per-curve radius, thickness, contact point, baseline")

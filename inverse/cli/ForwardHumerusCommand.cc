@@ -49,9 +49,9 @@ namespace jointcal
         in.set_attribute("configuration", s.config.empty() ? std::string("(embedded defaults)") : s.config);
         write_file_hash(in, "configuration", s.config);
         in.set_attribute("grid_scale", s.scene.grid_scale);
-        in.set_attribute("drainage", s.scene.drainage);
-        in.set_attribute("supports", to_string(s.scene.supports));
-        in.set_attribute("growth_law", g.law);
+        in.set_attribute("drainage", word(humerus_drainages(), s.scene.drainage));
+        in.set_attribute("supports", word(humerus_supports(), s.scene.supports));
+        in.set_attribute("growth_law", word(growth_laws(), g.law));
         in.set_attribute("biological_rate_per_s", g.biological_rate);
         in.set_attribute("mechanical_rate_per_kPa_s", g.mechanical_rate);
         in.set_attribute("units", std::string("um, s, kPa"));
@@ -105,7 +105,8 @@ namespace jointcal
       sp.verbose = s.verbose;
       std::fprintf(stderr, "humerus cycle on %s: k_b = %g 1/s, k_m = %g 1/(kPa s), drainage: %s, supports: %s\n",
                    s.scene.mesh.empty() ? "the idealised humerus" : s.scene.mesh.c_str(), g.biological_rate,
-                   g.mechanical_rate, s.scene.drainage.c_str(), to_string(s.scene.supports).c_str());
+                   g.mechanical_rate, word(humerus_drainages(), s.scene.drainage).c_str(),
+                   word(humerus_supports(), s.scene.supports).c_str());
       const HumerusCycleResult r = run_humerus_cycle(s.scene, m, g, sp, [&](const BiphasicSolver<3> &solver) {
         if (!s.vtu.empty())
           write_vtu(solver, s.vtu);

@@ -14,10 +14,23 @@
 
 namespace jointcal
 {
+  // How a synthetic curve is written: the project CSV, or a TriboScan text export.
+  enum class CurveFormat
+  {
+    csv,
+    triboscan
+  };
+  inline const Words<CurveFormat> &curve_formats()
+  {
+    static const Words<CurveFormat> words{{"csv", CurveFormat::csv}, {"triboscan", CurveFormat::triboscan}};
+    return words;
+  }
+
   struct ForwardIndentationSettings
   {
     IndentationModelKind model = IndentationModelKind::closed_form;
-    std::string csv, name = "A", format = "csv"; // csv | triboscan
+    std::string csv, name = "A";
+    CurveFormat format = CurveFormat::csv;
     std::string result; // HDF5 result of the run (empty: none)
     MaterialParameters material;
     Sampling sampling;

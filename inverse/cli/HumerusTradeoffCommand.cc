@@ -30,7 +30,8 @@ namespace jointcal
     {
       HumerusCycleParameters scene;
       GrowthModelSettings model;
-      std::string config, fit, levels = "extrapolated,equilibrium,epochs", se_unit = "limb";
+      std::string config, fit, levels = "extrapolated,equilibrium,epochs";
+      SampleUnit se_unit = SampleUnit::limb;
       std::string output = "tradeoff-humerus.h5", summary, figure = "tradeoff-humerus.png";
       std::optional<double> kb, km; // unset: the fit's or the configuration's
       bool quiet = false;
@@ -85,7 +86,7 @@ namespace jointcal
           std::printf(" %12.3f\n", l.largest_difference_se);
         }
       std::printf("differences against %s (the last level), in units of the measured SE per %s\n",
-                  t.levels.back().level.c_str(), s.se_unit.c_str());
+                  t.levels.back().level.c_str(), word(sample_units(), s.se_unit).c_str());
 
       if (mpi_rank() != 0) // rank 0 alone writes
         return 0;
@@ -102,8 +103,8 @@ namespace jointcal
           write_file_hash(in, "fit", s.fit);
           in.set_attribute("configuration", s.config.empty() ? std::string("(embedded defaults)") : s.config);
           write_file_hash(in, "configuration", s.config);
-          in.set_attribute("supports", to_string(s.scene.supports));
-          in.set_attribute("drainage", s.scene.drainage);
+          in.set_attribute("supports", word(humerus_supports(), s.scene.supports));
+          in.set_attribute("drainage", word(humerus_drainages(), s.scene.drainage));
           in.set_attribute("kb_per_s", kb), in.set_attribute("km_per_kPa_s", km);
           in.set_attribute("horizon_cycles", s.model.horizon_cycles), in.set_attribute("epochs", s.model.epochs);
           in.set_attribute("response_seconds", t.response_seconds);
@@ -157,7 +158,7 @@ namespace jointcal
     cmd->add_option("--horizon", s->model.horizon_cycles, "horizon S [cycles] (default 3600)")->check(checks::positive());
     cmd->add_option("--epochs", s->model.epochs, "epochs E of level c (default 4)");
     cmd->add_option("--levels", s->levels, "comma-separated, the most faithful last (default extrapolated,equilibrium,epochs)");
-    cmd->add_option("--se-unit", s->se_unit, "SE of the embedded targets used as the unit of differences: limb | animal");
+    add_choice(*cmd, "--se-unit", s->se_unit, sample_units(), "SE of the embedded targets used as the unit of differences: limb | animal");
     cmd->add_option("--output", s->output, "HDF5 result (default tradeoff-humerus.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the metrics and cost of every level (PNG; empty: none)");

@@ -19,7 +19,7 @@ namespace jointcal
     // negative depth, an unloading, a force baseline and the depth's zero 0.1 um off contact.
     ForwardIndentationSettings curve;
     curve.csv = directory + "/gel-export.txt";
-    curve.format = "triboscan";
+    curve.format = CurveFormat::triboscan;
     curve.result = directory + "/gel-export.h5";
     curve.material = MaterialParameters::from_file(config); // the curve is made at the gel's own parameters
     curve.sampling.approach_s = 3, curve.sampling.approach_start_depth_um = -0.3, curve.sampling.unload_s = 10;

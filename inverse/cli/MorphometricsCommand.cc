@@ -25,7 +25,7 @@ namespace jointcal
     SurfaceMapOptions map_options(const MorphometricsSettings &s)
     {
       SurfaceMapOptions o = s.map;
-      if (s.frame == "given")
+      if (s.frame == SurfaceFrame::given)
         o.frame = map_frame(o.shaft_height), o.trim_fraction = 0;
       o.trim_fraction = s.trim_fraction.value_or(o.trim_fraction);
       return o;
@@ -39,7 +39,7 @@ namespace jointcal
       std::vector<dealii::Point<3>> points = s.dataset.empty() ? read_vtk_surface(s.surface, s.displacement_scale)
                                                                : read_point_cloud(s.surface, s.dataset);
       points_read = points.size();
-      if (s.frame == "fe")
+      if (s.frame == SurfaceFrame::fe)
         rotate_half_turn_about_z(points);
       return surface_map(points, map_options(s));
     }
@@ -68,7 +68,7 @@ namespace jointcal
     {
       if (!s.map_dataset.empty())
         std::printf("%s: map '%s' (209 x 152 bins), steps 8-10 only\n", s.surface.c_str(), s.map_dataset.c_str());
-      else if (s.frame == "given")
+      else if (s.frame == SurfaceFrame::given)
         std::printf("%s: %zu points read, %u on the map; given frame (no refit): radius %.4g, axis (%.3g, %.3g), "
                     "cap centre z = %.4g\n",
                     s.surface.c_str(), points_read, map.points_used, map.frame.radius, map.frame.axis_x,
@@ -107,7 +107,7 @@ namespace jointcal
         auto in = h5.create_group("inputs");
         in.set_attribute("surface", s.surface);
         write_file_hash(in, "surface", s.surface);
-        in.set_attribute("frame", s.map_dataset.empty() ? s.frame : std::string("(a given map)"));
+        in.set_attribute("frame", s.map_dataset.empty() ? word(surface_frames(), s.frame) : std::string("(a given map)"));
         in.set_attribute("dataset", s.dataset);
         in.set_attribute("map", s.map_dataset);
         in.set_attribute("displacement_scale", s.displacement_scale);
@@ -175,7 +175,7 @@ namespace jointcal
       j["command"] = "morphometrics";
       j["input"] = s.surface;
       j["dataset"] = s.map_dataset.empty() ? s.dataset : s.map_dataset;
-      j["frame"] = s.map_dataset.empty() ? s.frame : "(a given map)";
+      j["frame"] = s.map_dataset.empty() ? word(surface_frames(), s.frame) : "(a given map)";
       j["units"] = "areas in R^2, volumes in R^3 of the fitted radius R; diameter in the input's length unit";
       j["fitted_diameter"] = framed ? nlohmann::json(2 * map.frame.radius) : nlohmann::json();
       j["tilt_deg"] = framed ? nlohmann::json(map.tilt_deg) : nlohmann::json();
@@ -205,8 +205,6 @@ namespace jointcal
   int run_morphometrics(const MorphometricsSettings &s)
   {
     require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
-    if (s.frame != "aligned" && s.frame != "fe" && s.frame != "given")
-      throw InputError("option --frame: unknown frame '" + s.frame + "' (known: aligned, fe, given)");
     std::size_t points_read = 0;
     const SurfaceMap map = input_map(s, points_read);
     const EpicondyleMetrics m = epicondyle_metrics(map);
@@ -231,8 +229,8 @@ namespace jointcal
       ->required()->check(CLI::ExistingFile);
     auto *dataset = cmd->add_option("--dataset", s->dataset,
                                     "HDF5 point cloud of shape (points, 3), e.g. /humerus_DMSO/Location");
-    auto *frame = cmd->add_option("--frame", s->frame,
-                                  "aligned (z distal up, lateral +y; default) | fe (the paper's FE frame: turned 180 deg "
+    auto *frame = add_choice(*cmd, "--frame", s->frame, surface_frames(),
+                             "aligned (z distal up, lateral +y; default) | fe (the paper's FE frame: turned 180 deg "
                                   "about z first) | given (already in the map's frame: axis z, radius 1, cap centre "
                                   "at z = 3; no cylinder refit, no trim)");
     auto *scale = cmd->add_option("--displacement-scale", s->displacement_scale,
@@ -242,7 +240,8 @@ namespace jointcal
                                  "proximal fraction of the z-extent cut (default 0.02 as for FE surfaces, 0 with "
                                  "--frame given; segmented surfaces 0.2)")
       ->check(checks::closed_interval(0, 0.9));
-    auto *loss = cmd->add_option("--cylinder-loss", s->map.cylinder_loss, "none | huber: loss of the cylinder fit");
+    auto *loss = add_choice(*cmd, "--cylinder-loss", s->map.cylinder_loss, cylinder_losses(),
+                           "none | huber (scale 0.05 R): loss of the cylinder fit");
     cmd->add_option("--map", s->map_dataset, "HDF5 dataset of an existing 209 x 152 map (the layout of "
                                              "heatmap_means.h5, e.g. /DMSO_HeatmapMean): its metrics, steps 8-10 only")
       ->excludes(dataset)->excludes(frame)->excludes(scale)->excludes(trim)->excludes(loss);

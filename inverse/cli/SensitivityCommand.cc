@@ -23,40 +23,61 @@ namespace jointcal
 {
   namespace
   {
+    enum class SceneKind
+    {
+      indentation,
+      humerus,
+      ishigami,
+      sobol_g
+    };
+    const Words<SceneKind> &scene_kinds()
+    {
+      static const Words<SceneKind> words{{"indentation", SceneKind::indentation},
+                                          {"humerus", SceneKind::humerus},
+                                          {"ishigami", SceneKind::ishigami},
+                                          {"sobol-g", SceneKind::sobol_g}};
+      return words;
+    }
+
+    std::unique_ptr<SensitivityScene> indentation_scene(const SensitivitySettings &s)
+    {
+      IndentationModelKind level = IndentationModelKind::closed_form;
+      if (!s.level.empty() && !from_word(indentation_models(), s.level, level))
+        throw InputError("option --level: the indentation scene has levels closed-form and fe, not '" + s.level + "'");
+      return std::make_unique<IndentationSensitivity>(level, s.hold_s, s.fe);
+    }
+
+    std::unique_ptr<SensitivityScene> humerus_scene(SensitivitySettings &s)
+    {
+      if (!s.level.empty() &&
+          (!from_word(growth_fidelities(), s.level, s.model.fidelity) || s.model.fidelity == GrowthFidelity::epochs))
+        throw InputError("option --level: the humerus scene has levels extrapolated (a) and equilibrium (b), not '" +
+                         s.level + "'");
+      HumerusConfiguration c = read_humerus_configuration(s.config);
+      if (!c.growth.mechanical())
+        throw InputError("Growth/law: the humerus scene needs a mechanical stimulus ('pressure' or 'seepage "
+                         "divergence'), not '" + word(growth_laws(), c.growth.law) + "'");
+      c.solver.time_step = s.humerus.time_step_s;
+      for (const double rate : {s.reference_kb, s.reference_km})
+        if (!(rate > 0) || !std::isfinite(rate))
+          throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");
+      return std::make_unique<HumerusSensitivity>(s.humerus, c, s.model, s.reference_kb, s.reference_km, !s.quiet);
+    }
+
     std::unique_ptr<SensitivityScene> make_scene(SensitivitySettings &s)
     {
-      if (s.scene == "ishigami" || s.scene == "sobol-g")
-        {
-          if (!s.level.empty() && s.level != "analytic")
-            throw InputError("option --level: the " + s.scene + " test function has the level analytic only");
-          if (s.scene == "ishigami")
-            return std::make_unique<IshigamiScene>();
-          return std::make_unique<SobolGScene>();
-        }
-      if (s.scene == "indentation")
-        {
-          IndentationModelKind level = IndentationModelKind::closed_form;
-          if (!s.level.empty() && !from_word(indentation_models(), s.level, level))
-            throw InputError("option --level: the indentation scene has levels closed-form and fe, not '" + s.level + "'");
-          return std::make_unique<IndentationSensitivity>(level, s.hold_s, s.fe);
-        }
-      if (s.scene == "humerus")
-        {
-          if (!s.level.empty() && (!from_word(growth_fidelities(), s.level, s.model.fidelity) ||
-                                   s.model.fidelity == GrowthFidelity::epochs))
-            throw InputError("option --level: the humerus scene has levels extrapolated (a) and equilibrium (b), not '" +
-                             s.level + "'");
-          HumerusConfiguration c = read_humerus_configuration(s.config);
-          if (c.growth.law != "pressure" && c.growth.law != "seepage divergence")
-            throw InputError("Growth/law: the humerus scene needs a mechanical stimulus ('pressure' or 'seepage "
-                             "divergence'), not '" + c.growth.law + "'");
-          c.solver.time_step = s.humerus.time_step_s;
-          for (const double rate : {s.reference_kb, s.reference_km})
-            if (!(rate > 0) || !std::isfinite(rate))
-              throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");
-          return std::make_unique<HumerusSensitivity>(s.humerus, c, s.model, s.reference_kb, s.reference_km, !s.quiet);
-        }
-      throw InputError("SCENE: '" + s.scene + "' is not one of indentation, humerus, ishigami, sobol-g");
+      SceneKind kind = SceneKind::indentation;
+      if (!from_word(scene_kinds(), s.scene, kind))
+        throw InputError("SCENE: '" + s.scene + "' is not one of " + known_words(scene_kinds()));
+      if (kind == SceneKind::indentation)
+        return indentation_scene(s);
+      if (kind == SceneKind::humerus)
+        return humerus_scene(s);
+      if (!s.level.empty() && s.level != "analytic")
+        throw InputError("option --level: the " + s.scene + " test function has the level analytic only");
+      if (kind == SceneKind::ishigami)
+        return std::make_unique<IshigamiScene>();
+      return std::make_unique<SobolGScene>();
     }
 
   } // namespace
@@ -107,7 +128,7 @@ namespace jointcal
                                                   "determine: local elasticities with the Fisher information, "
                                                   "one-at-a-time sweeps, Morris screening, Sobol' indices");
     cmd->add_option("SCENE", s->scene, "indentation | humerus | ishigami | sobol-g (analytic checks)")->required();
-    cmd->add_option("--method", s->options.method, "local | oat | morris | sobol (default)");
+    add_choice(*cmd, "--method", s->options.method, sensitivity_methods(), "local | oat | morris | sobol (default)");
     cmd->add_option("--parameters", s->parameters, "parameter ranges CSV: parameter,unit,nominal,lower,upper,scale,"
                                                    "reason (default: configs/sensitivity-SCENE.csv, embedded)")
       ->check(CLI::ExistingFile);

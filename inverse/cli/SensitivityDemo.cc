@@ -16,7 +16,7 @@ namespace jointcal
                 "configs/sensitivity-indentation.csv), then the local elasticities of the humerus growth at level (a) (cycles at dt = 0.05 s)\n");
     SensitivitySettings indentation;
     indentation.scene = "indentation";
-    indentation.options.method = "sobol", indentation.options.samples = 512;
+    indentation.options.method = SensitivityMethod::sobol, indentation.options.samples = 512;
     indentation.output = directory + "/sensitivity-indentation.h5";
     indentation.summary = directory + "/sensitivity-indentation.json";
     indentation.quiet = true;
@@ -25,7 +25,7 @@ namespace jointcal
 
     SensitivitySettings humerus;
     humerus.scene = "humerus";
-    humerus.options.method = "local";
+    humerus.options.method = SensitivityMethod::local;
     humerus.humerus.time_step_s = 0.05; // coarse cycles (21 steps): the demo's rates, not its accuracy
     humerus.output = directory + "/sensitivity-humerus.h5";
     humerus.summary = directory + "/sensitivity-humerus.json";

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/RunOutputs.h"
+#include "inverse/cli/OptionChecks.h"
 #include "inverse/statistics/GroupStatistics.h"
 #include "forward/output/AtomicFile.h"
 
@@ -14,9 +15,24 @@ namespace jointcal
 {
   namespace
   {
+    // The sampling units reported.
+    enum class ReportedUnits
+    {
+      limb,
+      animal,
+      both
+    };
+    const Words<ReportedUnits> &reported_units()
+    {
+      static const Words<ReportedUnits> words{{"limb", ReportedUnits::limb}, {"animal", ReportedUnits::animal},
+                                              {"both", ReportedUnits::both}};
+      return words;
+    }
+
     struct StatsSettings
     {
-      std::string csv, unit = "both", summary;
+      std::string csv, summary;
+      ReportedUnits units = ReportedUnits::both;
     };
 
     void print_statistics(const std::string &title, const std::vector<MetricStatistics> &all)
@@ -63,8 +79,6 @@ namespace jointcal
     int run_stats(const StatsSettings &s)
     {
       require_writable("--summary", s.summary);
-      if (s.unit != "limb" && s.unit != "animal" && s.unit != "both")
-        throw InputError("option --unit: unknown unit '" + s.unit + "' (known: limb, animal, both)");
       const MorphometricsTable limbs = read_morphometrics_csv(s.csv);
       if (limbs.groups().size() < 2)
         throw InputError(s.csv + ": one group only ('" + limbs.groups().front() + "'); the tests compare groups");
@@ -76,13 +90,13 @@ namespace jointcal
       j["command"] = "stats";
       j["input"] = s.csv;
       j["units"] = "as the input columns (areas in R^2, volumes in R^3, diameters in um)";
-      if (s.unit != "animal")
+      if (s.units != ReportedUnits::animal)
         {
           const auto st = group_statistics(limbs);
           print_statistics("per limb (each limb an independent sample)", st);
           j["per_limb"] = to_json(st);
         }
-      if (s.unit != "limb")
+      if (s.units != ReportedUnits::limb)
         {
           const MorphometricsTable animals = limbs.per_animal();
           const auto st = group_statistics(animals);
@@ -109,7 +123,7 @@ namespace jointcal
     cmd->add_option("CSV", s->csv, "per-limb table: group, animal, side, metric columns "
                                    "(../shared/data/morphometrics/humeri_morphometrics.csv)")
       ->required()->check(CLI::ExistingFile);
-    cmd->add_option("--unit", s->unit, "limb | animal | both (default both)");
+    add_choice(*cmd, "--unit", s->units, reported_units(), "limb | animal | both (default both)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->callback([s, &status]() { status = run_stats(*s); });
   }

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
 #include "inverse/FitStatistics.h"
+#include "inverse/JournaledCache.h"
 
 #include <deal.II/base/timer.h>
 
@@ -27,55 +28,24 @@ namespace jointcal
     class Evaluator
     {
     public:
-      Evaluator(const GrowthModel &model, const GrowthTargets &targets, const std::string &objective,
+      Evaluator(const GrowthModel &model, const GrowthTargets &targets, const GrowthObjective objective,
                 EvaluationJournal *journal, bool progress, std::vector<GrowthEvaluation> &out)
-        : model_(model), targets_(targets), objective_(objective), journal_(journal), progress_(progress), out_(out)
-      {
-        if (journal_)
-          for (const auto &r : journal_->resumed())
-            if (r.contains("x"))
-              done_[{r.at("x")[0].get<double>(), r.at("x")[1].get<double>()}] = {r, true};
-      }
+        : model_(model), targets_(targets), objective_(objective), cache_(journal, {"x"}), progress_(progress), out_(out)
+      {}
 
       double operator()(const double lkb, const double lkm, const std::string &stage)
       {
+        const JournaledCache::Entry &done = cache_.get({{"x", {lkb, lkm}}}, [&] { return evaluate(lkb, lkm); });
         GrowthEvaluation e;
         e.log10_kb = lkb, e.log10_km = lkm, e.stage = stage;
-        const auto it = done_.find({lkb, lkm});
-        if (it != done_.end())
+        e.error = done.record.value("error", "");
+        if (e.error.empty())
           {
-            const json &r = it->second.first;
-            e.error = r.value("error", "");
-            if (e.error.empty())
-              {
-                e.control = r.at("control").get<MetricValues>();
-                e.gsk101 = r.at("gsk101").get<MetricValues>();
-              }
-            e.seconds = r.at("seconds").get<double>();
-            e.resumed = it->second.second;
+            e.control = done.record.at("control").get<MetricValues>();
+            e.gsk101 = done.record.at("gsk101").get<MetricValues>();
           }
-        else
-          {
-            dealii::Timer timer;
-            try
-              {
-                const GroupPrediction p = model_.predict(std::pow(10.0, lkb), std::pow(10.0, lkm));
-                e.control = p.control.metrics, e.gsk101 = p.gsk101.metrics;
-              }
-            catch (const std::exception &x) // InputError, SolverFailure: the shape cannot be made or measured
-              {
-                e.error = x.what();
-              }
-            e.seconds = timer.wall_time();
-            json r = {{"x", {lkb, lkm}}, {"seconds", e.seconds}};
-            if (e.error.empty())
-              r["control"] = e.control, r["gsk101"] = e.gsk101;
-            else
-              r["error"] = e.error;
-            if (journal_)
-              journal_->append(r);
-            done_[{lkb, lkm}] = {r, false}; // a point asked for again in this run is not solved again
-          }
+        e.seconds = done.record.at("seconds").get<double>();
+        e.resumed = done.resumed;
         if (e.error.empty())
           {
             e.chi2 = chi_square(chi_square_terms(objective_, e.control, e.gsk101, targets_));
@@ -92,13 +62,30 @@ namespace jointcal
       }
 
     private:
+      // The record of one forward evaluation: the metrics of both groups, or the model's message.
+      json evaluate(const double lkb, const double lkm) const
+      {
+        dealii::Timer timer;
+        json r;
+        try
+          {
+            const GroupPrediction p = model_.predict(std::pow(10.0, lkb), std::pow(10.0, lkm));
+            r["control"] = p.control.metrics, r["gsk101"] = p.gsk101.metrics;
+          }
+        catch (const std::exception &x) // InputError, SolverFailure: the shape cannot be made or measured
+          {
+            r["error"] = x.what();
+          }
+        r["seconds"] = timer.wall_time();
+        return r;
+      }
+
       const GrowthModel &model_;
       const GrowthTargets &targets_;
-      std::string objective_;
-      EvaluationJournal *journal_;
+      GrowthObjective objective_;
+      JournaledCache cache_; // by "x": (log10 k_b, log10 k_m)
       bool progress_;
       std::vector<GrowthEvaluation> &out_;
-      std::map<std::pair<double, double>, std::pair<json, bool>> done_; // record, read from the journal
       double worst_ = 0;
     };
 
@@ -187,7 +174,6 @@ namespace jointcal
 
   void GrowthFitOptions::validate() const
   {
-    check_objective(objective);
     if (!(log10_kb_min < log10_kb_max) || !(log10_km_min < log10_km_max))
       throw InputError("options --kb-range/--km-range: each range needs lower < upper (positive rates)");
     if (global_evaluations + local_evaluations == 0)
@@ -357,7 +343,7 @@ namespace jointcal
             }
           r.gsk101_lateral_area_max = std::max(r.gsk101_lateral_area_max, e.gsk101[0]);
           double lateral = 0;
-          for (const auto &t : chi_square_terms("absolute", e.control, e.gsk101, targets))
+          for (const auto &t : chi_square_terms(GrowthObjective::absolute, e.control, e.gsk101, targets))
             if (t.name.rfind("gsk101 lateral", 0) == 0)
               lateral += t.value();
           r.floor = std::min(r.floor, lateral);
@@ -365,7 +351,7 @@ namespace jointcal
 
       std::ostringstream f;
       f.precision(3);
-      if (o.objective == "absolute")
+      if (o.objective == GrowthObjective::absolute)
         {
           f << "chi2 floor: the GSK101 lateral epicondyle terms add at least " << r.floor
             << " at every evaluated (k_b, k_m) (predicted GSK101 lateral area at most " << r.gsk101_lateral_area_max

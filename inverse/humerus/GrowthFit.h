@@ -18,7 +18,7 @@ namespace jointcal
 {
   struct GrowthFitOptions
   {
-    std::string objective = "absolute";            // | treatment-effect
+    GrowthObjective objective = GrowthObjective::absolute;
     double log10_kb_min = -7, log10_kb_max = -3;   // k_b bounds [1/s]
     double log10_km_min = -8, log10_km_max = -4;   // k_m bounds [1/(kPa·s)]
     unsigned int global_evaluations = 60;          // DIRECT-L
@@ -50,7 +50,7 @@ namespace jointcal
 
   struct GrowthFitResult
   {
-    std::string objective;
+    GrowthObjective objective = GrowthObjective::absolute;
     std::vector<GrowthEvaluation> evaluations;
     std::size_t best = 0;                        // index into evaluations
     std::vector<ChiSquareTerm> terms;            // at the best point

@@ -80,7 +80,8 @@ namespace jointcal
   {
     const GrowthEvaluation &b = r.evaluations[r.best];
     std::fprintf(out, "\ngrowth fit (%s objective, fidelity %s, horizon S = %g cycles, SE per %s; targets: %s)\n",
-                 r.objective.c_str(), word(growth_fidelities(), in.model.fidelity).c_str(), in.model.horizon_cycles, in.targets.unit.c_str(),
+                 word(growth_objectives(), r.objective).c_str(), word(growth_fidelities(), in.model.fidelity).c_str(),
+                 in.model.horizon_cycles, word(sample_units(), in.targets.unit).c_str(),
                  in.targets.source.c_str());
     std::fprintf(out, "  k_b = %.4g 1/s   k_m = %.4g 1/(kPa s)   chi2 = %.4g with %u degrees of freedom (p = %.3g)\n",
                  std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.chi2, r.degrees_of_freedom, r.p_value);
@@ -123,8 +124,8 @@ namespace jointcal
       g.set_attribute("drainage", in.drainage);
       g.set_attribute("configuration", in.configuration.empty() ? std::string("(embedded defaults)") : in.configuration);
       g.set_attribute("targets", in.targets.source);
-      g.set_attribute("se_unit", in.targets.unit);
-      g.set_attribute("objective", r.objective);
+      g.set_attribute("se_unit", word(sample_units(), in.targets.unit));
+      g.set_attribute("objective", word(growth_objectives(), r.objective));
       g.set_attribute("fidelity", word(growth_fidelities(), in.model.fidelity));
       g.set_attribute("horizon_cycles", in.model.horizon_cycles);
       g.set_attribute("lattice", in.model.lattice);
@@ -313,10 +314,10 @@ namespace jointcal
             {"command_line", in.command_line},
             {"resolved_parameters", in.resolved},
             {"status", r.failed < r.evaluations.size() ? "converged search" : "failed"},
-            {"objective", r.objective},
+            {"objective", word(growth_objectives(), r.objective)},
             {"fidelity", word(growth_fidelities(), in.model.fidelity)},
             {"horizon_cycles", in.model.horizon_cycles},
-            {"se_unit", in.targets.unit},
+            {"se_unit", word(sample_units(), in.targets.unit)},
             {"targets", in.targets.source},
             {"estimates",
              {{"kb", {{"value", std::pow(10.0, b.log10_kb)}, {"unit", "1/s"}, {"interval95", interval(r.kb, !r.profile_kb.empty())}}},
@@ -326,7 +327,7 @@ namespace jointcal
             {"chi2", b.chi2},
             {"degrees_of_freedom", r.degrees_of_freedom},
             {"p_value", r.p_value},
-            {"floor", r.objective == "absolute" ? finite_or_null(r.floor) : json()},
+            {"floor", r.objective == GrowthObjective::absolute ? finite_or_null(r.floor) : json()},
             {"terms", terms},
             {"metrics", metrics},
             {"map_rms_difference", {{"control", finite_or_null(d.control)}, {"gsk101", finite_or_null(d.gsk101)}}},

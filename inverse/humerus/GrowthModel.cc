@@ -34,7 +34,7 @@ namespace jointcal
                        {"lattice", model.lattice},
                        {"map", {{"trim_fraction", map.trim_fraction},
                                 {"shaft_height", map.shaft_height},
-                                {"cylinder_loss", map.cylinder_loss},
+                                {"cylinder_loss", word(cylinder_losses(), map.cylinder_loss)},
                                 {"frame_radius", map.frame.radius}}}}}};
   }
 

@@ -1,27 +1,18 @@
 #include "inverse/humerus/GrowthObjective.h"
 
-#include "forward/ParameterFile.h"
-
 #include <cmath>
 
 namespace jointcal
 {
-  void check_objective(const std::string &objective)
-  {
-    if (objective != "absolute" && objective != "treatment-effect")
-      throw InputError("option --objective: unknown objective '" + objective + "' (known: absolute, treatment-effect)");
-  }
-
-  std::vector<ChiSquareTerm> chi_square_terms(const std::string &objective, const MetricValues &control,
+  std::vector<ChiSquareTerm> chi_square_terms(const GrowthObjective objective, const MetricValues &control,
                                               const MetricValues &gsk101, const GrowthTargets &t)
   {
-    check_objective(objective);
     std::vector<ChiSquareTerm> terms;
     for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
       {
         const std::string &metric = GrowthTargets::metrics[k];
         const MetricTarget &c = t.control[k], &g = t.gsk101[k];
-        if (objective == "absolute")
+        if (objective == GrowthObjective::absolute)
           {
             terms.push_back({"control " + metric, control[k], c.mean, c.se});
             terms.push_back({"gsk101 " + metric, gsk101[k], g.mean, g.se});

@@ -7,6 +7,8 @@
 #include "inverse/humerus/GrowthModel.h"
 #include "inverse/humerus/GrowthTargets.h"
 
+#include "forward/Words.h"
+
 #include <string>
 #include <vector>
 
@@ -19,9 +21,19 @@ namespace jointcal
     double value() const { return ((predicted - measured) / se) * ((predicted - measured) / se); }
   };
 
-  // objective: absolute | treatment-effect
-  std::vector<ChiSquareTerm> chi_square_terms(const std::string &objective, const MetricValues &control,
+  enum class GrowthObjective
+  {
+    absolute,
+    treatment_effect
+  };
+  inline const Words<GrowthObjective> &growth_objectives()
+  {
+    static const Words<GrowthObjective> words{{"absolute", GrowthObjective::absolute},
+                                              {"treatment-effect", GrowthObjective::treatment_effect}};
+    return words;
+  }
+
+  std::vector<ChiSquareTerm> chi_square_terms(GrowthObjective objective, const MetricValues &control,
                                               const MetricValues &gsk101, const GrowthTargets &targets);
   double chi_square(const std::vector<ChiSquareTerm> &terms);
-  void check_objective(const std::string &objective); // InputError naming --objective
 } // namespace jointcal

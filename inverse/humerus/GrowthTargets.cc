@@ -35,8 +35,9 @@ namespace jointcal
     }
 
     // Rows group, metric, unit, n, mean, sd, se.
-    GrowthTargets read_summary(std::istream &in, const std::string &name, const std::string &unit)
+    GrowthTargets read_summary(std::istream &in, const std::string &name, const SampleUnit sample_unit)
     {
+      const std::string unit = word(sample_units(), sample_unit); // as the table's column 'unit' writes it
       std::string text;
       std::size_t line = 0;
       next_csv_line(in, text, line);
@@ -46,7 +47,7 @@ namespace jointcal
                         u = column(header, "unit", head), n = column(header, "n", head),
                         mean = column(header, "mean", head), se = column(header, "se", head);
       GrowthTargets t;
-      t.source = name, t.unit = unit;
+      t.source = name, t.unit = sample_unit;
       std::map<std::string, bool> seen;
       while (next_csv_line(in, text, line))
         {
@@ -75,10 +76,11 @@ namespace jointcal
     }
 
     // A per-limb table: the group statistics of each metric.
-    GrowthTargets read_table(const std::string &file, const std::string &unit)
+    GrowthTargets read_table(const std::string &file, const SampleUnit sample_unit)
     {
+      const std::string unit = word(sample_units(), sample_unit);
       MorphometricsTable table = read_morphometrics_csv(file);
-      if (unit == "animal")
+      if (sample_unit == SampleUnit::animal)
         table = table.per_animal();
       // The group tests below need two samples of each group (else they throw, not naming the file).
       for (const char *group : {"control", "gsk101"})
@@ -91,7 +93,7 @@ namespace jointcal
         }
       const auto stats = group_statistics(table);
       GrowthTargets t;
-      t.source = file, t.unit = unit;
+      t.source = file, t.unit = sample_unit;
       for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
         {
           if (std::find(table.metrics.begin(), table.metrics.end(), GrowthTargets::metrics[k]) == table.metrics.end())
@@ -114,17 +116,10 @@ namespace jointcal
         }
       return t;
     }
-
-    void check_unit(const std::string &unit)
-    {
-      if (unit != "limb" && unit != "animal")
-        throw InputError("option --se-unit: unknown unit '" + unit + "' (known: limb, animal)");
-    }
   } // namespace
 
-  GrowthTargets read_growth_targets(const std::string &file, const std::string &unit)
+  GrowthTargets read_growth_targets(const std::string &file, const SampleUnit unit)
   {
-    check_unit(unit);
     std::ifstream in;
     std::string text;
     std::size_t line = 0;
@@ -137,9 +132,8 @@ namespace jointcal
     return read_summary(in, file, unit);
   }
 
-  GrowthTargets embedded_growth_targets(const std::string &unit)
+  GrowthTargets embedded_growth_targets(const SampleUnit unit)
   {
-    check_unit(unit);
     std::istringstream in(embedded_growth_targets_csv);
     return read_summary(in, "configs/growth-targets.csv (embedded)", unit);
   }

@@ -4,11 +4,26 @@
 // does) or from a group summary table (columns group, metric, unit, n, mean, sd, se), such as
 // configs/growth-targets.csv, the embedded default.
 
+#include "forward/Words.h"
+
 #include <array>
 #include <string>
 
 namespace jointcal
 {
+  // The sampling unit of a standard error: each limb a sample, or each animal (its left and right
+  // limbs averaged).
+  enum class SampleUnit
+  {
+    limb,
+    animal
+  };
+  inline const Words<SampleUnit> &sample_units()
+  {
+    static const Words<SampleUnit> words{{"limb", SampleUnit::limb}, {"animal", SampleUnit::animal}};
+    return words;
+  }
+
   struct MetricTarget
   {
     unsigned int n = 0;
@@ -20,10 +35,10 @@ namespace jointcal
     static constexpr std::size_t n_metrics = 4;
     static const std::array<std::string, n_metrics> metrics; // lateral/medial epicondyle area and volume
     std::array<MetricTarget, n_metrics> control, gsk101;
-    std::string source, unit; // where they came from; the sampling unit of the SE: limb | animal
+    std::string source;                   // where they came from
+    SampleUnit unit = SampleUnit::limb;   // of the standard errors
   };
 
-  // unit: limb (each limb a sample, the default) or animal (left and right limbs averaged).
-  GrowthTargets read_growth_targets(const std::string &file, const std::string &unit);
-  GrowthTargets embedded_growth_targets(const std::string &unit);
+  GrowthTargets read_growth_targets(const std::string &file, SampleUnit unit);
+  GrowthTargets embedded_growth_targets(SampleUnit unit);
 } // namespace jointcal

@@ -8,7 +8,7 @@ namespace jointcal
   HumerusConfiguration humerus_defaults()
   {
     HumerusConfiguration c;
-    c.growth.law = "pressure";
+    c.growth.law = GrowthLawKind::pressure;
     c.solver.adaptive_time_step = false;
     c.solver.reuse_factorisation = true;
     return c;

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/EvaluationPool.h"
+#include "inverse/JournaledCache.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
@@ -79,7 +80,7 @@ namespace jointcal
     // thread: BENCHMARKS.md), journaling each record as soon as it is done. The first failure is
     // rethrown once every running cycle has ended; no cycle starts after it.
     std::vector<json> run_on_threads(const std::size_t n, const std::function<json(std::size_t)> &run,
-                                     EvaluationJournal *journal)
+                                     JournaledCache &cache)
     {
       std::vector<json> records(n);
       std::mutex done;
@@ -90,9 +91,8 @@ namespace jointcal
           try
             {
               json record = run(i);
+              cache.store(record);
               const std::lock_guard<std::mutex> lock(done);
-              if (journal)
-                journal->append(record);
               records[i] = std::move(record);
             }
           catch (...)
@@ -125,18 +125,13 @@ namespace jointcal
     summaries = {CycleSummary{"no growth", 0, 0}, CycleSummary{"biological", kb, 0}, CycleSummary{"mechanical", 0, km}};
     std::vector<HumerusCycleResult> results(3);
     std::vector<std::size_t> missing;
+    JournaledCache cache(journal, {"cycle", "kb", "km"});
     for (std::size_t k = 0; k < 3; ++k)
       {
         CycleSummary &c = summaries[k];
-        const json *done = nullptr;
-        if (journal)
-          for (const auto &record : journal->resumed())
-            if (record.value("cycle", "") == c.name && record.at("kb").get<double>() == c.kb &&
-                record.at("km").get<double>() == c.km)
-              done = &record;
-        if (done)
+        if (const JournaledCache::Entry *done = cache.find({{"cycle", c.name}, {"kb", c.kb}, {"km", c.km}}))
           {
-            results[k] = cycle_from_record(*done, c);
+            results[k] = cycle_from_record(done->record, c);
             if (progress)
               print_done(k, c);
           }
@@ -164,11 +159,11 @@ namespace jointcal
     if (spread)
       records = spread_over_ranks(missing.size(), run);
     else
-      records = run_on_threads(missing.size(), run, journal);
+      records = run_on_threads(missing.size(), run, cache);
     for (std::size_t i = 0; i < missing.size(); ++i)
       {
-        if (journal && spread)
-          journal->append(records[i]);
+        if (spread)
+          cache.store(records[i]);
         results[missing[i]] = cycle_from_record(records[i], summaries[missing[i]]);
         summaries[missing[i]].resumed = false;
       }

@@ -21,29 +21,14 @@ namespace jointcal
   }
 
   FeCurveCache::FeCurveCache(const IndentationCurve &curve, const MaterialParameters &base,
-                             const IndentationFeOptions &options, const bool progress, EvaluationJournal *journal,
+                             const IndentationFeOptions &options, const bool progress, JournaledCache &records,
                              const std::size_t index)
     : curve_(curve), base_(base), options_(options)
     , history_{0.0, curve.ramp_rate_um_per_s, curve.peak_depth_um, curve.metadata.indenter_radius_um}
-    , hold_s_(curve.time_s.back() - curve.peak_time_s), progress_(progress), journal_(journal), index_(index)
+    , hold_s_(curve.time_s.back() - curve.peak_time_s), progress_(progress), records_(records), index_(index)
   {
     if (curve.metadata.sample_thickness_um > 0)
       options_.geometry.sample_thickness_um = curve.metadata.sample_thickness_um;
-    if (!journal_)
-      return;
-    for (const auto &r : journal_->resumed())
-      if (r.at("curve").get<std::size_t>() == index_)
-        {
-          const auto x = r.at("log10_K0_mu_lambda").get<std::array<double, 3>>();
-          IndentationForceCurve f;
-          f.time_s = r.at("time_s").get<std::vector<double>>();
-          f.force_nN = r.at("force_nN").get<std::vector<double>>();
-          f.seconds = r.at("seconds").get<double>();
-          f.statistics.newton_iterations = r.at("newton_iterations").get<unsigned int>();
-          f.statistics.cutbacks = r.at("cutbacks").get<unsigned int>();
-          evaluations_.push_back({x, f.seconds, f.statistics.newton_iterations, f.statistics.cutbacks, true});
-          solved_.emplace(x, std::move(f));
-        }
   }
 
   const IndentationForceCurve &FeCurveCache::at(const std::array<double, 3> &x)
@@ -52,23 +37,29 @@ namespace jointcal
     const auto found = solved_.find(x);
     if (found != solved_.end())
       return found->second;
-    MaterialParameters m = base_;
-    m.initial_permeability = std::pow(10.0, x[0]);
-    m.shear_modulus = std::pow(10.0, x[1]);
-    m.lame_lambda = std::pow(10.0, x[2]);
-    const IndentationForceCurve &f = solved_.emplace(x, fe_indentation_curve(m, history_, hold_s_, options_)).first->second;
-    evaluations_.push_back({x, f.seconds, f.statistics.newton_iterations, f.statistics.cutbacks, false});
-    if (journal_)
-      journal_->append({{"curve", index_},
-                        {"log10_K0_mu_lambda", x},
-                        {"seconds", f.seconds},
-                        {"newton_iterations", f.statistics.newton_iterations},
-                        {"cutbacks", f.statistics.cutbacks},
-                        {"time_s", f.time_s},
-                        {"force_nN", f.force_nN}});
-    if (progress_)
-      std::fprintf(stderr, "    FE solve %zu of curve %s: log10 K0 = %.4f, log10 mu = %.4f, log10 lambda = %.4f: %.1f s\n",
-                   evaluations_.size(), curve_.name.c_str(), x[0], x[1], x[2], f.seconds);
-    return f;
+    const JournaledCache::Entry &e = records_.get({{"curve", index_}, {"log10_K0_mu_lambda", x}}, [&] {
+      MaterialParameters m = base_;
+      m.initial_permeability = std::pow(10.0, x[0]);
+      m.shear_modulus = std::pow(10.0, x[1]);
+      m.lame_lambda = std::pow(10.0, x[2]);
+      const IndentationForceCurve f = fe_indentation_curve(m, history_, hold_s_, options_);
+      if (progress_)
+        std::fprintf(stderr, "    FE solve %zu of curve %s: log10 K0 = %.4f, log10 mu = %.4f, log10 lambda = %.4f: %.1f s\n",
+                     evaluations_.size() + 1, curve_.name.c_str(), x[0], x[1], x[2], f.seconds);
+      return nlohmann::json{{"seconds", f.seconds},
+                            {"newton_iterations", f.statistics.newton_iterations},
+                            {"cutbacks", f.statistics.cutbacks},
+                            {"time_s", f.time_s},
+                            {"force_nN", f.force_nN}};
+    });
+    const nlohmann::json &r = e.record;
+    IndentationForceCurve f;
+    f.time_s = r.at("time_s").get<std::vector<double>>();
+    f.force_nN = r.at("force_nN").get<std::vector<double>>();
+    f.seconds = r.at("seconds").get<double>();
+    f.statistics.newton_iterations = r.at("newton_iterations").get<unsigned int>();
+    f.statistics.cutbacks = r.at("cutbacks").get<unsigned int>();
+    evaluations_.push_back({x, f.seconds, f.statistics.newton_iterations, f.statistics.cutbacks, e.resumed});
+    return solved_.emplace(x, std::move(f)).first->second;
   }
 } // namespace jointcal

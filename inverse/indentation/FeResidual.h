@@ -7,7 +7,7 @@
 // would amplify into wrong slopes.
 
 #include "forward/indentation/IndentationModel.h"
-#include "inverse/EvaluationJournal.h"
+#include "inverse/JournaledCache.h"
 #include "inverse/indentation/CurveResidual.h"
 
 #include <ceres/ceres.h>
@@ -33,10 +33,12 @@ namespace jointcal
   class FeCurveCache
   {
   public:
-    // journal (optional): every solve of curve number `index` is appended to it, and the solves it
-    // already holds for that curve are taken from it instead of solved again.
+    // The key fields of a solve's record: the curve's number and (log10 K0, log10 μ, log10 λ).
+    static std::vector<std::string> record_key() { return {"curve", "log10_K0_mu_lambda"}; }
+    // records: the solves of every curve of a fit, keyed by record_key(); the solves of curve
+    // number `index` are taken from it, or solved and stored in it.
     FeCurveCache(const IndentationCurve &curve, const MaterialParameters &base, const IndentationFeOptions &options,
-                 bool progress, EvaluationJournal *journal = nullptr, std::size_t index = 0);
+                 bool progress, JournaledCache &records, std::size_t index = 0);
     // The FE curve at (log10 K0, log10 μ, log10 λ), solved once.
     const IndentationForceCurve &at(const std::array<double, 3> &log10_parameters);
     const std::vector<FeEvaluation> &evaluations() const { return evaluations_; }
@@ -48,7 +50,7 @@ namespace jointcal
     RampHoldHistory history_;
     double hold_s_;
     bool progress_;
-    EvaluationJournal *journal_;
+    JournaledCache &records_;
     std::size_t index_;
     std::map<std::array<double, 3>, IndentationForceCurve> solved_;
     std::vector<FeEvaluation> evaluations_;

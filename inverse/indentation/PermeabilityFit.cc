@@ -111,8 +111,6 @@ namespace jointcal
     for (const auto &f : free)
       if (f != "K0" && f != "mu" && f != "lambda")
         throw InputError("option --free: unknown parameter '" + f + "' (known: K0, mu, lambda)");
-    if (loss != "none" && loss != "huber" && loss != "cauchy")
-      throw InputError("option --loss: unknown loss '" + loss + "' (known: none, huber, cauchy)");
     require_positive("option --loss-scale", loss_scale);
     for (unsigned int k = 0; k < 3; ++k)
       if (!(log10_bounds[k][0] < log10_bounds[k][1]))

@@ -16,6 +16,20 @@
 
 namespace jointcal
 {
+  // The loss on each residual: least squares, or Huber's or Cauchy's with the scale loss_scale.
+  enum class RobustLoss
+  {
+    none,
+    huber,
+    cauchy
+  };
+  inline const Words<RobustLoss> &robust_losses()
+  {
+    static const Words<RobustLoss> words{{"none", RobustLoss::none}, {"huber", RobustLoss::huber},
+                                         {"cauchy", RobustLoss::cauchy}};
+    return words;
+  }
+
   struct PermeabilityFitOptions
   {
     IndentationModelKind model = IndentationModelKind::closed_form;
@@ -27,7 +41,7 @@ namespace jointcal
     double model_accuracy = 0;
     std::vector<std::string> free = {"K0"};  // any of K0, mu, lambda
     bool absolute_force = false;             // default: peak-normalised curves
-    std::string loss = "none";               // none | huber | cauchy
+    RobustLoss loss = RobustLoss::none;
     double loss_scale = 0.01;                // [fraction of the peak force]
     double log10_bounds[3][2] = {{-8, 2}, {-1, 7}, {-1, 8}}; // log10 K0 [µm²], μ [kPa], λ [kPa]
     unsigned int max_iterations = 100;

@@ -113,7 +113,7 @@ namespace jointcal
         }
       in.set_attribute("model", word(indentation_models(), o.model));
       in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
-      in.set_attribute("loss", o.loss);
+      in.set_attribute("loss", word(robust_losses(), o.loss));
       in.set_attribute("units", std::string("um, s, kPa, nN; curves in units of the measured peak force"));
       for (std::size_t i = 0; i < inputs.files.size(); ++i)
         {

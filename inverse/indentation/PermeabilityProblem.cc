@@ -30,10 +30,12 @@ namespace jointcal
     const bool fe = o.model == IndentationModelKind::fe;
     if (fe && !o.journal.empty())
       journal = std::make_unique<EvaluationJournal>(o.journal, fe_journal_inputs(curves, m, o.fe), o.resume);
+    if (fe)
+      fe_solves = std::make_unique<JournaledCache>(journal.get(), FeCurveCache::record_key());
     for (std::size_t c = 0; c < curves.size(); ++c)
       {
         if (fe)
-          caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, journal.get(), c));
+          caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, *fe_solves, c));
         const ClosedFormPeaks::Peak *peak = fe ? nullptr : &peaks.add(curves[c], m.fluid_viscosity, rule);
         for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
           {
@@ -42,9 +44,9 @@ namespace jointcal
                      new FeSampleResidual(curves[c], i, *caches.back(), o.absolute_force, o.fd_step_log10))
                  : new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule, *peak);
             ceres::LossFunction *loss = nullptr;
-            if (o.loss == "huber")
+            if (o.loss == RobustLoss::huber)
               loss = new ceres::HuberLoss(o.loss_scale);
-            else if (o.loss == "cauchy")
+            else if (o.loss == RobustLoss::cauchy)
               loss = new ceres::CauchyLoss(o.loss_scale);
             problem.AddResidualBlock(cost, loss, &theta[0], &theta[1], &theta[2], &scales[c]);
           }

@@ -31,6 +31,7 @@ namespace jointcal
     ceres::Problem problem;
     UnitInterval rule;
     std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
+    std::unique_ptr<JournaledCache> fe_solves;          // FE: every curve's solves, journaled when asked for
     std::vector<std::unique_ptr<FeCurveCache>> caches; // FE: one per curve
 
     // The curves must outlive the problem.

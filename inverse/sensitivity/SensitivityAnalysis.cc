@@ -22,9 +22,16 @@ namespace jointcal
     const double nan = std::numeric_limits<double>::quiet_NaN();
 
     // The main index of each method: what its ranking sorts by.
-    const char *main_index(const std::string &method)
+    const char *main_index(const SensitivityMethod method)
     {
-      return method == "sobol" ? "total" : method == "morris" ? "mu_star" : method == "local" ? "elasticity" : "swing";
+      switch (method)
+        {
+          case SensitivityMethod::sobol: return "total";
+          case SensitivityMethod::morris: return "mu_star";
+          case SensitivityMethod::local: return "elasticity";
+          case SensitivityMethod::oat: break;
+        }
+      return "swing";
     }
 
     json estimate_json(const IndexEstimate &e)
@@ -67,9 +74,9 @@ namespace jointcal
                                             std::size_t rows = 0) const
       {
         const unsigned int p = ranges.size();
-        if (o.method == "sobol")
+        if (o.method == SensitivityMethod::sobol)
           return sobol_indices(d, p, o.base_samples(), rows ? rows : o.base_samples(), observables, o.bootstrap, o.seed);
-        if (o.method == "morris")
+        if (o.method == SensitivityMethod::morris)
           return morris_indices(morris, d, p, observables, o.bootstrap, o.seed);
         return oat_swings(d, p, o.base_samples(), observables);
       }
@@ -78,13 +85,12 @@ namespace jointcal
 
   void SensitivityOptions::validate() const
   {
-    if (method != "local" && method != "oat" && method != "morris" && method != "sobol")
-      throw InputError("option --method: '" + method + "' is not one of local, oat, morris, sobol");
-    if (samples && method != "sobol" && method != "oat")
-      throw InputError("option --samples: applies to the sobol and oat methods only, not " + method);
-    if (method == "sobol" && base_samples() < 16)
+    if (samples && method != SensitivityMethod::sobol && method != SensitivityMethod::oat)
+      throw InputError("option --samples: applies to the sobol and oat methods only, not " +
+                       word(sensitivity_methods(), method));
+    if (method == SensitivityMethod::sobol && base_samples() < 16)
       throw InputError("option --samples: Sobol' indices need at least 16 base samples");
-    if (method == "oat" && base_samples() < 2)
+    if (method == SensitivityMethod::oat && base_samples() < 2)
       throw InputError("option --samples: a one-at-a-time sweep needs at least 2 points per parameter");
     if (bootstrap < 100)
       throw InputError("option --bootstrap: the 95 % intervals need at least 100 resamples");
@@ -102,7 +108,7 @@ namespace jointcal
 
   unsigned int SensitivityOptions::base_samples() const
   {
-    return samples.value_or(method == "sobol" ? 1024 : method == "oat" ? 9 : 0);
+    return samples.value_or(method == SensitivityMethod::sobol ? 1024 : method == SensitivityMethod::oat ? 9 : 0);
   }
 
   namespace
@@ -114,11 +120,11 @@ namespace jointcal
     {
       const unsigned int p = ranges.size();
       MethodRun run{o, ranges, {}, {}};
-      if (o.method == "local")
+      if (o.method == SensitivityMethod::local)
         run.points = local_points(ranges, o.step);
-      else if (o.method == "oat")
+      else if (o.method == SensitivityMethod::oat)
         run.points = oat_points(ranges, o.base_samples());
-      else if (o.method == "morris")
+      else if (o.method == SensitivityMethod::morris)
         run.morris = morris_design(p, o.trajectories, o.levels, o.seed), run.points = to_values(ranges, run.morris.points);
       else
         run.points = to_values(ranges, saltelli_points(p, o.base_samples()));
@@ -144,7 +150,7 @@ namespace jointcal
       if (o.progress && pool.root())
         std::printf("sensitivity of the %s scene (%s level) by %s: %zu evaluations on %u rank(s), %u thread(s) each; "
                     "%zu journaled\n",
-                    scene.name().c_str(), scene.level().c_str(), o.method.c_str(), run.points.size(), pool.ranks(),
+                    scene.name().c_str(), scene.level().c_str(), word(sensitivity_methods(), o.method).c_str(), run.points.size(), pool.ranks(),
                     dealii::MultithreadInfo::n_threads(), pool.journaled()), std::fflush(stdout);
       plan = scene.plan(values);
       if (o.progress && pool.root() && !plan.empty())
@@ -181,7 +187,7 @@ namespace jointcal
     json describe_run(const SensitivityScene &scene, const std::vector<ParameterRange> &ranges,
                       const SensitivityOptions &o, const bool complete)
     {
-      json tree = {{"result_type", "sensitivity"}, {"scene", scene.name()},  {"method", o.method},
+      json tree = {{"result_type", "sensitivity"}, {"scene", scene.name()},  {"method", word(sensitivity_methods(), o.method)},
                    {"level", scene.level()},       {"samples", o.base_samples()}, {"trajectories", o.trajectories},
                    {"levels", o.levels},           {"seed", o.seed},        {"bootstrap", o.bootstrap},
                    {"complete", complete}};
@@ -234,7 +240,7 @@ namespace jointcal
 
     // Each reported observable's indices, and the parameters ranked by the method's main index.
     void add_indices(json &tree, const std::vector<ParameterIndices> &indices, const Reported &reported,
-                     const std::vector<ParameterRange> &ranges, const std::string &method)
+                     const std::vector<ParameterRange> &ranges, const SensitivityMethod method)
     {
       const unsigned int p = ranges.size();
       const std::string rank_by = main_index(method);
@@ -367,7 +373,7 @@ namespace jointcal
       for (const auto &r : ranges)
         if (r.name == u)
           warnings.push_back("the " + scene.level() + " level does not depend on " + u + ": its indices are 0");
-    if (o.method == "sobol" && (o.base_samples() & (o.base_samples() - 1)) != 0)
+    if (o.method == SensitivityMethod::sobol && (o.base_samples() & (o.base_samples() - 1)) != 0)
       warnings.push_back("N = " + std::to_string(o.base_samples()) +
                          " is not a power of 2, where the Sobol' sequence is balanced");
 
@@ -388,7 +394,7 @@ namespace jointcal
     all.insert(all.end(), reported.per_time.begin(), reported.per_time.end());
     std::vector<ParameterIndices> indices;
     LocalResult local;
-    if (o.method == "local")
+    if (o.method == SensitivityMethod::local)
       {
         local = local_sensitivities(ranges, o.step, d, all, reported.column_names, o.noise);
         indices = local.elasticity;
@@ -402,11 +408,11 @@ namespace jointcal
     add_indices(tree, indices, reported, ranges, o.method);
     if (!curve.empty())
       add_functional(tree, curve, curve_indices, ranges.size());
-    if (o.method == "sobol")
+    if (o.method == SensitivityMethod::sobol)
       add_sobol_convergence(tree, run, d, indices, reported);
-    if (o.method == "oat")
+    if (o.method == SensitivityMethod::oat)
       add_oat_sweeps(tree, run, d, scalars);
-    if (o.method == "local")
+    if (o.method == SensitivityMethod::local)
       add_fisher(tree, local, ranges, o.noise);
     tree["warnings"] = warnings;
     return tree;

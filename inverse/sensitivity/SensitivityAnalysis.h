@@ -7,6 +7,7 @@
 #include "inverse/EvaluationPool.h"
 #include "inverse/sensitivity/ParameterRange.h"
 #include "inverse/sensitivity/SensitivityScene.h"
+#include "forward/Words.h"
 
 #include <cstdint>
 #include <limits>
@@ -14,9 +15,27 @@
 
 namespace jointcal
 {
+  // local: elasticities and the Fisher information at the nominal point; oat: one-at-a-time
+  // sweeps; morris: elementary effects; sobol: variance-based indices (Saltelli).
+  enum class SensitivityMethod
+  {
+    local,
+    oat,
+    morris,
+    sobol
+  };
+  inline const Words<SensitivityMethod> &sensitivity_methods()
+  {
+    static const Words<SensitivityMethod> words{{"local", SensitivityMethod::local},
+                                                {"oat", SensitivityMethod::oat},
+                                                {"morris", SensitivityMethod::morris},
+                                                {"sobol", SensitivityMethod::sobol}};
+    return words;
+  }
+
   struct SensitivityOptions
   {
-    std::string method = "sobol";  // local | oat | morris | sobol
+    SensitivityMethod method = SensitivityMethod::sobol;
     std::optional<unsigned int> samples; // sobol: base samples N (default 1024); oat: points per parameter (default 9)
     unsigned int trajectories = 20; // morris: R
     unsigned int levels = 4;        // morris: grid levels p

@@ -46,7 +46,7 @@ int main(int argc, char **argv)
               e.statistics.krylov_iterations, e.seconds, e.statistics.assembly_seconds,
               e.statistics.factorisation_seconds, e.statistics.solve_seconds);
 
-  const GrowthTargets targets = embedded_growth_targets("limb");
+  const GrowthTargets targets = embedded_growth_targets(SampleUnit::limb);
   std::vector<GrowthFitResult> fits;
   std::vector<GrowthModel> models;
   for (const GrowthFidelity level : {GrowthFidelity::extrapolated, GrowthFidelity::equilibrium})

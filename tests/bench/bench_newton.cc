@@ -65,7 +65,7 @@ namespace
   {
     const CycleScene scene(0.01 * steps);
     GrowthParameters g;
-    g.law = "pressure";
+    g.law = GrowthLawKind::pressure;
     SolverParameters s;
     s.time_step = 0.01;
     s.adaptive_time_step = false;

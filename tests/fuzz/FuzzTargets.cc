@@ -164,9 +164,10 @@ namespace jointcal
 
     std::string read_targets(const std::string &file)
     {
-      for (const char *unit : {"limb", "animal"})
+      for (const SampleUnit u : {SampleUnit::limb, SampleUnit::animal})
         {
-          const GrowthTargets g = read_growth_targets(file, unit);
+          const GrowthTargets g = read_growth_targets(file, u);
+          const std::string unit = word(sample_units(), u);
           for (std::size_t m = 0; m < GrowthTargets::n_metrics; ++m)
             for (const auto *t : {&g.control[m], &g.gsk101[m]})
               {
