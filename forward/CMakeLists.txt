@@ -5,11 +5,14 @@ add_library(jointcal_forward
   AndersonMixing.cc
   DirectSolver.cc
   Constraints.cc
-  output/FieldOutput.cc
-  output/ResultFile.cc
-  output/AtomicFile.cc
-  output/RunRecord.cc
-  output/Hdf5Probe.cc
+  io/FieldOutput.cc
+  io/ResultFile.cc
+  io/AtomicFile.cc
+  io/RunRecord.cc
+  io/Hdf5Probe.cc
+  io/CsvCells.cc
+  io/InputIdentity.cc
+  io/InputError.cc
   geometry/IdealisedHumerusMesh.cc
   geometry/AbaqusMesh.cc
   humerus/HumerusCycleScene.cc
@@ -17,6 +20,8 @@ add_library(jointcal_forward
   humerus/GrowthResponse.cc
   humerus/GrownEquilibrium.cc
   humerus/GrowthEpochs.cc
+  humerus/HumerusConfiguration.cc
+  humerus/GrowthModel.cc
   morphometrics/SurfaceMap.cc
   morphometrics/MapRegions.cc
   morphometrics/EpicondyleMetrics.cc

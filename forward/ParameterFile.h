@@ -1,20 +1,14 @@
 #pragma once
 // Reading deal.II .prm files with one-line error messages that name the file, line and parameter.
 
+#include "forward/io/InputError.h"
+
 #include <deal.II/base/parameter_handler.h>
-#include <stdexcept>
+
 #include <string>
 
 namespace jointcal
 {
-  // Bad input reported to the user: one line, naming what is wrong and where. Control characters
-  // the message quotes from the input (a carriage return or NUL inside a cell) are written as
-  // escapes (\r, \x00), so that the message stays one line.
-  struct InputError : std::runtime_error
-  {
-    explicit InputError(const std::string &what);
-  };
-
   // Parses FILE into prm; malformed lines or values become an InputError "FILE:LINE: ...".
   void parse_parameter_file(dealii::ParameterHandler &prm, const std::string &file);
   void parse_parameter_text(dealii::ParameterHandler &prm, const std::string &text);

@@ -66,6 +66,25 @@ namespace jointcal
         return prm_.get_integer(name);
       }
 
+      // One of two words. deal.II's Selection pattern lets through some text that is neither ("consist{ent").
+      bool either(const std::string &name, const std::string &yes, const std::string &no) const
+      {
+        const std::string v = prm_.get(name);
+        if (v != yes && v != no)
+          refuse(name, "must be " + yes + " or " + no);
+        return v == yes;
+      }
+
+      // deal.II's Selection pattern lets through some text that is none of its words ("press{ure").
+      template <class E>
+      E choice(const std::string &name, const Words<E> &words) const
+      {
+        E value{};
+        if (!from_word(words, prm_.get(name), value))
+          refuse(name, "must be one of " + known_words(words));
+        return value;
+      }
+
     private:
       [[noreturn]] void refuse(const std::string &name, const std::string &why) const
       {
@@ -144,12 +163,11 @@ namespace jointcal
       template <class E>
       void choice(const std::string &name, E &v, const Words<E> &words, const std::string &)
       {
-        if (!from_word(words, reader_->text(name), v)) // the Selection pattern lets only these through
-          throw std::logic_error("parameter '" + name + "': a selection outside its words");
+        v = reader_->choice(name, words);
       }
-      void either(const std::string &name, bool &v, const std::string &yes, const std::string &, const std::string &)
+      void either(const std::string &name, bool &v, const std::string &yes, const std::string &no, const std::string &)
       {
-        v = reader_->text(name) == yes;
+        v = reader_->either(name, yes, no);
       }
 
     private:

@@ -2,11 +2,9 @@ add_library(jointcal_inverse
   FitStatistics.cc
   ProfileLikelihood.cc
   EvaluationJournal.cc
-  InputIdentity.cc
   EvaluationPool.cc
   JournaledCache.cc
   ResultTree.cc
-  CsvCells.cc
   RunOutputs.cc
   Resources.cc
   statistics/GroupTests.cc
@@ -24,9 +22,7 @@ add_library(jointcal_inverse
   indentation/FeResidual.cc
   indentation/PermeabilityFitOutput.cc
   humerus/GrowthTargets.cc
-  humerus/HumerusConfiguration.cc
   humerus/ResponseCycles.cc
-  humerus/GrowthModel.cc
   humerus/GrowthObjective.cc
   humerus/GrowthFit.cc
   humerus/GrowthFitOutput.cc

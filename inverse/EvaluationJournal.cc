@@ -2,7 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/EvaluationPool.h" // on_root
-#include "inverse/InputIdentity.h"
+#include "forward/io/InputIdentity.h"
 #include "inverse/Version.h"
 
 #include <fcntl.h>

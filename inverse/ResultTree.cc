@@ -1,7 +1,7 @@
 #include "inverse/ResultTree.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <hdf5.h>
 

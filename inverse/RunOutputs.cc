@@ -1,7 +1,7 @@
 #include "inverse/RunOutputs.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 #include "inverse/Resources.h"
 
 #include <cmath>

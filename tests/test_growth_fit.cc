@@ -48,7 +48,7 @@ namespace
       const GroupPrediction p = model->predict(kb, km);
       GrowthTargets t;
       t.source = "synthetic", t.unit = SampleUnit::limb;
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         {
           t.control[k] = {10, p.control.metrics[k], std::max(0.005, 0.05 * p.control.metrics[k])};
           t.gsk101[k] = {12, p.gsk101.metrics[k], std::max(0.005, 0.05 * p.gsk101.metrics[k])};
@@ -80,12 +80,12 @@ TEST(GrowthTargets, EmbeddedSummaryIsTheStatisticsOfTheMeasuredLimbs)
   for (const SampleUnit unit : {SampleUnit::limb, SampleUnit::animal})
     {
       const GrowthTargets embedded = embedded_growth_targets(unit), table = read_growth_targets(measured, unit);
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         for (const auto &[a, b] : {std::pair{embedded.control[k], table.control[k]}, std::pair{embedded.gsk101[k], table.gsk101[k]}})
           {
-            EXPECT_EQ(a.n, b.n) << word(sample_units(), unit) << " " << GrowthTargets::metrics[k];
-            EXPECT_NEAR(a.mean, b.mean, 1e-13 * std::abs(b.mean)) << word(sample_units(), unit) << " " << GrowthTargets::metrics[k];
-            EXPECT_NEAR(a.se, b.se, 1e-12 * b.se) << word(sample_units(), unit) << " " << GrowthTargets::metrics[k];
+            EXPECT_EQ(a.n, b.n) << word(sample_units(), unit) << " " << fitted_metrics[k];
+            EXPECT_NEAR(a.mean, b.mean, 1e-13 * std::abs(b.mean)) << word(sample_units(), unit) << " " << fitted_metrics[k];
+            EXPECT_NEAR(a.se, b.se, 1e-12 * b.se) << word(sample_units(), unit) << " " << fitted_metrics[k];
           }
     }
   const GrowthTargets t = embedded_growth_targets(SampleUnit::limb);
@@ -122,7 +122,7 @@ TEST(GrowthTargets, BadTargetsNameTheFileLineOrOption)
 TEST(GrowthObjective, AbsoluteAndTreatmentEffectTerms)
 {
   GrowthTargets t;
-  for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+  for (std::size_t k = 0; k < n_fitted_metrics; ++k)
     t.control[k] = {10, 1.0 + k, 0.1}, t.gsk101[k] = {12, 0.5 + k, 0.2};
   const MetricValues control{{1.2, 2.0, 3.0, 4.0}}, gsk101{{0.0, 1.5, 2.5, 3.5}};
   const auto absolute = chi_square_terms(GrowthObjective::absolute, control, gsk101, t);
@@ -157,8 +157,8 @@ TEST_F(GrowthFitTest, BiologicalResponseIsNearlyAUniformDilation)
   // growth is stress-free and superposes on the loaded cycle).
   EXPECT_LT(worst, 1e-6 * largest);
   const ShapePrediction slow = model->shape(1e-7, 0), fast = model->shape(1e-4, 0);
-  for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
-    EXPECT_NEAR(fast.metrics[k], slow.metrics[k], 1e-3 * std::max(slow.metrics[k], 0.01)) << GrowthTargets::metrics[k];
+  for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+    EXPECT_NEAR(fast.metrics[k], slow.metrics[k], 1e-3 * std::max(slow.metrics[k], 0.01)) << fitted_metrics[k];
 }
 
 TEST_F(GrowthFitTest, FitRecoversTheRatesBehindSyntheticTargets)

@@ -3,8 +3,8 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/SolverParameters.h"
-#include "inverse/InputIdentity.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/io/InputIdentity.h"
+#include "forward/humerus/HumerusConfiguration.h"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +61,15 @@ TEST(Parameters, ZeroTimeStep)
 {
   EXPECT_EQ(error_of("subsection Time stepping\n set time step [s] = 0\nend\n"),
             "parameter 'Time stepping/time step [s]' = 0 must be a positive finite number");
+}
+
+// deal.II's Selection pattern lets a brace inside a word through; the word must still be one of the list.
+TEST(Parameters, SelectionOutsideItsWordsIsRefusedByName)
+{
+  EXPECT_EQ(error_of("subsection Growth\n set law = press{ure\nend\n"),
+            "parameter 'Growth/law' = press{ure must be one of none, constant, pressure, seepage divergence");
+  EXPECT_EQ(error_of("subsection Growth\n set volume convention = consist{ent\nend\n"),
+            "parameter 'Growth/volume convention' = consist{ent must be consistent or paper");
 }
 
 TEST(Parameters, NaNPermeabilityIsRejectedWhereItStands)

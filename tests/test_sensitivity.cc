@@ -2,7 +2,7 @@
 // closed-form indentation's drained and undrained limits, and the growth fit's own objective;
 // the parameter-range file's messages; the pool's journal; the result tree's HDF5 mapping.
 #include "forward/ParameterFile.h"
-#include "forward/output/Hdf5Probe.h"
+#include "forward/io/Hdf5Probe.h"
 #include "inverse/EvaluationPool.h"
 #include "inverse/ResultTree.h"
 #include "inverse/humerus/GrowthObjective.h"
@@ -263,7 +263,7 @@ TEST(Sensitivity, HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective)
   const GroupPrediction p0 = model.predict(kb, km);
   GrowthTargets targets; // measured = 1.2 × predicted, SE 10 %: a slope to match
   targets.source = "synthetic", targets.unit = SampleUnit::limb;
-  for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+  for (std::size_t k = 0; k < n_fitted_metrics; ++k)
     {
       targets.control[k] = {10, 1.2 * p0.control.metrics[k] + 0.01, 0.1 * p0.control.metrics[k] + 0.01};
       targets.gsk101[k] = {10, 1.2 * p0.gsk101.metrics[k] + 0.01, 0.1 * p0.gsk101.metrics[k] + 0.01};
@@ -282,10 +282,10 @@ TEST(Sensitivity, HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective)
       };
       const double direct = (4 * slope(h / 2) - slope(h)) / 3;
       double chain = 0, bound = 0;
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         for (const bool control : {true, false})
           {
-            const std::string name = std::string(control ? "control_" : "gsk101_") + GrowthTargets::metrics[k];
+            const std::string name = std::string(control ? "control_" : "gsk101_") + fitted_metrics[k];
             const double m = (control ? p0.control : p0.gsk101).metrics[k];
             const MetricTarget &t = (control ? targets.control : targets.gsk101)[k];
             const json &e = tree["indices"][name][parameter]["elasticity"];
@@ -300,7 +300,9 @@ TEST(Sensitivity, HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective)
                                                                   << direct << " bound " << bound;
     }
   // The GSK101 shape has k_m = 0: none of its metrics depends on k_m.
-  for (const auto &metric : GrowthTargets::metrics)
+  for (const auto &metric : fitted_metrics)
     if (tree["indices"]["gsk101_" + metric]["km"]["elasticity"]["value"].is_number())
-      EXPECT_EQ(tree["indices"]["gsk101_" + metric]["km"]["elasticity"]["value"].get<double>(), 0.0);
+      {
+        EXPECT_EQ(tree["indices"]["gsk101_" + metric]["km"]["elasticity"]["value"].get<double>(), 0.0);
+      }
 }

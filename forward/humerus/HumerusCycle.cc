@@ -2,7 +2,7 @@
 
 #include "forward/Constraints.h"
 #include "forward/ParameterFile.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/timer.h>

@@ -61,4 +61,20 @@ namespace jointcal
       }
     return m;
   }
+
+  const std::array<std::string, n_fitted_metrics> fitted_metrics = {
+    {"lateral_epicondyle_area", "lateral_epicondyle_volume", "medial_epicondyle_area", "medial_epicondyle_volume"}};
+
+  MetricValues fitted_metric_values(const EpicondyleMetrics &m)
+  {
+    MetricValues values{};
+    for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+      {
+        const std::string &name = fitted_metrics[k];
+        const bool volume = name.find("_volume") != std::string::npos;
+        const Feature &f = m.feature(name.substr(0, name.rfind('_')));
+        values[k] = f.found ? (volume ? f.region.volume : f.region.area) : 0.0;
+      }
+    return values;
+  }
 } // namespace jointcal

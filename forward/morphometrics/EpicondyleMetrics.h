@@ -10,6 +10,7 @@
 #include "forward/morphometrics/MapRegions.h"
 #include "forward/morphometrics/SurfaceMap.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -40,4 +41,12 @@ namespace jointcal
   constexpr double minimum_candidate_area = 0.05; // [R²], step 9
 
   EpicondyleMetrics epicondyle_metrics(const SurfaceMap &map, double level = 0.2);
+
+  // The four metrics the growth fit compares with the measured limbs, in this order: lateral and
+  // medial epicondyle, area [R²] and volume [R³] of each.
+  constexpr std::size_t n_fitted_metrics = 4;
+  using MetricValues = std::array<double, n_fitted_metrics>;
+  extern const std::array<std::string, n_fitted_metrics> fitted_metrics;
+  // Their values on a map's metrics (a feature not found counts as area and volume 0).
+  MetricValues fitted_metric_values(const EpicondyleMetrics &m);
 } // namespace jointcal

@@ -1,7 +1,7 @@
 #include "forward/morphometrics/SurfaceInput.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/Hdf5Probe.h"
+#include "forward/io/Hdf5Probe.h"
 
 #include <hdf5.h>
 

@@ -2,8 +2,8 @@
 
 #include "forward/CellPoints.h"
 #include "forward/ParameterFile.h"
-#include "forward/output/FieldOutput.h"
-#include "forward/output/ResultFile.h"
+#include "forward/io/FieldOutput.h"
+#include "forward/io/ResultFile.h"
 #include "forward/verification/ColumnScenes.h"
 #include "forward/verification/ExactSolutions.h"
 #include "forward/verification/MandelScene.h"
@@ -83,8 +83,7 @@ namespace jointcal
         g.set_attribute("newton_iterations", r.statistics.newton_iterations);
         for (std::size_t k = 0; k < r.checks.size(); ++k)
           {
-            char name[16];
-            std::snprintf(name, sizeof(name), "%02zu", k);
+            const std::string name = (k < 10 ? "0" : "") + std::to_string(k); // "00", "01", ...
             auto c = g.create_group(name);
             c.set_attribute("quantity", r.checks[k].quantity);
             c.set_attribute("error", r.checks[k].error);

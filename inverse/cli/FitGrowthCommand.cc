@@ -1,18 +1,18 @@
 #include "inverse/cli/FitGrowthCommand.h"
 
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 #include "forward/ParameterFile.h"
 #include "inverse/EvaluationPool.h"
 #include "inverse/cli/OptionChecks.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/humerus/GrowthFitOutput.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/cli/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
-#include "forward/output/Hdf5Probe.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/Hdf5Probe.h"
+#include "forward/io/AtomicFile.h"
 
 #include <deal.II/base/mpi.h>
 

@@ -1,14 +1,14 @@
 #include "inverse/cli/FitPermeabilityCommand.h"
 
-#include "inverse/InputIdentity.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/InputIdentity.h"
+#include "forward/io/RunRecord.h"
 #include "forward/ParameterFile.h"
 #include "inverse/indentation/CurveMetadataFile.h"
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 #include "inverse/cli/OptionChecks.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <fstream>
 #include <map>

@@ -1,13 +1,13 @@
 #include "inverse/cli/ForwardHumerusCommand.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/cli/HumerusSceneOptions.h"
 #include "inverse/cli/OptionChecks.h"
 
 #include "forward/ParameterFile.h"
 #include "forward/humerus/HumerusCycle.h"
-#include "forward/output/FieldOutput.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/FieldOutput.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 
 #include <deal.II/base/hdf5.h>
 #include <deal.II/base/parameter_handler.h>

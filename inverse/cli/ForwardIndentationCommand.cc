@@ -3,8 +3,8 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/indentation/SyntheticCurve.h"
 #include "inverse/cli/OptionChecks.h"
 

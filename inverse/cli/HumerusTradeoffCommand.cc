@@ -3,9 +3,9 @@
 #include "inverse/cli/HumerusTradeoffCommand.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/Hdf5Probe.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/Hdf5Probe.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/EvaluationPool.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/cli/HumerusSceneOptions.h"
@@ -74,7 +74,7 @@ namespace jointcal
                   "of levels a and b: %.1f s)\n", kb, km, s.model.horizon_cycles, t.response_seconds);
       std::printf("%-13s %9s", "level", "time [s]");
       for (const char *g : {"control", "gsk101"})
-        for (const auto &m : GrowthTargets::metrics)
+        for (const auto &m : fitted_metrics)
           std::printf(" %10.10s", (std::string(g) + " " + m.substr(0, m.find('_')) + m.substr(m.rfind('_'))).c_str());
       std::printf(" %12s\n", "max |d|/SE");
       for (const auto &l : t.levels)
@@ -111,7 +111,7 @@ namespace jointcal
           in.set_attribute("units", std::string("areas R^2, volumes R^3, times s"));
           auto g = h5.create_group("levels");
           std::string metrics;
-          for (const auto &m : GrowthTargets::metrics)
+          for (const auto &m : fitted_metrics)
             metrics += (metrics.empty() ? "" : ",") + m;
           g.set_attribute("metrics", metrics);
           for (std::size_t k = 0; k < t.levels.size(); ++k)
@@ -135,7 +135,7 @@ namespace jointcal
           for (const auto &l : t.levels)
             j["levels"].push_back({{"name", l.level}, {"seconds", l.seconds}, {"control", l.control},
                                    {"gsk101", l.gsk101}, {"largest_difference_se", l.largest_difference_se}});
-          j["metrics"] = GrowthTargets::metrics;
+          j["metrics"] = fitted_metrics;
           write_json_summary(s.summary, j, outputs);
         }
       print_outputs(outputs);

@@ -3,8 +3,8 @@
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceInput.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/cli/OptionChecks.h"
 

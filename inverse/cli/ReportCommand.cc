@@ -1,6 +1,6 @@
 #include "inverse/cli/ReportCommand.h"
 
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/Resources.h"
 
 #include <sys/wait.h>

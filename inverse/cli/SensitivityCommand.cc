@@ -1,12 +1,12 @@
 #include "inverse/cli/SensitivityCommand.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/EvaluationPool.h"
 #include "inverse/ResultTree.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/Version.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/cli/HumerusSceneOptions.h"
 #include "inverse/cli/ReportCommand.h"
 #include "inverse/sensitivity/AnalyticScenes.h"
@@ -14,7 +14,7 @@
 #include "inverse/sensitivity/IndentationSensitivity.h"
 #include "inverse/sensitivity/SensitivityAnalysis.h"
 #include "inverse/cli/OptionChecks.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <cmath>
 #include <memory>

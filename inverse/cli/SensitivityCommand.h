@@ -4,7 +4,7 @@
 
 #include "forward/humerus/HumerusCycleScene.h"
 #include "forward/indentation/IndentationModel.h"
-#include "inverse/humerus/GrowthModel.h"
+#include "forward/humerus/GrowthModel.h"
 #include "inverse/sensitivity/SensitivityAnalysis.h"
 
 #include <CLI/CLI.hpp>

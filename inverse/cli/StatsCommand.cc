@@ -4,7 +4,7 @@
 #include "inverse/RunOutputs.h"
 #include "inverse/cli/OptionChecks.h"
 #include "inverse/statistics/GroupStatistics.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,8 +1,8 @@
 #include "inverse/cli/TradeoffCommand.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/EvaluationPool.h"
 #include "inverse/Resources.h"
 #include "inverse/RunOutputs.h"

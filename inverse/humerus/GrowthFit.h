@@ -7,7 +7,7 @@
 
 #include "inverse/EvaluationJournal.h"
 #include "inverse/ProfileLikelihood.h"
-#include "inverse/humerus/GrowthModel.h"
+#include "forward/humerus/GrowthModel.h"
 #include "inverse/humerus/GrowthObjective.h"
 
 #include <limits>

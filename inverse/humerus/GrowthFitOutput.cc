@@ -1,9 +1,9 @@
 #include "inverse/humerus/GrowthFitOutput.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/Hdf5Probe.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/Hdf5Probe.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>
@@ -47,7 +47,7 @@ namespace jointcal
   {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (file.empty())
-      return {nan, nan};
+      return {nan, nan, {}, {}};
     if (!hdf5_has_object(file, "/DMSO_HeatmapMean") || !hdf5_has_object(file, "/GSK_HeatmapMean"))
       throw InputError(file + ": no readable datasets DMSO_HeatmapMean and GSK_HeatmapMean (heatmap_means.h5 layout)");
     MapDifference d;
@@ -95,8 +95,8 @@ namespace jointcal
       std::fprintf(out, "  %-38s %10.4f %10.4f %9.4f %9.3f\n", t.name.c_str(), t.predicted, t.measured, t.se, t.value());
     std::fprintf(out, "\n  predicted metrics (areas R^2, volumes R^3):\n  %-28s %10s %10s %10s %10s\n", "metric",
                  "control", "measured", "gsk101", "measured");
-    for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
-      std::fprintf(out, "  %-28s %10.4f %10.4f %10.4f %10.4f\n", GrowthTargets::metrics[k].c_str(), b.control[k],
+    for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+      std::fprintf(out, "  %-28s %10.4f %10.4f %10.4f %10.4f\n", fitted_metrics[k].c_str(), b.control[k],
                    in.targets.control[k].mean, b.gsk101[k], in.targets.gsk101[k].mean);
     if (std::isfinite(d.control))
       std::fprintf(out, "  RMS of predicted - measured mean map (h): control %.4f, gsk101 %.4f\n", d.control, d.gsk101);
@@ -145,11 +145,11 @@ namespace jointcal
       auto t = h5.create_group("targets");
       std::vector<double> cm, cs, gm, gs;
       std::string names;
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         {
           cm.push_back(in.targets.control[k].mean), cs.push_back(in.targets.control[k].se);
           gm.push_back(in.targets.gsk101[k].mean), gs.push_back(in.targets.gsk101[k].se);
-          names += (k ? "," : "") + GrowthTargets::metrics[k];
+          names += (k ? "," : "") + fitted_metrics[k];
         }
       t.set_attribute("metrics", names);
       t.write_dataset("control_mean", cm), t.write_dataset("control_se", cs);
@@ -298,9 +298,9 @@ namespace jointcal
     for (const auto &t : r.terms)
       terms.push_back({{"name", t.name}, {"predicted", t.predicted}, {"measured", t.measured}, {"se", t.se},
                        {"chi2", t.value()}});
-    for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
-      metrics.push_back({{"metric", GrowthTargets::metrics[k]},
-                         {"unit", metric_unit(GrowthTargets::metrics[k])},
+    for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+      metrics.push_back({{"metric", fitted_metrics[k]},
+                         {"unit", metric_unit(fitted_metrics[k])},
                          {"control_predicted", b.control[k]},
                          {"control_measured", in.targets.control[k].mean},
                          {"gsk101_predicted", b.gsk101[k]},

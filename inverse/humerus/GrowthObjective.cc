@@ -8,9 +8,9 @@ namespace jointcal
                                               const MetricValues &gsk101, const GrowthTargets &t)
   {
     std::vector<ChiSquareTerm> terms;
-    for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+    for (std::size_t k = 0; k < n_fitted_metrics; ++k)
       {
-        const std::string &metric = GrowthTargets::metrics[k];
+        const std::string &metric = fitted_metrics[k];
         const MetricTarget &c = t.control[k], &g = t.gsk101[k];
         if (objective == GrowthObjective::absolute)
           {

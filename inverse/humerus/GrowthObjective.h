@@ -4,7 +4,7 @@
 //   treatment effect:  Σ of ((Δpredicted − Δmean)/√(SE_c² + SE_g²))², Δ = control − GSK101 (4 terms)
 // The second removes the baseline mismatch of the 17-dpa mesh (it has no lateral epicondyle).
 
-#include "inverse/humerus/GrowthModel.h"
+#include "forward/humerus/GrowthModel.h"
 #include "inverse/humerus/GrowthTargets.h"
 
 #include "forward/Words.h"

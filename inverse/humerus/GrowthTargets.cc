@@ -1,7 +1,7 @@
 #include "inverse/humerus/GrowthTargets.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/CsvCells.h"
+#include "forward/io/CsvCells.h"
 #include "inverse/statistics/GroupStatistics.h"
 #include "inverse/statistics/MorphometricsTable.h"
 
@@ -15,9 +15,6 @@
 
 namespace jointcal
 {
-  const std::array<std::string, GrowthTargets::n_metrics> GrowthTargets::metrics = {
-    {"lateral_epicondyle_area", "lateral_epicondyle_volume", "medial_epicondyle_area", "medial_epicondyle_volume"}};
-
   namespace
   {
     std::string lower(std::string s)
@@ -56,8 +53,8 @@ namespace jointcal
           if (cells[u] != unit)
             continue;
           const std::string group = lower(cells[g]);
-          const auto k = std::find(GrowthTargets::metrics.begin(), GrowthTargets::metrics.end(), cells[m]);
-          if (k == GrowthTargets::metrics.end() || (group != "control" && group != "gsk101"))
+          const auto k = std::find(fitted_metrics.begin(), fitted_metrics.end(), cells[m]);
+          if (k == fitted_metrics.end() || (group != "control" && group != "gsk101"))
             continue;
           const double count = csv_number(cells[n], "n", at);
           if (!(count >= 2 && count <= 1e9 && count == std::floor(count)))
@@ -65,11 +62,11 @@ namespace jointcal
           MetricTarget target{unsigned(count), csv_number(cells[mean], "mean", at), csv_number(cells[se], "se", at)};
           if (!(target.se > 0))
             throw InputError(at + "column 'se': the standard error must be positive");
-          (group == "control" ? t.control : t.gsk101)[std::size_t(k - GrowthTargets::metrics.begin())] = target;
+          (group == "control" ? t.control : t.gsk101)[std::size_t(k - fitted_metrics.begin())] = target;
           seen[group + "/" + cells[m]] = true;
         }
       for (const char *group : {"control", "gsk101"})
-        for (const auto &metric : GrowthTargets::metrics)
+        for (const auto &metric : fitted_metrics)
           if (!seen.count(std::string(group) + "/" + metric))
             throw InputError(name + ": no row for group '" + group + "', metric '" + metric + "', unit '" + unit + "'");
       return t;
@@ -94,11 +91,11 @@ namespace jointcal
       const auto stats = group_statistics(table);
       GrowthTargets t;
       t.source = file, t.unit = sample_unit;
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         {
-          if (std::find(table.metrics.begin(), table.metrics.end(), GrowthTargets::metrics[k]) == table.metrics.end())
-            throw InputError(file + ": no column '" + GrowthTargets::metrics[k] + "'");
-          const MetricStatistics &s = statistics_of(stats, GrowthTargets::metrics[k]);
+          if (std::find(table.metrics.begin(), table.metrics.end(), fitted_metrics[k]) == table.metrics.end())
+            throw InputError(file + ": no column '" + fitted_metrics[k] + "'");
+          const MetricStatistics &s = statistics_of(stats, fitted_metrics[k]);
           for (const char *group : {"control", "gsk101"})
             {
               std::size_t index = s.groups.size();
@@ -110,7 +107,7 @@ namespace jointcal
               const Summary &x = s.summaries[index];
               if (x.n < 2)
                 throw InputError(file + ": group '" + group + "' has " + std::to_string(x.n) +
-                                 " sample(s) of " + GrowthTargets::metrics[k] + "; a standard error needs 2");
+                                 " sample(s) of " + fitted_metrics[k] + "; a standard error needs 2");
               (std::string(group) == "control" ? t.control : t.gsk101)[k] = {x.n, x.mean, x.se};
             }
         }

@@ -5,6 +5,7 @@
 // configs/growth-targets.csv, the embedded default.
 
 #include "forward/Words.h"
+#include "forward/morphometrics/EpicondyleMetrics.h"
 
 #include <array>
 #include <string>
@@ -32,9 +33,7 @@ namespace jointcal
 
   struct GrowthTargets
   {
-    static constexpr std::size_t n_metrics = 4;
-    static const std::array<std::string, n_metrics> metrics; // lateral/medial epicondyle area and volume
-    std::array<MetricTarget, n_metrics> control, gsk101;
+    std::array<MetricTarget, n_fitted_metrics> control, gsk101; // in the order of fitted_metrics
     std::string source;                   // where they came from
     SampleUnit unit = SampleUnit::limb;   // of the standard errors
   };

@@ -1,5 +1,5 @@
 #include "inverse/indentation/FeResidual.h"
-#include "inverse/InputIdentity.h"
+#include "forward/io/InputIdentity.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "inverse/indentation/IndentationReader.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/CsvCells.h"
+#include "forward/io/CsvCells.h"
 #include "inverse/indentation/CurveColumns.h"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 #include "inverse/indentation/PermeabilityFitOutput.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/AtomicFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/AtomicFile.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/RunOutputs.h"
 
 #include <deal.II/base/hdf5.h>

@@ -2,7 +2,7 @@
 // What a permeability fit leaves behind: the printed report, the HDF5 result (inputs, iterations,
 // estimates, curves, profile) and the JSON summary (DESIGN.md).
 
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 #include "inverse/indentation/PermeabilityFit.h"
 
 #include <cstdio>

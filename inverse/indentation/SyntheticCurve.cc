@@ -1,7 +1,7 @@
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "inverse/sensitivity/HumerusSensitivity.h"
 
 #include "forward/ParameterFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 #include "EmbeddedSensitivityRanges.h"
 #include "inverse/EvaluationPool.h"
 #include "inverse/humerus/ResponseCycles.h"
@@ -50,7 +50,7 @@ namespace jointcal
   {
     std::vector<Observable> o;
     for (const char *group : {"control", "gsk101"})
-      for (const auto &metric : GrowthTargets::metrics)
+      for (const auto &metric : fitted_metrics)
         o.push_back({std::string(group) + "_" + metric, metric.find("area") != std::string::npos ? "R^2" : "R^3"});
     o.push_back({"max_growth_stretch_minus_1", "1"});
     o.push_back({"max_displacement", "um"});

@@ -7,8 +7,8 @@
 // the largest growth ϑ − 1 = S max Δϑ of the control, and its largest surface displacement [µm].
 
 #include "forward/humerus/GrowthResponse.h"
-#include "inverse/humerus/GrowthModel.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/GrowthModel.h"
+#include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/sensitivity/SensitivityScene.h"
 
 #include <memory>

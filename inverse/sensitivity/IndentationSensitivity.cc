@@ -1,7 +1,7 @@
 #include "inverse/sensitivity/IndentationSensitivity.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/InputIdentity.h"
+#include "forward/io/InputIdentity.h"
 #include "EmbeddedSensitivityRanges.h"
 
 #include <cmath>

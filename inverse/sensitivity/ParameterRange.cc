@@ -1,7 +1,7 @@
 #include "inverse/sensitivity/ParameterRange.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/CsvCells.h"
+#include "forward/io/CsvCells.h"
 
 #include <algorithm>
 #include <cmath>

@@ -37,7 +37,7 @@ namespace jointcal
       }
     const HumerusLevelResult &reference = t.levels.back();
     for (auto &l : t.levels)
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         l.largest_difference_se =
           std::max({l.largest_difference_se, std::abs(l.control[k] - reference.control[k]) / targets.control[k].se,
                     std::abs(l.gsk101[k] - reference.gsk101[k]) / targets.gsk101[k].se});

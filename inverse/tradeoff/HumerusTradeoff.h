@@ -5,8 +5,9 @@
 // faithful level computed, absolute and in units of the measured standard errors.
 
 #include "forward/humerus/HumerusCycleScene.h"
-#include "inverse/humerus/GrowthModel.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/GrowthModel.h"
+#include "inverse/humerus/GrowthTargets.h"
+#include "forward/humerus/HumerusConfiguration.h"
 
 #include <string>
 #include <vector>

@@ -6,7 +6,7 @@
 // Usage: jointcal_bench_growth_levels [MESH.inp|''] [level-b evaluations, default 16 + 16] [time step, default 0.01 s]
 #include "forward/humerus/GrownEquilibrium.h"
 #include "inverse/humerus/GrowthFit.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/humerus/ResponseCycles.h"
 
 #include <deal.II/base/mpi.h>
@@ -81,9 +81,9 @@ int main(int argc, char **argv)
       for (const auto &m : models)
         p.push_back(m.predict(kb, km));
       double largest = 0;
-      for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
         {
-          std::printf(" %s control %.4f/%.4f gsk101 %.4f/%.4f;", GrowthTargets::metrics[k].c_str(), p[0].control.metrics[k],
+          std::printf(" %s control %.4f/%.4f gsk101 %.4f/%.4f;", fitted_metrics[k].c_str(), p[0].control.metrics[k],
                       p[1].control.metrics[k], p[0].gsk101.metrics[k], p[1].gsk101.metrics[k]);
           largest = std::max({largest, std::abs(p[0].control.metrics[k] - p[1].control.metrics[k]) / targets.control[k].se,
                               std::abs(p[0].gsk101.metrics[k] - p[1].gsk101.metrics[k]) / targets.gsk101[k].se});

@@ -3,10 +3,10 @@
 #include "forward/ParameterFile.h"
 #include "forward/geometry/AbaqusMesh.h"
 #include "forward/morphometrics/SurfaceInput.h"
-#include "inverse/CsvCells.h"
+#include "forward/io/CsvCells.h"
 #include "inverse/EvaluationJournal.h"
 #include "inverse/humerus/GrowthTargets.h"
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/indentation/CurveMetadataFile.h"
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/sensitivity/ParameterRange.h"
@@ -168,13 +168,13 @@ namespace jointcal
         {
           const GrowthTargets g = read_growth_targets(file, u);
           const std::string unit = word(sample_units(), u);
-          for (std::size_t m = 0; m < GrowthTargets::n_metrics; ++m)
+          for (std::size_t m = 0; m < n_fitted_metrics; ++m)
             for (const auto *t : {&g.control[m], &g.gsk101[m]})
               {
                 if (t->n < 2)
-                  return std::string(unit) + ": " + GrowthTargets::metrics[m] + " from " + std::to_string(t->n) + " samples";
-                for (const std::string &p : {not_finite(GrowthTargets::metrics[m] + " mean", t->mean),
-                                             not_finite(GrowthTargets::metrics[m] + " se", t->se)})
+                  return std::string(unit) + ": " + fitted_metrics[m] + " from " + std::to_string(t->n) + " samples";
+                for (const std::string &p : {not_finite(fitted_metrics[m] + " mean", t->mean),
+                                             not_finite(fitted_metrics[m] + " se", t->se)})
                   if (!p.empty())
                     return std::string(unit) + ": " + p;
               }

@@ -1,7 +1,7 @@
-#include "inverse/humerus/HumerusConfiguration.h"
+#include "forward/humerus/HumerusConfiguration.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/InputIdentity.h"
+#include "forward/io/InputIdentity.h"
 
 namespace jointcal
 {

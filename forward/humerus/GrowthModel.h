@@ -7,13 +7,12 @@
 #include "forward/humerus/GrowthResponse.h"
 #include "forward/humerus/GrowthEpochs.h"
 #include "forward/humerus/GrownEquilibrium.h"
+#include "forward/Words.h"
+#include "forward/humerus/HumerusConfiguration.h"
+#include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceMap.h"
-#include "inverse/humerus/GrowthTargets.h"
-#include "inverse/humerus/HumerusConfiguration.h"
 
 #include <nlohmann/json.hpp>
-
-#include "forward/Words.h"
 
 #include <array>
 #include <map>
@@ -56,7 +55,6 @@ namespace jointcal
     void validate() const;
   };
 
-  using MetricValues = std::array<double, GrowthTargets::n_metrics>; // in GrowthTargets::metrics order
 
   struct ShapePrediction
   {

@@ -1,7 +1,7 @@
-#include "forward/output/FieldOutput.h"
+#include "forward/io/FieldOutput.h"
 
 #include "forward/CellPoints.h"
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>

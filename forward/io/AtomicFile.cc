@@ -1,4 +1,4 @@
-#include "forward/output/AtomicFile.h"
+#include "forward/io/AtomicFile.h"
 
 #include "forward/ParameterFile.h"
 

@@ -1,4 +1,4 @@
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 
 #include <deal.II/base/revision.h>
 

@@ -1,4 +1,4 @@
-#include "forward/output/Hdf5Probe.h"
+#include "forward/io/Hdf5Probe.h"
 
 #include <hdf5.h>
 

@@ -1,5 +1,5 @@
-#include "forward/output/ResultFile.h"
-#include "forward/output/RunRecord.h"
+#include "forward/io/ResultFile.h"
+#include "forward/io/RunRecord.h"
 
 #include <deal.II/base/hdf5.h>
 

@@ -1,6 +1,6 @@
-#include "inverse/CsvCells.h"
+#include "forward/io/CsvCells.h"
 
-#include "forward/ParameterFile.h"
+#include "forward/ParameterFile.h" // parse_number, InputError
 
 #include <cmath>
 #include <sstream>

@@ -1,7 +1,7 @@
-#include "inverse/humerus/GrowthModel.h"
+#include "forward/humerus/GrowthModel.h"
 
 #include "forward/ParameterFile.h"
-#include "inverse/InputIdentity.h"
+#include "forward/io/InputIdentity.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceInput.h"
 
@@ -44,14 +44,7 @@ namespace jointcal
     rotate_half_turn_about_z(points); // FE frame → the aligned frame of the metrics
     ShapePrediction p;
     p.map = surface_map(points, s.map);
-    const EpicondyleMetrics m = epicondyle_metrics(p.map);
-    for (std::size_t k = 0; k < GrowthTargets::n_metrics; ++k)
-      {
-        const std::string &name = GrowthTargets::metrics[k];
-        const bool volume = name.find("_volume") != std::string::npos;
-        const Feature &f = m.feature(name.substr(0, name.rfind('_')));
-        p.metrics[k] = f.found ? (volume ? f.region.volume : f.region.area) : 0.0;
-      }
+    p.metrics = fitted_metric_values(epicondyle_metrics(p.map));
     return p;
   }
 

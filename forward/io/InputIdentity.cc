@@ -1,6 +1,6 @@
-#include "inverse/InputIdentity.h"
+#include "forward/io/InputIdentity.h"
 
-#include "forward/output/RunRecord.h"
+#include "forward/io/RunRecord.h"
 
 namespace jointcal
 {
