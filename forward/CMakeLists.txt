@@ -20,6 +20,7 @@ add_library(jointcal_forward
   humerus/GrowthResponse.cc
   humerus/GrownEquilibrium.cc
   humerus/GrowthEpochs.cc
+  humerus/HumerusLoading.cc
   humerus/HumerusConfiguration.cc
   humerus/GrowthModel.cc
   morphometrics/SurfaceMap.cc

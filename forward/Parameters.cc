@@ -3,6 +3,7 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/SolverParameters.h"
+#include "forward/humerus/HumerusLoading.h"
 
 #include <iomanip>
 #include <sstream>
@@ -205,6 +206,19 @@ namespace jointcal
     }
 
     template <class P, class List>
+    void loading_entries(P &l, List &&list)
+    {
+      list.section("Loading", [&] {
+        for (const auto &p : load_parameters())
+          {
+            std::ostringstream doc;
+            doc << "in [" << p.lower << ", " << p.upper << "]: " << p.reason;
+            list.number(p.entry, p.value(const_cast<HumerusLoading &>(l)), doc.str()); // declared from a const one
+          }
+      });
+    }
+
+    template <class P, class List>
     void solver_entries(P &s, List &&list)
     {
       list.section("Time stepping", [&] {
@@ -258,6 +272,7 @@ namespace jointcal
     MaterialParameters::declare(prm);
     GrowthParameters::declare(prm);
     SolverParameters::declare(prm);
+    HumerusLoading::declare(prm); // a humerus configuration is a valid file too
     parse_parameter_file(prm, file);
     MaterialParameters m;
     try
@@ -296,6 +311,17 @@ namespace jointcal
   {
     require_nonnegative("Growth/biological rate [1/s]", biological_rate);
     require_nonnegative("Growth/mechanical rate [1/(kPa s)]", mechanical_rate);
+  }
+
+  void HumerusLoading::declare(ParameterHandler &prm, const HumerusLoading &d)
+  {
+    loading_entries(d, Declaring(prm));
+  }
+
+  void HumerusLoading::parse(ParameterHandler &prm)
+  {
+    loading_entries(*this, Reading(prm));
+    validate();
   }
 
   void SolverParameters::declare(ParameterHandler &prm, const SolverParameters &d)

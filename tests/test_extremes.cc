@@ -194,7 +194,7 @@ namespace
   Outcome overload(double factor)
   {
     HumerusCycleParameters p = real_coarse();
-    p.q_max_kPa *= factor, p.q_min_kPa *= factor;
+    p.loading.q_max_kPa *= factor, p.loading.q_min_kPa *= factor;
     SolverParameters s = cycle_solver(p);
     s.max_cutbacks = 4;
     run_humerus_cycle(p, MaterialParameters{}, pressure_growth(), s);
@@ -205,7 +205,7 @@ namespace
   Outcome uniform_growth_to(double theta)
   {
     HumerusCycleParameters p = real_coarse(20);
-    p.q_max_kPa = p.q_min_kPa = 0;
+    p.loading.q_max_kPa = p.loading.q_min_kPa = 0;
     GrowthParameters g;
     g.law = GrowthLawKind::constant;
     g.biological_rate = (theta - 1) / (19 * p.time_step_s); // 19 growing steps

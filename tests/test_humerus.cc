@@ -80,7 +80,7 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
     {
       HumerusCycleParameters p = coarse_mesh();
       p.supports = supports;
-      p.q_max_kPa = p.q_min_kPa = 0;
+      p.loading.q_max_kPa = p.loading.q_min_kPa = 0;
       p.load_end_s = 0.05; // 5 steps, 4 of them growing, then one no-load step
       MaterialParameters m;
       GrowthParameters g;

@@ -111,6 +111,7 @@ TEST(Parameters, ShippedPaperConfigurationParses)
   MaterialParameters::declare(prm);
   GrowthParameters::declare(prm);
   SolverParameters::declare(prm);
+  HumerusLoading::declare(prm);
   parse_parameter_file(prm, JOINTCAL_SOURCE_DIR "/configs/paper.prm");
   MaterialParameters m;
   m.parse(prm);
@@ -118,6 +119,48 @@ TEST(Parameters, ShippedPaperConfigurationParses)
   g.parse(prm);
   EXPECT_NEAR(m.poisson_ratio(), 0.490196, 1e-6);
   EXPECT_EQ(g.law, GrowthLawKind::pressure);
+  HumerusLoading l;
+  l.parse(prm);
+  const HumerusLoading scene; // MODEL.md scene 1
+  for (const auto &p : load_parameters())
+    EXPECT_EQ(p.of(l), p.of(scene)) << p.name;
+}
+
+// The joint loading is set in a file's section Loading, checked there by name, and bounded as a
+// fit's free parameter by its anatomical range.
+TEST(Parameters, LoadingIsSetInAFileAndBoundedByAnatomy)
+{
+  const std::string file = testing::TempDir() + "jointcal-loading.prm";
+  std::ofstream(file) << "subsection Loading\n  set radius azimuth start [deg] = 290\n  set q min [kPa] = -30\nend\n";
+  const HumerusConfiguration c = read_humerus_configuration(file);
+  EXPECT_EQ(c.loading.radius_patch.azimuth_start_deg, 290.0);
+  EXPECT_EQ(c.loading.q_min_kPa, -30.0);
+  EXPECT_EQ(c.loading.radius_patch.azimuth_end_deg, 190.0); // not set: the scene's
+  const std::string bad = testing::TempDir() + "jointcal-loading-bad.prm";
+  std::ofstream(bad) << "subsection Loading\n  set q max [kPa] = 5\nend\n";
+  try
+    {
+      read_humerus_configuration(bad);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), bad + ": parameter 'Loading/q max [kPa]' = 5 must be compressive (<= 0 kPa)");
+    }
+  const LoadParameter &azimuth = load_parameter("radius_azimuth_start");
+  EXPECT_NO_THROW(check_within_anatomy(azimuth, 290));
+  try
+    {
+      check_within_anatomy(azimuth, 110);
+      FAIL();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), "load parameter 'radius_azimuth_start' = 110 is outside its range [180, 360]: "
+                                       "the radial head articulates on the lateral (radius) half of the distal "
+                                       "humerus, azimuth 180-360 deg in the FE frame");
+    }
+  EXPECT_THROW(load_parameter("elbow_angle"), InputError);
 }
 
 // A parameter file changes only what it sets: the humerus commands' own defaults (pressure-driven

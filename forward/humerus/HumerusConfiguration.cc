@@ -21,6 +21,7 @@ namespace jointcal
     MaterialParameters::declare(prm, defaults.material);
     GrowthParameters::declare(prm, defaults.growth);
     SolverParameters::declare(prm, defaults.solver);
+    HumerusLoading::declare(prm, defaults.loading);
     if (!config.empty())
       parse_parameter_file(prm, config);
     HumerusConfiguration c;
@@ -29,6 +30,7 @@ namespace jointcal
         c.material.parse(prm);
         c.growth.parse(prm);
         c.solver.parse(prm);
+        c.loading.parse(prm);
       }
     catch (const InputError &e) // a value out of range: name the file too
       {

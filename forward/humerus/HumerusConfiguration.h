@@ -5,6 +5,7 @@
 #include "forward/GrowthParameters.h"
 #include "forward/MaterialParameters.h"
 #include "forward/SolverParameters.h"
+#include "forward/humerus/HumerusLoading.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@ namespace jointcal
     MaterialParameters material;
     GrowthParameters growth;
     SolverParameters solver;
+    HumerusLoading loading; // the commands put it into the scene (whose identity carries it)
   };
 
   // The humerus commands' defaults: the paper's parameters, pressure-driven growth, fixed steps and
@@ -25,6 +27,7 @@ namespace jointcal
   // The defaults with what the parameter file CONFIG sets on top (empty: the defaults alone).
   HumerusConfiguration read_humerus_configuration(const std::string &config);
 
-  // Every value of the configuration that changes a result, for a journal's identity.
+  // Every value of the configuration that changes a result, for a journal's identity, but the
+  // loading, which the scene's identity holds.
   nlohmann::json identity(const HumerusConfiguration &c);
 } // namespace jointcal

@@ -130,7 +130,7 @@ namespace jointcal
       if (v[2] > tip[2])
         tip = v;
     r.tracked_points.push_back(tip);
-    for (const ContactPatch *patch : {&p.radius_patch, &p.ulna_patch})
+    for (const ContactPatch *patch : {&p.loading.radius_patch, &p.loading.ulna_patch})
       {
         const Tensor<1, 3> c = scene.patch_centre(*patch, 0.0);
         double best = -2;

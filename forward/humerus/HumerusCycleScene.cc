@@ -19,10 +19,7 @@ namespace jointcal
       throw InputError("parameter 'Humerus/Cycles' = 0 must be at least 1");
     require_positive("Humerus/Load end [s]", load_end_s);
     require_positive("Humerus/Time step [s]", time_step_s);
-    if (!(q_max_kPa <= 0 && q_min_kPa <= 0))
-      throw InputError("parameters 'Humerus/q max', 'q min' must be compressive (<= 0 kPa)");
-    for (const ContactPatch *c : {&radius_patch, &ulna_patch})
-      require_positive("Humerus/patch angular radius [rad]", c->angular_radius);
+    loading.validate();
   }
 
   HumerusCycleScene::HumerusCycleScene(const HumerusCycleParameters &p) : p_(p) { p_.validate(); }
@@ -112,7 +109,7 @@ namespace jointcal
   double HumerusCycleScene::intensity(const double t) const
   {
     const double phase = 2 * M_PI * p_.cycles * t / p_.load_end_s;
-    return p_.q_min_kPa + (p_.q_max_kPa - p_.q_min_kPa) * (1 + std::cos(phase)) / 2;
+    return p_.loading.q_min_kPa + (p_.loading.q_max_kPa - p_.loading.q_min_kPa) * (1 + std::cos(phase)) / 2;
   }
 
   Tensor<1, 3> HumerusCycleScene::patch_centre(const ContactPatch &patch, const double t) const
@@ -140,7 +137,7 @@ namespace jointcal
     if (norm == 0)
       return {};
     double g = 0; // Σ of the patch profiles cos(π d/(2ρ)), d the great-circle distance to the centre
-    for (const ContactPatch *patch : {&p_.radius_patch, &p_.ulna_patch})
+    for (const ContactPatch *patch : {&p_.loading.radius_patch, &p_.loading.ulna_patch})
       {
         const double d = std::acos(std::max(-1.0, std::min(1.0, patch_centre(*patch, t) * X / norm)));
         if (d <= patch->angular_radius)

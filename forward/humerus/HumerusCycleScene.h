@@ -12,6 +12,7 @@
 
 #include "forward/Scene.h"
 #include "forward/Words.h"
+#include "forward/humerus/HumerusLoading.h"
 
 #include <deal.II/base/point.h>
 
@@ -24,13 +25,6 @@ namespace jointcal
   {
     constexpr dealii::types::boundary_id bottom = 0, shaft = 1, head = 2; // bottom: the proximal cut
   }
-
-  struct ContactPatch
-  {
-    double polar_start_deg, polar_end_deg;     // φ from +z
-    double azimuth_start_deg, azimuth_end_deg; // θ from +x
-    double angular_radius;                     // ρ [rad]
-  };
 
   enum class HumerusSupports
   {
@@ -67,9 +61,7 @@ namespace jointcal
     double load_end_s = 1.0;          // T
     double time_step_s = 0.01;
     unsigned int unload_steps = 1;    // no-load steps after T
-    double q_max_kPa = -10, q_min_kPa = -20; // q(t) between them; q_min at peak flexion
-    ContactPatch radius_patch{60, 100, 195, 190, 0.4};
-    ContactPatch ulna_patch{45, 55, 95, 120, 0.1};
+    HumerusLoading loading;           // the contact patches and q(t); a .prm's section Loading
     HumerusSupports supports = HumerusSupports::averaged;
     double support_offset_um = 20;    // pinned: the anti-rotation vertex is at least this far (unscaled) from the axis
     std::vector<dealii::Point<3>> vertices; // non-empty: the mesh's vertices moved here (a grown shape) [µm]

@@ -66,6 +66,7 @@ namespace jointcal
                                                     : read_growth_targets(s.targets, s.se_unit);
 
     HumerusConfiguration c = read_humerus_configuration(s.config);
+    s.scene.loading = c.loading;
     if (!c.growth.mechanical())
       throw InputError("Growth/law: the fit needs a mechanical stimulus ('pressure' or 'seepage divergence'), not '" +
                        word(growth_laws(), c.growth.law) + "'");

@@ -95,6 +95,7 @@ namespace jointcal
     {
       require_writable({{"--output", s.output}, {"--vtu", s.vtu}, {"--surface-vtk", s.surface_vtk}});
       HumerusConfiguration c = read_humerus_configuration(s.config);
+      s.scene.loading = c.loading;
       const MaterialParameters &m = c.material;
       GrowthParameters &g = c.growth;
       SolverParameters &sp = c.solver;

@@ -56,6 +56,7 @@ namespace jointcal
       s.model.validate();
       HumerusConfiguration c = read_humerus_configuration(s.config);
       c.solver.time_step = s.scene.time_step_s;
+      s.scene.loading = c.loading;
       double kb = c.growth.biological_rate, km = c.growth.mechanical_rate;
       if (!s.fit.empty())
         std::tie(kb, km) = rates_from(s.fit);

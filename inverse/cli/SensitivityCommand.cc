@@ -58,6 +58,7 @@ namespace jointcal
         throw InputError("Growth/law: the humerus scene needs a mechanical stimulus ('pressure' or 'seepage "
                          "divergence'), not '" + word(growth_laws(), c.growth.law) + "'");
       c.solver.time_step = s.humerus.time_step_s;
+      s.humerus.loading = c.loading;
       for (const double rate : {s.reference_kb, s.reference_km})
         if (!(rate > 0) || !std::isfinite(rate))
           throw InputError("options --reference-kb/--reference-km: the response cycles need positive rates");

@@ -63,10 +63,10 @@ namespace jointcal
     l.material.initial_permeability = value_or(p, "K0", l.material.initial_permeability);
     l.material.shear_modulus = value_or(p, "mu", l.material.shear_modulus);
     l.material.lame_lambda = value_or(p, "lambda", l.material.lame_lambda);
-    l.scene.q_min_kPa = value_or(p, "q_min", l.scene.q_min_kPa);
-    l.scene.q_max_kPa = value_or(p, "q_max", l.scene.q_max_kPa);
-    l.scene.radius_patch.angular_radius = value_or(p, "radius_patch_radius", l.scene.radius_patch.angular_radius);
-    l.scene.ulna_patch.angular_radius = value_or(p, "ulna_patch_radius", l.scene.ulna_patch.angular_radius);
+    l.scene.loading.q_min_kPa = value_or(p, "q_min", l.scene.loading.q_min_kPa);
+    l.scene.loading.q_max_kPa = value_or(p, "q_max", l.scene.loading.q_max_kPa);
+    l.scene.loading.radius_patch.angular_radius = value_or(p, "radius_patch_radius", l.scene.loading.radius_patch.angular_radius);
+    l.scene.loading.ulna_patch.angular_radius = value_or(p, "ulna_patch_radius", l.scene.loading.ulna_patch.angular_radius);
     return l;
   }
 
@@ -74,8 +74,8 @@ namespace jointcal
   {
     const Loading l = loading(p);
     const auto &m = l.material;
-    return nlohmann::json({m.initial_permeability, m.shear_modulus, m.lame_lambda, l.scene.q_min_kPa, l.scene.q_max_kPa,
-                           l.scene.radius_patch.angular_radius, l.scene.ulna_patch.angular_radius})
+    return nlohmann::json({m.initial_permeability, m.shear_modulus, m.lame_lambda, l.scene.loading.q_min_kPa, l.scene.loading.q_max_kPa,
+                           l.scene.loading.radius_patch.angular_radius, l.scene.loading.ulna_patch.angular_radius})
       .dump();
   }
 

@@ -1,0 +1,95 @@
+#include "forward/humerus/HumerusLoading.h"
+
+#include "forward/ParameterFile.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace jointcal
+{
+  namespace
+  {
+    const std::string radius_side = "the radial head articulates on the lateral (radius) half of the distal humerus, "
+                                    "azimuth 180-360 deg in the FE frame";
+    const std::string ulna_side = "the ulna articulates on the medial half of the distal humerus, azimuth 0-180 deg "
+                                  "in the FE frame";
+    const std::string joint_surface = "a patch presses on the articular surface: the distal cap (polar angle up to "
+                                      "90 deg) and the rim just below it, not the shaft";
+    const std::string contact_size = "one articulation's contact: wider than a point (0.02 rad, 2 um on the 100 um "
+                                     "cap), at most 0.8 rad (46 deg), less than the condyle it sits on";
+    const std::string pressure = "a contact presses (q <= 0) with at most 100 kPa, five times the scene's peak of "
+                                 "20 kPa; no measurement of the larval elbow bounds it closer";
+  } // namespace
+
+  const std::vector<LoadParameter> &load_parameters()
+  {
+    static const std::vector<LoadParameter> parameters{
+      {"radius_polar_start", "radius polar start [deg]", 0, 120, joint_surface,
+       [](HumerusLoading &l) -> double & { return l.radius_patch.polar_start_deg; }},
+      {"radius_polar_end", "radius polar end [deg]", 0, 120, joint_surface,
+       [](HumerusLoading &l) -> double & { return l.radius_patch.polar_end_deg; }},
+      {"radius_azimuth_start", "radius azimuth start [deg]", 180, 360, radius_side,
+       [](HumerusLoading &l) -> double & { return l.radius_patch.azimuth_start_deg; }},
+      {"radius_azimuth_end", "radius azimuth end [deg]", 180, 360, radius_side,
+       [](HumerusLoading &l) -> double & { return l.radius_patch.azimuth_end_deg; }},
+      {"radius_patch_radius", "radius angular radius [rad]", 0.02, 0.8, contact_size,
+       [](HumerusLoading &l) -> double & { return l.radius_patch.angular_radius; }},
+      {"ulna_polar_start", "ulna polar start [deg]", 0, 120, joint_surface,
+       [](HumerusLoading &l) -> double & { return l.ulna_patch.polar_start_deg; }},
+      {"ulna_polar_end", "ulna polar end [deg]", 0, 120, joint_surface,
+       [](HumerusLoading &l) -> double & { return l.ulna_patch.polar_end_deg; }},
+      {"ulna_azimuth_start", "ulna azimuth start [deg]", 0, 180, ulna_side,
+       [](HumerusLoading &l) -> double & { return l.ulna_patch.azimuth_start_deg; }},
+      {"ulna_azimuth_end", "ulna azimuth end [deg]", 0, 180, ulna_side,
+       [](HumerusLoading &l) -> double & { return l.ulna_patch.azimuth_end_deg; }},
+      {"ulna_patch_radius", "ulna angular radius [rad]", 0.02, 0.8, contact_size,
+       [](HumerusLoading &l) -> double & { return l.ulna_patch.angular_radius; }},
+      {"q_max", "q max [kPa]", -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_max_kPa; }},
+      {"q_min", "q min [kPa]", -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_min_kPa; }}};
+    return parameters;
+  }
+
+  const LoadParameter &load_parameter(const std::string &name)
+  {
+    std::string known;
+    for (const auto &p : load_parameters())
+      {
+        if (p.name == name)
+          return p;
+        known += (known.empty() ? "" : ", ") + p.name;
+      }
+    throw InputError("unknown load parameter '" + name + "' (known: " + known + ")");
+  }
+
+  void check_within_anatomy(const LoadParameter &p, const double v)
+  {
+    if (v >= p.lower && v <= p.upper)
+      return;
+    std::ostringstream s;
+    s << "load parameter '" << p.name << "' = " << v << " is outside its range [" << p.lower << ", " << p.upper
+      << "]: " << p.reason;
+    throw InputError(s.str());
+  }
+
+  void HumerusLoading::validate() const
+  {
+    for (const auto &p : load_parameters())
+      {
+        const double v = p.of(*this);
+        const bool pressure = p.name == "q_max" || p.name == "q_min", radius = p.entry.find("[rad]") != std::string::npos;
+        std::string rule;
+        if (!std::isfinite(v))
+          rule = "must be finite";
+        else if (pressure && v > 0)
+          rule = "must be compressive (<= 0 kPa)";
+        else if (radius && !(v > 0 && v <= M_PI / 2))
+          rule = "must lie in (0, pi/2]";
+        if (!rule.empty())
+          {
+            std::ostringstream s;
+            s << "parameter 'Loading/" << p.entry << "' = " << v << " " << rule;
+            throw InputError(s.str());
+          }
+      }
+  }
+} // namespace jointcal

@@ -1,0 +1,55 @@
+#pragma once
+// The joint loading of the humerus scene (MODEL.md scene 1): two contact patches that sweep along
+// great circles of the head, pressing with an intensity between q_max and q_min. Every value can be
+// set in a .prm file (section `Loading`); each has the range that anatomy allows, with its reason,
+// which bounds it as a free parameter of a fit (a forward run may go beyond it, e.g. to test the
+// solver at extreme loads).
+// Angles are in the mesh's FE frame: polar angle φ from +z (distal), azimuth θ from +x. The radius
+// side (lateral: +y of the aligned frame of MORPHOMETRICS.md, which is the FE frame turned 180°
+// about z) lies at θ = 180°…360°, the ulna side (medial) at θ = 0°…180°.
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace jointcal
+{
+  struct ContactPatch
+  {
+    double polar_start_deg, polar_end_deg;     // φ from +z
+    double azimuth_start_deg, azimuth_end_deg; // θ from +x
+    double angular_radius;                     // ρ [rad]
+  };
+
+  struct HumerusLoading
+  {
+    double q_max_kPa = -10, q_min_kPa = -20; // q(t) between them; q_min at peak flexion
+    ContactPatch radius_patch{60, 100, 195, 190, 0.4};
+    ContactPatch ulna_patch{45, 55, 95, 120, 0.1};
+
+    // The section `Loading` with `defaults` as its defaults.
+    static void declare(dealii::ParameterHandler &prm, const HumerusLoading &defaults);
+    static void declare(dealii::ParameterHandler &prm) { declare(prm, HumerusLoading()); }
+    void parse(dealii::ParameterHandler &prm);
+    // A loading the scene can apply: q <= 0 (a contact presses), finite angles, angular radii in
+    // (0, π/2]; InputError naming the parameter.
+    void validate() const;
+  };
+
+  // One load parameter: its name (as fits and sensitivity ranges write it), its entry in the .prm
+  // section `Loading` (with its unit), the range anatomy allows and why, and where it is held.
+  struct LoadParameter
+  {
+    std::string name, entry;
+    double lower, upper;
+    std::string reason;
+    double &(*value)(HumerusLoading &);
+    double of(const HumerusLoading &l) const { return value(const_cast<HumerusLoading &>(l)); }
+  };
+  const std::vector<LoadParameter> &load_parameters();
+  // The parameter of that name; InputError listing the names when there is none.
+  const LoadParameter &load_parameter(const std::string &name);
+  // InputError "load parameter 'NAME' = V is outside its range [LO, HI]: REASON" unless lower <= v <= upper.
+  void check_within_anatomy(const LoadParameter &p, double v);
+} // namespace jointcal
