@@ -10,7 +10,8 @@ namespace jointcal
   ProfileLikelihood profile_likelihood(std::vector<double> x_values, std::vector<double> objective, const double minimum,
                                        const double rise, const ProfileCrossing &crossing)
   {
-    ProfileLikelihood p{std::move(x_values), std::move(objective)};
+    ProfileLikelihood p;
+    p.x = std::move(x_values), p.objective = std::move(objective);
     if (p.x.empty())
       return p;
     const auto &x = p.x, &y = p.objective;
