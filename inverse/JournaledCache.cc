@@ -24,13 +24,11 @@ namespace jointcal
 
   std::string JournaledCache::key_of(const nlohmann::json &record) const
   {
+    if (!has_key(record))
+      throw std::logic_error("a journal record without its key fields");
     nlohmann::json key = nlohmann::json::object();
     for (const auto &f : key_fields_)
-      {
-        if (!record.contains(f))
-          throw std::logic_error("a journal record without its key field '" + f + "'");
-        key[f] = record.at(f);
-      }
+      key[f] = record.at(f);
     return key.dump(); // doubles are written to round-trip, so a key read back matches its original
   }
 

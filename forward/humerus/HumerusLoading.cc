@@ -24,28 +24,28 @@ namespace jointcal
   const std::vector<LoadParameter> &load_parameters()
   {
     static const std::vector<LoadParameter> parameters{
-      {"radius_polar_start", "radius polar start [deg]", 0, 120, joint_surface,
+      {"radius_polar_start", "radius polar start [deg]", LoadParameter::Kind::angle, 0, 120, joint_surface,
        [](HumerusLoading &l) -> double & { return l.radius_patch.polar_start_deg; }},
-      {"radius_polar_end", "radius polar end [deg]", 0, 120, joint_surface,
+      {"radius_polar_end", "radius polar end [deg]", LoadParameter::Kind::angle, 0, 120, joint_surface,
        [](HumerusLoading &l) -> double & { return l.radius_patch.polar_end_deg; }},
-      {"radius_azimuth_start", "radius azimuth start [deg]", 180, 360, radius_side,
+      {"radius_azimuth_start", "radius azimuth start [deg]", LoadParameter::Kind::angle, 180, 360, radius_side,
        [](HumerusLoading &l) -> double & { return l.radius_patch.azimuth_start_deg; }},
-      {"radius_azimuth_end", "radius azimuth end [deg]", 180, 360, radius_side,
+      {"radius_azimuth_end", "radius azimuth end [deg]", LoadParameter::Kind::angle, 180, 360, radius_side,
        [](HumerusLoading &l) -> double & { return l.radius_patch.azimuth_end_deg; }},
-      {"radius_patch_radius", "radius angular radius [rad]", 0.02, 0.8, contact_size,
+      {"radius_patch_radius", "radius angular radius [rad]", LoadParameter::Kind::angular_radius, 0.02, 0.8, contact_size,
        [](HumerusLoading &l) -> double & { return l.radius_patch.angular_radius; }},
-      {"ulna_polar_start", "ulna polar start [deg]", 0, 120, joint_surface,
+      {"ulna_polar_start", "ulna polar start [deg]", LoadParameter::Kind::angle, 0, 120, joint_surface,
        [](HumerusLoading &l) -> double & { return l.ulna_patch.polar_start_deg; }},
-      {"ulna_polar_end", "ulna polar end [deg]", 0, 120, joint_surface,
+      {"ulna_polar_end", "ulna polar end [deg]", LoadParameter::Kind::angle, 0, 120, joint_surface,
        [](HumerusLoading &l) -> double & { return l.ulna_patch.polar_end_deg; }},
-      {"ulna_azimuth_start", "ulna azimuth start [deg]", 0, 180, ulna_side,
+      {"ulna_azimuth_start", "ulna azimuth start [deg]", LoadParameter::Kind::angle, 0, 180, ulna_side,
        [](HumerusLoading &l) -> double & { return l.ulna_patch.azimuth_start_deg; }},
-      {"ulna_azimuth_end", "ulna azimuth end [deg]", 0, 180, ulna_side,
+      {"ulna_azimuth_end", "ulna azimuth end [deg]", LoadParameter::Kind::angle, 0, 180, ulna_side,
        [](HumerusLoading &l) -> double & { return l.ulna_patch.azimuth_end_deg; }},
-      {"ulna_patch_radius", "ulna angular radius [rad]", 0.02, 0.8, contact_size,
+      {"ulna_patch_radius", "ulna angular radius [rad]", LoadParameter::Kind::angular_radius, 0.02, 0.8, contact_size,
        [](HumerusLoading &l) -> double & { return l.ulna_patch.angular_radius; }},
-      {"q_max", "q max [kPa]", -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_max_kPa; }},
-      {"q_min", "q min [kPa]", -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_min_kPa; }}};
+      {"q_max", "q max [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_max_kPa; }},
+      {"q_min", "q min [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_min_kPa; }}};
     return parameters;
   }
 
@@ -76,13 +76,12 @@ namespace jointcal
     for (const auto &p : load_parameters())
       {
         const double v = p.of(*this);
-        const bool pressure = p.name == "q_max" || p.name == "q_min", radius = p.entry.find("[rad]") != std::string::npos;
         std::string rule;
         if (!std::isfinite(v))
           rule = "must be finite";
-        else if (pressure && v > 0)
+        else if (p.kind == LoadParameter::Kind::pressure && v > 0)
           rule = "must be compressive (<= 0 kPa)";
-        else if (radius && !(v > 0 && v <= M_PI / 2))
+        else if (p.kind == LoadParameter::Kind::angular_radius && !(v > 0 && v <= M_PI / 2))
           rule = "must lie in (0, pi/2]";
         if (!rule.empty())
           {

@@ -41,7 +41,14 @@ namespace jointcal
   // section `Loading` (with its unit), the range anatomy allows and why, and where it is held.
   struct LoadParameter
   {
+    enum class Kind
+    {
+      angle,          // [deg]
+      angular_radius, // [rad], in (0, π/2]
+      pressure        // [kPa], <= 0
+    };
     std::string name, entry;
+    Kind kind;
     double lower, upper;
     std::string reason;
     double &(*value)(HumerusLoading &);

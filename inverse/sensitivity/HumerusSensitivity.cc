@@ -63,10 +63,8 @@ namespace jointcal
     l.material.initial_permeability = value_or(p, "K0", l.material.initial_permeability);
     l.material.shear_modulus = value_or(p, "mu", l.material.shear_modulus);
     l.material.lame_lambda = value_or(p, "lambda", l.material.lame_lambda);
-    l.scene.loading.q_min_kPa = value_or(p, "q_min", l.scene.loading.q_min_kPa);
-    l.scene.loading.q_max_kPa = value_or(p, "q_max", l.scene.loading.q_max_kPa);
-    l.scene.loading.radius_patch.angular_radius = value_or(p, "radius_patch_radius", l.scene.loading.radius_patch.angular_radius);
-    l.scene.loading.ulna_patch.angular_radius = value_or(p, "ulna_patch_radius", l.scene.loading.ulna_patch.angular_radius);
+    for (const LoadParameter &q : load_parameters()) // the ranges name only those of loading_parameters
+      q.value(l.scene.loading) = value_or(p, q.name, q.of(l.scene.loading));
     return l;
   }
 
