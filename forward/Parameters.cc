@@ -210,11 +210,12 @@ namespace jointcal
     {
       list.section("Loading", [&] {
         for (const auto &p : load_parameters())
-          {
-            std::ostringstream doc;
-            doc << "in [" << p.lower << ", " << p.upper << "]: " << p.reason;
-            list.number(p.entry, p.value(const_cast<HumerusLoading &>(l)), doc.str()); // declared from a const one
-          }
+          if (p.in_file())
+            {
+              std::ostringstream doc;
+              doc << "in [" << p.lower << ", " << p.upper << "]: " << p.reason;
+              list.number(p.entry, p.value(const_cast<HumerusLoading &>(l)), doc.str()); // declared from a const one
+            }
       });
     }
 

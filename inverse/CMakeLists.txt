@@ -22,6 +22,9 @@ add_library(jointcal_inverse
   indentation/FeResidual.cc
   indentation/PermeabilityFitOutput.cc
   humerus/GrowthTargets.cc
+  humerus/MeanMaps.cc
+  humerus/LoadFit.cc
+  humerus/LoadFitOutput.cc
   humerus/ResponseCycles.cc
   humerus/GrowthObjective.cc
   humerus/GrowthFit.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <sstream>
 #include <tuple>
 #include <utility>
 
@@ -64,5 +65,29 @@ namespace jointcal
                   height > 100 ? "unimodal near its minimum; far from it" : "not unimodal:", name.c_str(), x[low], height,
                   unit_name.c_str());
     return text;
+  }
+
+  std::string describe_profile_set(const std::string &name, const std::string &unit, const ProfileLikelihood &i,
+                                   const std::function<double(double)> &value, const std::string &width)
+  {
+    const auto v = [&](double x) { return value ? value(x) : x; };
+    std::ostringstream s;
+    s.precision(3);
+    if (i.open_below && i.open_above)
+      s << name << " is not identified: chi2 stays within 3.84 of its minimum over the whole range searched ("
+        << v(i.lower()) << " to " << v(i.upper()) << " " << unit << ")";
+    else if (i.open_below)
+      s << name << " has only an upper bound: " << name << " < " << v(i.upper()) << " " << unit
+        << " (95 % profile; the profile is flat down to the lower bound " << v(i.lower()) << ")";
+    else if (i.open_above)
+      s << name << " has only a lower bound: " << name << " > " << v(i.lower()) << " " << unit
+        << " (95 % profile; the profile is flat up to the upper bound " << v(i.upper()) << ")";
+    else
+      {
+        s << name << " is identified: 95 % profile interval [" << v(i.lower()) << ", " << v(i.upper()) << "] " << unit;
+        if (!width.empty())
+          s << " (" << i.upper() - i.lower() << " " << width << ")";
+      }
+    return s.str();
   }
 } // namespace jointcal

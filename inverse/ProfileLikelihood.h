@@ -32,6 +32,13 @@ namespace jointcal
     std::string shape(const std::string &name, double unit, const std::string &unit_name) const;
   };
 
+  // What the set says of parameter `name` [unit]: "is identified: 95 % profile interval [a, b] unit",
+  // "has only an upper (lower) bound", or "is not identified"; value maps x to the parameter (e.g.
+  // 10^x of a log10 profile; empty: x itself) and `width` names the interval's width in x (e.g.
+  // "decades"; empty: none).
+  std::string describe_profile_set(const std::string &name, const std::string &unit, const ProfileLikelihood &set,
+                                   const std::function<double(double)> &value = {}, const std::string &width = "");
+
   // Where the profile crosses the threshold between point `inside` (below it) and point `outside`.
   using ProfileCrossing = std::function<double(std::size_t inside, std::size_t outside, double threshold)>;
 

@@ -2,7 +2,9 @@
 """The report of `jointcal fit-growth`: the figure (the chi2 map over (k_b, k_m) with every
 evaluation, the profiles of chi2 along each parameter, predicted against measured metrics, the
 predicted surface maps at the estimate beside the measured mean maps when the fit was given them),
-the estimates with their profile intervals, the chi2 terms and what the data determine.
+the estimates with their profile intervals, the chi2 terms and what the data determine. A fit with
+free load parameters adds the profile of chi2 along each and the predicted (configured and fitted
+loading) and measured control maps with both loadings' patch paths drawn on them.
 Usage: growth_fit.py RESULT.h5 OUT.png"""
 import matplotlib.pyplot as plt
 import numpy as np
@@ -77,7 +79,66 @@ def figures(f):
             draw_map(fig.add_subplot(rows, 3, 7 + k), measured[group][()], f"measured mean {group}")
     fig.colorbar(im, ax=fig.axes[-1], label="h")
     fig.tight_layout()
-    return [("The chi2 map, the profiles, the metrics and the surface maps at the estimate", fig)]
+    out = [("The chi2 map, the profiles, the metrics and the surface maps at the estimate", fig)]
+    if "loading" in f:
+        out.append(("The joint loading: chi2 along each free load parameter, and the maps with both loadings' "
+                    "contact patch paths (dashed: configured, solid: fitted)", loading_figure(f, measured)))
+    return out
+
+
+def patch_path(values, names, side):
+    """The path of a patch's centre in map coordinates: the great circle from its start to its end
+    (FE frame: polar angle from +z, azimuth from +x), turned into the aligned frame (azimuth - 180 deg)
+    and unwrapped as MORPHOMETRICS.md step 6, the head taken as the map's hemisphere."""
+    v = dict(zip(names, values))
+    ends = []
+    for end in ("start", "end"):
+        phi, theta = np.radians(v[f"{side}_polar_{end}"]), np.radians(v[f"{side}_azimuth_{end}"] - 180)
+        ends.append(np.array([np.sin(phi) * np.cos(theta), np.sin(phi) * np.sin(theta), np.cos(phi)]))
+    omega = np.arccos(np.clip(ends[0] @ ends[1], -1, 1))
+    t = np.linspace(0, 1, 30)
+    points = np.array([ends[0] if omega < 1e-9 else
+                       (np.sin((1 - s) * omega) * ends[0] + np.sin(s * omega) * ends[1]) / np.sin(omega) for s in t])
+    azimuth = np.degrees(np.arctan2(points[:, 1], points[:, 0]))
+    z = points[:, 2]
+    y = np.where(z >= 0, 3.0 + np.arcsin(np.clip(z, -1, 1)), 3.0 + z)  # cap: elevation; below it: shaft height
+    return azimuth, y
+
+
+def loading_figure(f, measured):
+    g = f["loading"]
+    free = text(g.attrs["free"]).split(",")
+    units = text(g.attrs["units"]).split(",")
+    names = text(g.attrs["loading_names"]).split(",")
+    fig = plt.figure(figsize=(15, 9))
+    ax = fig.add_subplot(2, 2, 1)
+    values = g["evaluations/values"][()].reshape(-1, len(free))
+    chi2 = g["evaluations/chi2"][()]
+    for k, (name, unit) in enumerate(zip(free, units)):
+        ax.plot(values[:, k], chi2, ".", color=f"C{k}", ms=4, label=f"{name} [{unit}]: every loading")
+        if f"profile_{name}" in g:
+            p = g[f"profile_{name}"]
+            ax.plot(p["values"][()], p["chi2"][()], "o-", color=f"C{k}", ms=3, label=f"{name}: profile")
+    ax.axhline(g.attrs["fitted_chi2"] + 3.84, color="grey", ls="--", lw=0.8, label="95 % (min + 3.84)")
+    ax.set(xlabel="load parameter value", ylabel="chi2 (rates fitted at each loading)", yscale="log",
+           title=f"load search: chi2 {g.attrs['configured_chi2']:.4g} (configured) -> {g.attrs['fitted_chi2']:.4g}")
+    ax.legend(fontsize=7)
+    maps = [(g["configured_maps/control"][()], "predicted control, configured loading"),
+            (f["predicted_maps/control"][()], "predicted control, fitted loading")]
+    if measured is not None:
+        maps.append((measured["control"][()], "measured mean control"))
+    for k, (h, title) in enumerate(maps):
+        ax = fig.add_subplot(2, 2, 2 + k)
+        im = draw_map(ax, h, title)
+        for loading, style in (("configured_loading", "--"), ("fitted_loading", "-")):
+            for side, colour in (("radius", "k"), ("ulna", "m")):
+                a, y = patch_path(g[loading][()], names, side)
+                ax.plot(a, y, style, color=colour, lw=1.5)
+                ax.plot(a[-1], y[-1], "o", color=colour, ms=3)
+        ax.set_ylim(0, 3.0 + np.pi / 2)
+    fig.colorbar(im, ax=fig.axes[-1], label="h")
+    fig.tight_layout()
+    return fig
 
 
 def profile_interval(e, name):
@@ -113,7 +174,8 @@ def tables(f):
 
 
 def warnings(f):
-    return lines(f["estimates"].attrs.get("findings", ""))
+    found = lines(f["estimates"].attrs.get("findings", ""))
+    return found + (lines(f["loading"].attrs.get("findings", "")) if "loading" in f else [])
 
 
 if __name__ == "__main__":

@@ -36,6 +36,30 @@ g, m = (json.load(open(f)) for f in sys.argv[1:])
 assert m["chi2"] == g["chi2"] and m["estimates"] == g["estimates"] and m["terms"] == g["terms"], (m["chi2"], g["chi2"])
 PY
 
+# The radius patch's path free: a small load search, its summary, and a resumed run that solves no cycle.
+load=(--free k_b,k_m,radius_azimuth --load-evaluations 3,2 --load-profile-points 3
+      --mean-maps "$data/maps/heatmap_means.h5" --map-noise 0.05 --map-from 3)
+"$jointcal" fit-growth "${fit[@]}" "${load[@]}" --output "$out/l.h5" --summary "$out/l.json" > "$out/l.txt"
+grep -q "load search over 1 free load parameter; budget: at most 9 loadings (1 configured, 3 DIRECT-L, 2 local, 3 profile)" "$out/l.txt"
+"$jointcal" fit-growth "${fit[@]}" "${load[@]}" --output "$out/l.h5" --summary "$out/lr.json" --resume > /dev/null
+/usr/bin/python3 - "$out/l.json" "$out/lr.json" <<'PY'
+import json, sys
+g, r = (json.load(open(f)) for f in sys.argv[1:])
+names = [p["name"] for p in g["free_parameters"]]
+assert names == ["k_b", "k_m", "radius_azimuth"], names
+a = g["free_parameters"][2]
+assert a["unit"] == "deg" and a["configured"] == 192.5 and 180 <= a["value"] <= 360 and a["anatomical_range"] == [180, 360]
+assert a["interval95"]["lower"] <= a["value"] <= a["interval95"]["upper"], a
+for group in ("control", "gsk101"):
+    assert set(g["predicted"][group]) == {"lateral_epicondyle", "medial_epicondyle", "anterior_concavity",
+                                          "posterior_concavity"}, g["predicted"]
+    assert 100 < g["measured"][group]["lateral_epicondyle"]["centroid_azimuth_deg"] < 120, g["measured"]
+L = g["loading"]
+assert L["fitted_chi2"] <= L["configured_chi2"] and L["likelihood_ratio"] >= 0 and L["loadings"] <= L["budget_loadings"]
+assert [t["name"] for t in g["terms"]][-2:] == ["control map", "gsk101 map"] and g["degrees_of_freedom"] == 7
+assert r["loading"]["cycles_solved"] == 0 and r["chi2"] == g["chi2"] and r["free_parameters"] == g["free_parameters"]
+PY
+
 expect_error() { # expected message, then the command's options
   local message=$1; shift
   if "$jointcal" fit-growth "$@" --output "$out/x.h5" > /dev/null 2> "$out/err.txt"; then
@@ -52,6 +76,12 @@ expect_error "--reference-kb: must be a positive finite number, not 'nan'" --ref
 expect_error "g.h5: not a permeability-fit result (no /estimates/K0 value)" --permeability-from "$out/g.h5"
 printf 'group,metric,unit,n,mean,sd,se\ncontrol,lateral_epicondyle_area,limb,10,1.4,0.2,x\n' > "$out/t.csv"
 expect_error "t.csv:2: column 'se': 'x' is not a number" --targets "$out/t.csv"
+expect_error "option --free: the growth rates k_b and k_m are always free" --free k_b,radius_azimuth
+expect_error "option --free: unknown load parameter 'elbow_angle' (known: radius_polar_start," --free k_b,k_m,elbow_angle
+expect_error "option --map-noise: the map term needs the measured maps (--mean-maps)" --map-noise 0.05
+printf 'subsection Loading\n  set radius azimuth start [deg] = 110\n  set radius azimuth end [deg] = 100\nend\n' > "$out/l.prm"
+expect_error "load parameter 'radius_azimuth' = 105 is outside its range [180, 360]: the radial head articulates on the lateral (radius) half" \
+  --config "$out/l.prm" --free k_b,k_m,radius_azimuth
 # An output that cannot be written is refused before the cycles start.
 if "$jointcal" fit-growth --output /nonexistent/x.h5 > /dev/null 2> "$out/err.txt"; then echo "accepted an unwritable output"; exit 1; fi
 [ "$(head -1 "$out/err.txt")" = "jointcal: --output /nonexistent/x.h5: cannot write in /nonexistent (No such file or directory)" ] ||

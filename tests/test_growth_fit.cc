@@ -4,6 +4,7 @@
 // recovery of the rates behind synthetic targets, and a resumed fit that repeats nothing.
 #include "forward/ParameterFile.h"
 #include "inverse/humerus/GrowthFit.h"
+#include "inverse/humerus/LoadFit.h"
 #include "inverse/humerus/ResponseCycles.h"
 
 #include <gtest/gtest.h>
@@ -43,9 +44,10 @@ namespace
     static void TearDownTestSuite() { delete model; }
 
     // Targets the model meets exactly at (k_b, k_m), with SEs of 5 % of each value (at least 0.005).
-    static GrowthTargets synthetic_targets(double kb, double km)
+    static GrowthTargets synthetic_targets(double kb, double km) { return targets_of(*model, kb, km); }
+    static GrowthTargets targets_of(const GrowthModel &m, double kb, double km)
     {
-      const GroupPrediction p = model->predict(kb, km);
+      const GroupPrediction p = m.predict(kb, km);
       GrowthTargets t;
       t.source = "synthetic", t.unit = SampleUnit::limb;
       for (std::size_t k = 0; k < n_fitted_metrics; ++k)
@@ -247,4 +249,58 @@ TEST_F(GrowthFitTest, FailingForwardModelIsReportedWithItsMessage)
       EXPECT_EQ(std::string(e.what()), "growth fit: every evaluation failed; the first: grown equilibrium: the growth "
                                        "increment has 14040 quadrature-point values for 13824 (another mesh or degree)");
     }
+}
+
+// A fit with the radius patch's azimuth free recovers where it was. The targets (metrics and maps)
+// are made by the full three cycles at a moved patch; the fit scores each loading by its no-growth
+// and mechanical cycles with the configured loading's biological response, which the moved patch
+// leaves unchanged (uniform growth is stress-free).
+TEST_F(GrowthFitTest, LoadFitRecoversAMovedRadiusPatch)
+{
+  const LoadParameter &azimuth = load_parameter("radius_azimuth");
+  HumerusCycleParameters moved = scene;
+  azimuth.set(moved.loading, 250); // FE frame; the configured path is 195° → 190°
+  EXPECT_EQ(moved.loading.radius_patch.azimuth_start_deg, 252.5);
+  EXPECT_EQ(moved.loading.radius_patch.azimuth_end_deg, 247.5);
+  const GrowthModelSettings settings;
+  std::vector<CycleSummary> cycles;
+  const GrowthModel truth(response_cycles(moved, MaterialParameters{}, growth, solver, 2e-5, 1e-5, nullptr, false, cycles),
+                          settings, moved, MaterialParameters{}, growth, solver);
+  double largest = 0, difference = 0;
+  for (std::size_t k = 0; k < truth.response().per_biological.size(); ++k)
+    {
+      largest = std::max(largest, truth.response().per_biological[k].norm());
+      difference = std::max(difference, (truth.response().per_biological[k] - model->response().per_biological[k]).norm());
+    }
+  EXPECT_LT(difference, 1e-6 * largest); // measured 1.4e-8
+
+  GrowthTargets targets = targets_of(truth, 2e-5, 1e-5);
+  const GroupPrediction p = truth.predict(2e-5, 1e-5);
+  targets.maps.control = p.control.map.h, targets.maps.gsk101 = p.gsk101.map.h;
+  targets.map_noise = 0.01; // [R]
+  unsigned int solved = 0;
+  const ModelAtLoading model_at = [&](const HumerusLoading &loading, unsigned int &cycles_run) {
+    HumerusCycleParameters at = scene;
+    at.loading = loading;
+    std::vector<CycleSummary> c;
+    GrowthResponse r = response_at_loading(model->response(), at, MaterialParameters{}, growth, solver, 1e-5, nullptr,
+                                           false, c);
+    cycles_run = unsigned(c.size()), solved += cycles_run;
+    return GrowthModel(std::move(r), settings, at, MaterialParameters{}, growth, solver);
+  };
+  LoadFitOptions o;
+  o.free = {{&azimuth, 180, 300}};
+  o.global_evaluations = 6, o.local_evaluations = 4, o.profile_points = 0, o.progress = false;
+  GrowthFitOptions rates = quick_options();
+  rates.global_evaluations = 20, rates.local_evaluations = 20, rates.profile_points = 0;
+  const LoadFitResult r = fit_loading(scene.loading, model_at, targets, rates, o, 0, nullptr);
+  const LoadEvaluation &b = r.evaluations[r.best];
+  EXPECT_NEAR(b.values[0], 250, 2.0); // deg: four times the search's resolution of 0.5°
+  EXPECT_LT(r.evaluations[r.best].chi2, 1.0);
+  EXPECT_GT(r.evaluations[0].chi2, 100.0); // the configured loading is far from the targets
+  EXPECT_EQ(r.evaluations[0].stage, "configured");
+  EXPECT_EQ(solved, 2 * r.evaluations.size()); // two cycles per loading, each loading once
+  EXPECT_GT(r.likelihood_ratio, 100.0);
+  EXPECT_LT(r.likelihood_ratio_p, 1e-6);
+  EXPECT_EQ(r.degrees_of_freedom, 10u - 3u); // 8 metric and 2 map terms, 3 free parameters
 }

@@ -4,32 +4,45 @@
 
 namespace jointcal
 {
+  namespace
+  {
+    // [u_rate − u_none]/rate at every surface point, and at every dof when both cycles kept them.
+    void per_unit(const HumerusCycleResult &at_rate, const HumerusCycleResult &none, const double rate,
+                  std::vector<dealii::Tensor<1, 3>> &surface, std::vector<double> &dofs)
+    {
+      if (at_rate.surface.points.size() != none.surface.points.size())
+        throw InputError("growth response: the cycles have different surfaces (not the same mesh)");
+      if (!(rate > 0))
+        throw InputError("growth response: the reference rates must be positive (" + std::to_string(rate) + ")");
+      surface.clear(), dofs.clear();
+      for (std::size_t k = 0; k < none.surface.points.size(); ++k)
+        surface.push_back((at_rate.surface.displacement[k] - none.surface.displacement[k]) / rate);
+      if (at_rate.solution.size() == none.solution.size())
+        for (std::size_t i = 0; i < none.solution.size(); ++i)
+          dofs.push_back((at_rate.solution[i] - none.solution[i]) / rate);
+    }
+  } // namespace
+
   GrowthResponse growth_response(const HumerusCycleResult &none, const HumerusCycleResult &biological,
                                  const double kb, const HumerusCycleResult &mechanical, const double km,
                                  const double window)
   {
-    const std::size_t n = none.surface.points.size();
-    if (biological.surface.points.size() != n || mechanical.surface.points.size() != n)
-      throw InputError("growth response: the three cycles have different surfaces (not the same mesh)");
-    if (!(kb > 0) || !(km > 0))
-      throw InputError("growth response: the reference rates must be positive (k_b " + std::to_string(kb) +
-                       " 1/s, k_m " + std::to_string(km) + " 1/(kPa s))");
     GrowthResponse r;
+    r.growth_window_s = window;
+    per_unit(biological, none, kb, r.per_biological, r.per_biological_dofs);
+    return with_mechanical(std::move(r), none, mechanical, km);
+  }
+
+  GrowthResponse with_mechanical(GrowthResponse r, const HumerusCycleResult &none, const HumerusCycleResult &mechanical,
+                                 const double km)
+  {
+    if (r.per_biological.size() != none.surface.points.size())
+      throw InputError("growth response: the cycles have different surfaces (not the same mesh)");
     r.surface = none.surface;
     r.stimulus_integral = none.stimulus_integral;
-    r.growth_window_s = window;
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        r.per_biological.push_back((biological.surface.displacement[k] - none.surface.displacement[k]) / kb);
-        r.per_mechanical.push_back((mechanical.surface.displacement[k] - none.surface.displacement[k]) / km);
-      }
-    const std::size_t dofs = none.solution.size();
-    if (biological.solution.size() == dofs && mechanical.solution.size() == dofs)
-      for (std::size_t i = 0; i < dofs; ++i)
-        {
-          r.per_biological_dofs.push_back((biological.solution[i] - none.solution[i]) / kb);
-          r.per_mechanical_dofs.push_back((mechanical.solution[i] - none.solution[i]) / km);
-        }
+    per_unit(mechanical, none, km, r.per_mechanical, r.per_mechanical_dofs);
+    if (r.per_mechanical_dofs.size() != r.per_biological_dofs.size())
+      r.per_biological_dofs.clear(), r.per_mechanical_dofs.clear();
     return r;
   }
 

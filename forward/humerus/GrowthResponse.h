@@ -29,6 +29,12 @@ namespace jointcal
                                  double reference_kb, const HumerusCycleResult &mechanical, double reference_km,
                                  double growth_window_s);
 
+  // The response at another loading: the no-growth and mechanical cycles run with it, the
+  // biological response U_b kept from `base`. Uniform growth is stress-free, so U_b is the dilation
+  // t_active (z − z0) whatever the load (tests: to 1e-6 of it at two loadings).
+  GrowthResponse with_mechanical(GrowthResponse base, const HumerusCycleResult &no_growth,
+                                 const HumerusCycleResult &mechanical, double reference_km);
+
   // The surface after S cycles at (k_b [1/s], k_m [1/(kPa·s)]): displacement S·(k_b·U_b + k_m·U_m).
   SurfaceSample extrapolated_shape(const GrowthResponse &response, double kb, double km, double horizon_cycles);
 

@@ -44,9 +44,34 @@ namespace jointcal
        [](HumerusLoading &l) -> double & { return l.ulna_patch.azimuth_end_deg; }},
       {"ulna_patch_radius", "ulna angular radius [rad]", LoadParameter::Kind::angular_radius, 0.02, 0.8, contact_size,
        [](HumerusLoading &l) -> double & { return l.ulna_patch.angular_radius; }},
+      {"radius_azimuth", "", LoadParameter::Kind::angle, 180, 360, radius_side, nullptr,
+       [](HumerusLoading &l) -> ContactPatch & { return l.radius_patch; }},
+      {"ulna_azimuth", "", LoadParameter::Kind::angle, 0, 180, ulna_side, nullptr,
+       [](HumerusLoading &l) -> ContactPatch & { return l.ulna_patch; }},
       {"q_max", "q max [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_max_kPa; }},
       {"q_min", "q min [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_min_kPa; }}};
     return parameters;
+  }
+
+  double LoadParameter::of(const HumerusLoading &l) const
+  {
+    HumerusLoading &held = const_cast<HumerusLoading &>(l); // read only
+    if (value)
+      return value(held);
+    const ContactPatch &p = path(held);
+    return 0.5 * (p.azimuth_start_deg + p.azimuth_end_deg);
+  }
+
+  void LoadParameter::set(HumerusLoading &l, const double v) const
+  {
+    if (value)
+      {
+        value(l) = v;
+        return;
+      }
+    ContactPatch &p = path(l);
+    const double shift = v - of(l); // the whole path, its sweep kept
+    p.azimuth_start_deg += shift, p.azimuth_end_deg += shift;
   }
 
   const LoadParameter &load_parameter(const std::string &name)
@@ -59,6 +84,15 @@ namespace jointcal
         known += (known.empty() ? "" : ", ") + p.name;
       }
     throw InputError("unknown load parameter '" + name + "' (known: " + known + ")");
+  }
+
+  std::vector<double> loading_values(const HumerusLoading &l)
+  {
+    std::vector<double> v;
+    for (const auto &p : load_parameters())
+      if (p.in_file())
+        v.push_back(p.of(l));
+    return v;
   }
 
   void check_within_anatomy(const LoadParameter &p, const double v)
@@ -75,6 +109,8 @@ namespace jointcal
   {
     for (const auto &p : load_parameters())
       {
+        if (!p.in_file()) // a path parameter: checked through its patch's azimuths
+          continue;
         const double v = p.of(*this);
         std::string rule;
         if (!std::isfinite(v))

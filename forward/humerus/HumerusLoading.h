@@ -38,7 +38,10 @@ namespace jointcal
   };
 
   // One load parameter: its name (as fits and sensitivity ranges write it), its entry in the .prm
-  // section `Loading` (with its unit), the range anatomy allows and why, and where it is held.
+  // section `Loading` (with its unit), the range anatomy allows and why, and where it is held:
+  // either one stored value, or a patch whose whole path it moves in azimuth (its value the path's
+  // mid azimuth (start + end)/2; setting it shifts start and end alike, keeping the sweep). A path
+  // parameter has no .prm entry of its own: it is its patch's two azimuth entries.
   struct LoadParameter
   {
     enum class Kind
@@ -51,12 +54,19 @@ namespace jointcal
     Kind kind;
     double lower, upper;
     std::string reason;
-    double &(*value)(HumerusLoading &);
-    double of(const HumerusLoading &l) const { return value(const_cast<HumerusLoading &>(l)); }
+    double &(*value)(HumerusLoading &) = nullptr;      // the stored value; null for a path parameter
+    ContactPatch &(*path)(HumerusLoading &) = nullptr; // the patch a path parameter moves
+
+    bool in_file() const { return value != nullptr; }
+    const char *unit() const { return kind == Kind::angle ? "deg" : kind == Kind::angular_radius ? "rad" : "kPa"; }
+    double of(const HumerusLoading &l) const;
+    void set(HumerusLoading &l, double v) const;
   };
   const std::vector<LoadParameter> &load_parameters();
   // The parameter of that name; InputError listing the names when there is none.
   const LoadParameter &load_parameter(const std::string &name);
+  // The values of the stored (.prm) parameters in that order: a loading's identity, e.g. in journal keys.
+  std::vector<double> loading_values(const HumerusLoading &l);
   // InputError "load parameter 'NAME' = V is outside its range [LO, HI]: REASON" unless lower <= v <= upper.
   void check_within_anatomy(const LoadParameter &p, double v);
 } // namespace jointcal

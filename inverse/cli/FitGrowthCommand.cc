@@ -10,12 +10,16 @@
 #include "inverse/cli/HumerusSceneOptions.h"
 #include "inverse/humerus/ResponseCycles.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
+#include "inverse/humerus/LoadFitOutput.h"
+#include "forward/io/InputIdentity.h"
 
 #include "forward/io/Hdf5Probe.h"
 #include "forward/io/AtomicFile.h"
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -62,11 +66,24 @@ namespace jointcal
     log10_range(s.km_range, "--km-range", s.fit.log10_km_min, s.fit.log10_km_max);
     s.fit.progress = !s.quiet;
     s.fit.validate();
-    const GrowthTargets targets = s.targets.empty() ? embedded_growth_targets(s.se_unit)
-                                                    : read_growth_targets(s.targets, s.se_unit);
+    GrowthTargets targets = s.targets.empty() ? embedded_growth_targets(s.se_unit)
+                                              : read_growth_targets(s.targets, s.se_unit);
+    if (!s.mean_maps.empty())
+      targets.maps = read_mean_maps(s.mean_maps);
+    if (s.map_noise > 0 && targets.maps.empty())
+      throw InputError("option --map-noise: the map term needs the measured maps (--mean-maps)");
+    targets.map_noise = s.map_noise, targets.map_from_height = s.map_from;
+    s.loads.free = free_load_parameters(s.free);
+    if (!s.load_evaluations.empty())
+      s.loads.global_evaluations = s.load_evaluations[0], s.loads.local_evaluations = s.load_evaluations[1];
+    s.loads.progress = !s.quiet;
+    if (!s.loads.free.empty())
+      s.loads.validate();
 
     HumerusConfiguration c = read_humerus_configuration(s.config);
     s.scene.loading = c.loading;
+    for (const auto &f : s.loads.free) // before any cycle: the search starts from the configured loading
+      check_within_anatomy(*f.parameter, f.parameter->of(c.loading));
     if (!c.growth.mechanical())
       throw InputError("Growth/law: the fit needs a mechanical stimulus ('pressure' or 'seepage divergence'), not '" +
                        word(growth_laws(), c.growth.law) + "'");
@@ -90,6 +107,13 @@ namespace jointcal
     const std::string journal_file = s.output + ".journal";
     nlohmann::json inputs = identity(s.model, s.scene, c, reference_kb, reference_km);
     inputs["fit"] = "growth";
+    if (targets.map_term())
+      inputs["map_term"] = {{"mean_maps", hash_or_none(s.mean_maps)}, {"noise_R", s.map_noise},
+                            {"from_height_R", s.map_from}};
+    else if (!s.mean_maps.empty())
+      inputs["mean_maps"] = hash_or_none(s.mean_maps); // the journal holds each evaluation's map misfit
+    if (!s.loads.free.empty())
+      inputs["free"] = s.free;
     EvaluationJournal journal(journal_file, inputs, s.resume);
     if (!s.quiet)
       std::printf("growth fit on %s: K0 = %.4g um^2 (%s); %zu journaled records%s\n",
@@ -97,8 +121,36 @@ namespace jointcal
                   in.permeability_source.c_str(), journal.resumed().size(), s.resume ? " resumed" : "");
     GrowthResponse response = response_cycles(s.scene, c.material, c.growth, c.solver, reference_kb, reference_km,
                                               &journal, !s.quiet, in.cycles, true);
-    const GrowthModel model(std::move(response), s.model, s.scene, c.material, c.growth, c.solver);
-    const GrowthFitResult r = fit_growth(model, targets, s.fit, &journal);
+    std::optional<LoadFitResult> loads;
+    GrowthFitResult r;
+    if (s.loads.free.empty())
+      {
+        const GrowthModel model(std::move(response), s.model, s.scene, c.material, c.growth, c.solver);
+        r = fit_growth(model, targets, s.fit, &journal);
+      }
+    else
+      {
+        // A loading's model: the configured one from the three cycles above, any other from its own
+        // no-growth and mechanical cycles with their biological response.
+        const ModelAtLoading model_at = [&](const HumerusLoading &loading, unsigned int &cycles_run) {
+          HumerusCycleParameters scene = s.scene;
+          scene.loading = loading;
+          if (loading_values(loading) == loading_values(s.scene.loading))
+            return GrowthModel(response, s.model, scene, c.material, c.growth, c.solver);
+          std::vector<CycleSummary> cycles;
+          GrowthResponse at = response_at_loading(response, scene, c.material, c.growth, c.solver, reference_km,
+                                                  &journal, false, cycles, true);
+          cycles_run = unsigned(std::count_if(cycles.begin(), cycles.end(), [](auto &x) { return !x.resumed; }));
+          return GrowthModel(std::move(at), s.model, scene, c.material, c.growth, c.solver);
+        };
+        // The two cycles of a loading run at once when there are two cores (or ranks) for them.
+        const double no_growth = in.cycles[0].seconds, mechanical = in.cycles[2].seconds;
+        const bool together = mpi_ranks() > 1 || dealii::MultithreadInfo::n_cores() > 1;
+        loads = fit_loading(s.scene.loading, model_at, targets, s.fit, s.loads,
+                            together ? std::max(no_growth, mechanical) : no_growth + mechanical, &journal);
+        r = loads->fitted_fit;
+        r.degrees_of_freedom = loads->degrees_of_freedom, r.p_value = loads->p_value; // the load parameters are fitted too
+      }
 
     in.command_line = invocation(), in.mesh = s.scene.mesh, in.mean_maps = s.mean_maps;
     in.resolved = inputs; // every input of the cycles and shapes, as resolved from defaults, file and options
@@ -111,16 +163,18 @@ namespace jointcal
         std::ifstream config(s.config);
         in.configuration.assign(std::istreambuf_iterator<char>(config), std::istreambuf_iterator<char>());
       }
-    const MapDifference d = map_difference(s.mean_maps, r.best_prediction);
+    const MapDifference d = map_difference(targets.maps, r.best_prediction);
     if (mpi_rank() != 0) // rank 0 alone writes
       return 0;
     print_growth_fit(in, r, d, stdout);
+    if (loads)
+      print_load_fit(*loads, s.loads, targets, stdout);
 
     std::vector<std::string> outputs = {s.output, journal_file};
-    write_growth_fit_result(s.output, in, r, d);
+    write_growth_fit_result(s.output, in, r, d, loads ? &*loads : nullptr, &s.loads);
     draw_report_figure("growth_fit.py", s.output, s.figure, outputs);
     if (!s.summary.empty())
-      write_json_summary(s.summary, growth_fit_summary(in, r, d), outputs);
+      write_json_summary(s.summary, growth_fit_summary(in, r, d, loads ? &*loads : nullptr, &s.loads), outputs);
     print_outputs(outputs);
     return 0;
   }
@@ -160,6 +214,17 @@ namespace jointcal
     cmd->add_option("--profile-points", s->fit.profile_points, "profile points per parameter (0: none; default 15)");
     cmd->add_option("--mean-maps", s->mean_maps, "measured mean maps (heatmap_means.h5) to compare the predicted maps "
                                                  "with")->check(CLI::ExistingFile);
+    cmd->add_option("--free", s->free, "free parameters: k_b,k_m (the default), then any load parameters, e.g. "
+                                       "k_b,k_m,radius_azimuth (README: section Loading)")->delimiter(',');
+    cmd->add_option("--load-evaluations", s->load_evaluations, "loadings of the load search: DIRECT-L,local "
+                                                               "(default 12,8)")->delimiter(',')->expected(2);
+    cmd->add_option("--load-profile-points", s->loads.profile_points, "profile points per free load parameter "
+                                                                      "(0: none; default 5)");
+    cmd->add_option("--map-noise", s->map_noise, "noise [R] of a mean map's RMS misfit: adds (RMS/noise)^2 per map "
+                                                 "to chi2 (needs --mean-maps; default 0: no map term)")
+      ->check(checks::positive());
+    cmd->add_option("--map-from", s->map_from, "the map term counts bins at heights Y >= this [R] (3: the cap; "
+                                               "default 0: all)")->check(checks::nonnegative());
     cmd->add_option("--output", s->output, "HDF5 result (default growth-fit.h5; the journal is OUTPUT.journal)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure: chi2 map, profiles, metrics, maps (PNG; empty: none)");

@@ -4,6 +4,7 @@
 
 #include "forward/humerus/HumerusCycleScene.h"
 #include "inverse/humerus/GrowthFit.h"
+#include "inverse/humerus/LoadFit.h"
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +21,10 @@ namespace jointcal
     std::string targets, config, permeability_from, mean_maps;
     SampleUnit se_unit = SampleUnit::limb;
     std::vector<double> kb_range, km_range;           // [1/s], [1/(kPa·s)]; empty: the defaults
+    std::vector<std::string> free{"k_b", "k_m"};      // the rates, then any load parameters
+    LoadFitOptions loads;                             // the search over the free load parameters
+    std::vector<unsigned int> load_evaluations;       // DIRECT-L, local; empty: the defaults
+    double map_noise = 0, map_from = 0;               // the map term's σ [R] (0: none) and its height [R]
     std::optional<double> reference_kb, reference_km; // rates of the response cycles; unset: the configuration's
     std::string output = "growth-fit.h5", summary, figure = "growth-fit.png";
     bool resume = false, quiet = false;

@@ -29,13 +29,16 @@ namespace jointcal
     {
     public:
       Evaluator(const GrowthModel &model, const GrowthTargets &targets, const GrowthObjective objective,
-                EvaluationJournal *journal, bool progress, std::vector<GrowthEvaluation> &out)
-        : model_(model), targets_(targets), objective_(objective), cache_(journal, {"x"}), progress_(progress), out_(out)
+                EvaluationJournal *journal, const json &key, bool progress, std::vector<GrowthEvaluation> &out)
+        : model_(model), targets_(targets), objective_(objective), key_(key), cache_(journal, key_fields(key)),
+          progress_(progress), out_(out)
       {}
 
       double operator()(const double lkb, const double lkm, const std::string &stage)
       {
-        const JournaledCache::Entry &done = cache_.get({{"x", {lkb, lkm}}}, [&] { return evaluate(lkb, lkm); });
+        json key = key_;
+        key["x"] = {lkb, lkm};
+        const JournaledCache::Entry &done = cache_.get(key, [&] { return evaluate(lkb, lkm); });
         GrowthEvaluation e;
         e.log10_kb = lkb, e.log10_km = lkm, e.stage = stage;
         e.error = done.record.value("error", "");
@@ -43,12 +46,17 @@ namespace jointcal
           {
             e.control = done.record.at("control").get<MetricValues>();
             e.gsk101 = done.record.at("gsk101").get<MetricValues>();
+            if (done.record.contains("map_rms"))
+              {
+                const auto m = done.record.at("map_rms").get<std::array<double, 3>>();
+                e.map = {m[0], m[1], m[2]};
+              }
           }
         e.seconds = done.record.at("seconds").get<double>();
         e.resumed = done.resumed;
         if (e.error.empty())
           {
-            e.chi2 = chi_square(chi_square_terms(objective_, e.control, e.gsk101, targets_));
+            e.chi2 = chi_square(chi_square_terms(objective_, e.control, e.gsk101, targets_, e.map));
             worst_ = std::max(worst_, e.chi2);
           }
         else
@@ -71,6 +79,11 @@ namespace jointcal
           {
             const GroupPrediction p = model_.predict(std::pow(10.0, lkb), std::pow(10.0, lkm));
             r["control"] = p.control.metrics, r["gsk101"] = p.gsk101.metrics;
+            if (!targets_.maps.empty())
+              {
+                const MapMisfit m = map_misfit(targets_.maps, p.control.map.h, p.gsk101.map.h, targets_.map_from_height);
+                r["map_rms"] = {m.control, m.gsk101, m.effect};
+              }
           }
         catch (const std::exception &x) // InputError, SolverFailure: the shape cannot be made or measured
           {
@@ -80,10 +93,19 @@ namespace jointcal
         return r;
       }
 
+      static std::vector<std::string> key_fields(const json &key)
+      {
+        std::vector<std::string> fields{"x"};
+        for (const auto &[name, value] : key.items())
+          fields.push_back(name);
+        return fields;
+      }
+
       const GrowthModel &model_;
       const GrowthTargets &targets_;
       GrowthObjective objective_;
-      JournaledCache cache_; // by "x": (log10 k_b, log10 k_m)
+      json key_;
+      JournaledCache cache_; // by "x": (log10 k_b, log10 k_m), and the fields of key_
       bool progress_;
       std::vector<GrowthEvaluation> &out_;
       double worst_ = 0;
@@ -151,25 +173,6 @@ namespace jointcal
         x.push_back(p.log10_value), chi2.push_back(p.chi2);
       return profile_likelihood(x, chi2, chi2_min, chi_squared_95(1));
     }
-
-    std::string describe(const char *name, const char *unit, const ProfileLikelihood &i)
-    {
-      std::ostringstream s;
-      s.precision(3);
-      if (i.open_below && i.open_above)
-        s << name << " is not identified: chi2 stays within 3.84 of its minimum over the whole range searched ("
-          << std::pow(10.0, i.lower()) << " to " << std::pow(10.0, i.upper()) << " " << unit << ")";
-      else if (i.open_below)
-        s << name << " has only an upper bound: " << name << " < " << std::pow(10.0, i.upper()) << " " << unit
-          << " (95 % profile; the profile is flat down to the lower bound " << std::pow(10.0, i.lower()) << ")";
-      else if (i.open_above)
-        s << name << " has only a lower bound: " << name << " > " << std::pow(10.0, i.lower()) << " " << unit
-          << " (95 % profile; the profile is flat up to the upper bound " << std::pow(10.0, i.upper()) << ")";
-      else
-        s << name << " is identified: 95 % profile interval [" << std::pow(10.0, i.lower()) << ", "
-          << std::pow(10.0, i.upper()) << "] " << unit << " (" << i.upper() - i.lower() << " decades)";
-      return s.str();
-    }
   } // namespace
 
   void GrowthFitOptions::validate() const
@@ -194,6 +197,8 @@ namespace jointcal
 
   namespace
   {
+    double power_of_ten(const double x) { return std::pow(10.0, x); }
+
     // The stages of fit_growth share the evaluations made so far, the bounds and the clock.
     struct Search
     {
@@ -318,7 +323,7 @@ namespace jointcal
       const GrowthEvaluation &b = r.evaluations[r.best];
       if (!b.error.empty())
         throw SolverFailure("growth fit: every evaluation failed; the first: " + r.evaluations.front().error);
-      r.terms = chi_square_terms(o.objective, b.control, b.gsk101, targets);
+      r.terms = chi_square_terms(o.objective, b.control, b.gsk101, targets, b.map);
       r.degrees_of_freedom = unsigned(r.terms.size()) - 2;
       r.p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(r.degrees_of_freedom), b.chi2));
       r.kb = profile_set(r.profile_kb, b.chi2);
@@ -361,9 +366,9 @@ namespace jointcal
           f.str("");
         }
       if (!r.profile_kb.empty())
-        r.findings.push_back(describe("k_b", "1/s", r.kb));
+        r.findings.push_back(describe_profile_set("k_b", "1/s", r.kb, power_of_ten, "decades"));
       if (!r.profile_km.empty())
-        r.findings.push_back(describe("k_m", "1/(kPa s)", r.km));
+        r.findings.push_back(describe_profile_set("k_m", "1/(kPa s)", r.km, power_of_ten, "decades"));
       f << "the data determine S k_m/(1 + S k_b t_active) = " << r.combination << " 1/(kPa s) (S = "
         << model.settings().horizon_cycles << " cycles, t_active = " << model.response().growth_window_s
         << " s): " << r.combination_lower << " to " << r.combination_upper
@@ -373,12 +378,12 @@ namespace jointcal
   } // namespace
 
   GrowthFitResult fit_growth(const GrowthModel &model, const GrowthTargets &targets, const GrowthFitOptions &o,
-                             EvaluationJournal *journal)
+                             EvaluationJournal *journal, const nlohmann::json &key)
   {
     o.validate();
     GrowthFitResult r;
     r.objective = o.objective;
-    Evaluator evaluate(model, targets, o.objective, journal, o.progress, r.evaluations);
+    Evaluator evaluate(model, targets, o.objective, journal, key, o.progress, r.evaluations);
     Search search{o, r, evaluate, {o.log10_kb_min, o.log10_km_min}, {o.log10_kb_max, o.log10_km_max}, {}};
     std::vector<double> x{0.5 * (search.lower[0] + search.upper[0]), 0.5 * (search.lower[1] + search.upper[1])};
     if (o.global_evaluations > 0)

@@ -36,6 +36,8 @@ namespace jointcal
   {
     double log10_kb = 0, log10_km = 0;
     MetricValues control{}, gsk101{};
+    MapMisfit map{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                  std::numeric_limits<double>::quiet_NaN()}; // [R]; NaN without measured maps
     double chi2 = std::numeric_limits<double>::quiet_NaN();
     double seconds = 0;
     std::string stage;             // global | local | map | profile k_b | profile k_m
@@ -75,6 +77,8 @@ namespace jointcal
   // S·k_m/(1 + S·k_b·t_active): the control shape depends mainly on this (MODEL.md scene 1).
   double growth_combination(const GrowthModel &model, double kb, double km);
 
+  // key: fields added to every evaluation's journal key besides (log10 k_b, log10 k_m), e.g. the
+  // loading of a fit with free load parameters, whose journal holds the evaluations of many models.
   GrowthFitResult fit_growth(const GrowthModel &model, const GrowthTargets &targets, const GrowthFitOptions &options,
-                             EvaluationJournal *journal);
+                             EvaluationJournal *journal, const nlohmann::json &key = nlohmann::json::object());
 } // namespace jointcal

@@ -5,6 +5,7 @@
 #include "forward/io/AtomicFile.h"
 #include "forward/io/RunRecord.h"
 #include "inverse/RunOutputs.h"
+#include "inverse/humerus/LoadFitOutput.h"
 
 #include <deal.II/base/hdf5.h>
 #include <deal.II/lac/full_matrix.h>
@@ -26,54 +27,16 @@ namespace jointcal
       return 5;
     }
 
-    double rms_difference(const std::vector<double> &predicted, const dealii::FullMatrix<double> &measured)
-    {
-      double sum = 0;
-      unsigned int n = 0;
-      for (unsigned int i = 0; i < SurfaceMap::n_azimuth; ++i)
-        for (unsigned int j = 0; j < SurfaceMap::n_height; ++j)
-          {
-            const double a = predicted[i * SurfaceMap::n_height + j], b = measured(i, j);
-            if (std::isfinite(a) && std::isfinite(b))
-              sum += (a - b) * (a - b), ++n;
-          }
-      return n > 0 ? std::sqrt(sum / n) : std::numeric_limits<double>::quiet_NaN();
-    }
-
     const char *metric_unit(const std::string &metric) { return metric.find("area") != std::string::npos ? "R^2" : "R^3"; }
   } // namespace
 
-  MapDifference map_difference(const std::string &file, const GroupPrediction &p)
+  MapDifference map_difference(const MeanMaps &measured, const GroupPrediction &p)
   {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    if (file.empty())
+    if (measured.empty())
       return {nan, nan, {}, {}};
-    if (!hdf5_has_object(file, "/DMSO_HeatmapMean") || !hdf5_has_object(file, "/GSK_HeatmapMean"))
-      throw InputError(file + ": no readable datasets DMSO_HeatmapMean and GSK_HeatmapMean (heatmap_means.h5 layout)");
-    MapDifference d;
-    try
-      {
-        dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
-        const auto dmso = h5.open_dataset("DMSO_HeatmapMean").read<dealii::FullMatrix<double>>();
-        const auto gsk = h5.open_dataset("GSK_HeatmapMean").read<dealii::FullMatrix<double>>();
-        if (dmso.m() != SurfaceMap::n_azimuth || dmso.n() != SurfaceMap::n_height || gsk.m() != dmso.m() ||
-            gsk.n() != dmso.n())
-          throw InputError(file + ": the mean maps must be 209 x 152 (azimuth x proximo-distal bins)");
-        d.control = rms_difference(p.control.map.h, dmso);
-        d.gsk101 = rms_difference(p.gsk101.map.h, gsk);
-        for (unsigned int i = 0; i < SurfaceMap::n_azimuth; ++i)
-          for (unsigned int j = 0; j < SurfaceMap::n_height; ++j)
-            d.measured_control.push_back(dmso(i, j)), d.measured_gsk101.push_back(gsk(i, j));
-      }
-    catch (const InputError &)
-      {
-        throw;
-      }
-    catch (const std::exception &)
-      {
-        throw InputError(file + ": no readable datasets DMSO_HeatmapMean and GSK_HeatmapMean (heatmap_means.h5 layout)");
-      }
-    return d;
+    return {map_rms(p.control.map.h, measured.control), map_rms(p.gsk101.map.h, measured.gsk101), measured.control,
+            measured.gsk101};
   }
 
   void print_growth_fit(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d, std::FILE *out)
@@ -275,7 +238,7 @@ namespace jointcal
   } // namespace
 
   void write_growth_fit_result(const std::string &file, const GrowthFitInputs &in, const GrowthFitResult &r,
-                               const MapDifference &d)
+                               const MapDifference &d, const LoadFitResult *loads, const LoadFitOptions *load_options)
   {
     write_atomically(file, [&](const std::string &temporary) {
       dealii::HDF5::File h5(temporary, dealii::HDF5::File::FileAccessMode::create);
@@ -287,10 +250,13 @@ namespace jointcal
       write_estimates(h5, r);
       write_map_and_profiles(h5, r);
       write_maps(h5, r, d);
+      if (loads)
+        write_load_fit(h5, *loads, *load_options, in.targets);
     });
   }
 
-  nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d)
+  nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d,
+                                    const LoadFitResult *loads, const LoadFitOptions *load_options)
   {
     using nlohmann::json;
     const GrowthEvaluation &b = r.evaluations[r.best];
@@ -310,7 +276,24 @@ namespace jointcal
                          {"open_below", i.open_below}, {"open_above", i.open_above}}
                   : json();
     };
-    return {{"command", "fit-growth"},
+    // Where each feature lies: predicted at the estimate and, with the mean maps, measured.
+    json predicted, measured;
+    for (const auto &[group, map] : {std::pair{"control", &r.best_prediction.control.map.h},
+                                     std::pair{"gsk101", &r.best_prediction.gsk101.map.h}})
+      for (const auto &[feature, azimuth] : centroid_azimuths(*map))
+        predicted[group][feature]["centroid_azimuth_deg"] = finite_or_null(azimuth);
+    if (!d.measured_control.empty())
+      for (const auto &[group, map] : {std::pair{"control", &d.measured_control}, std::pair{"gsk101", &d.measured_gsk101}})
+        for (const auto &[feature, azimuth] : centroid_azimuths(*map))
+          measured[group][feature]["centroid_azimuth_deg"] = finite_or_null(azimuth);
+    json free = json::array({{{"name", "k_b"}, {"value", std::pow(10.0, b.log10_kb)}, {"unit", "1/s"},
+                              {"interval95", interval(r.kb, !r.profile_kb.empty())}},
+                             {{"name", "k_m"}, {"value", std::pow(10.0, b.log10_km)}, {"unit", "1/(kPa s)"},
+                              {"interval95", interval(r.km, !r.profile_km.empty())}}});
+    if (loads)
+      for (const auto &p : free_load_parameters_summary(*loads, *load_options))
+        free.push_back(p);
+    json summary = {{"command", "fit-growth"},
             {"command_line", in.command_line},
             {"resolved_parameters", in.resolved},
             {"status", r.failed < r.evaluations.size() ? "converged search" : "failed"},
@@ -335,6 +318,12 @@ namespace jointcal
             {"evaluations", r.evaluations.size()},
             {"resumed_evaluations", r.resumed},
             {"failed_evaluations", r.failed},
+            {"free_parameters", free},
+            {"predicted", predicted},
+            {"measured", measured.is_null() ? json::object() : measured},
             {"seconds", r.seconds}};
+    if (loads)
+      summary["loading"] = load_fit_summary(*loads, *load_options, in.targets);
+    return summary;
   }
 } // namespace jointcal

@@ -4,6 +4,7 @@
 // when given, the measured mean maps with their differences) and the JSON summary.
 
 #include "inverse/humerus/GrowthFit.h"
+#include "inverse/humerus/LoadFit.h"
 #include "inverse/humerus/ResponseCycles.h"
 
 #include <nlohmann/json.hpp>
@@ -34,10 +35,13 @@ namespace jointcal
     double control = 0, gsk101 = 0;
     std::vector<double> measured_control, measured_gsk101;
   };
-  MapDifference map_difference(const std::string &mean_maps, const GroupPrediction &p);
+  MapDifference map_difference(const MeanMaps &measured, const GroupPrediction &p);
 
   void print_growth_fit(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d, std::FILE *out);
+  // loads: the load fit r was made at the fitted loading of (null: the configured loading only).
   void write_growth_fit_result(const std::string &file, const GrowthFitInputs &in, const GrowthFitResult &r,
-                               const MapDifference &d);
-  nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d);
+                               const MapDifference &d, const LoadFitResult *loads = nullptr,
+                               const LoadFitOptions *load_options = nullptr);
+  nlohmann::json growth_fit_summary(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d,
+                                    const LoadFitResult *loads = nullptr, const LoadFitOptions *load_options = nullptr);
 } // namespace jointcal

@@ -5,7 +5,8 @@
 namespace jointcal
 {
   std::vector<ChiSquareTerm> chi_square_terms(const GrowthObjective objective, const MetricValues &control,
-                                              const MetricValues &gsk101, const GrowthTargets &t)
+                                              const MetricValues &gsk101, const GrowthTargets &t,
+                                              const MapMisfit &maps)
   {
     std::vector<ChiSquareTerm> terms;
     for (std::size_t k = 0; k < n_fitted_metrics; ++k)
@@ -19,6 +20,16 @@ namespace jointcal
           }
         else
           terms.push_back({"effect " + metric, control[k] - gsk101[k], c.mean - g.mean, std::hypot(c.se, g.se)});
+      }
+    if (t.map_term())
+      {
+        if (objective == GrowthObjective::absolute)
+          {
+            terms.push_back({"control map", maps.control, 0, t.map_noise});
+            terms.push_back({"gsk101 map", maps.gsk101, 0, t.map_noise});
+          }
+        else
+          terms.push_back({"effect map", maps.effect, 0, std::sqrt(2.0) * t.map_noise});
       }
     return terms;
   }

@@ -6,6 +6,7 @@
 
 #include "forward/Words.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
+#include "inverse/humerus/MeanMaps.h"
 
 #include <array>
 #include <string>
@@ -36,6 +37,12 @@ namespace jointcal
     std::array<MetricTarget, n_fitted_metrics> control, gsk101; // in the order of fitted_metrics
     std::string source;                   // where they came from
     SampleUnit unit = SampleUnit::limb;   // of the standard errors
+
+    // The map term (GrowthObjective.h): the measured mean maps, the stated noise σ [R] of a map's
+    // RMS misfit (0: no map term) and the height Y [R] from which bins count (0: all; 3: the cap).
+    MeanMaps maps;
+    double map_noise = 0, map_from_height = 0;
+    bool map_term() const { return map_noise > 0; }
   };
 
   GrowthTargets read_growth_targets(const std::string &file, SampleUnit unit);

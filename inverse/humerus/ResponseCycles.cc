@@ -68,10 +68,10 @@ namespace jointcal
       c.resumed = true;
       return r;
     }
-    void print_done(const std::size_t k, const CycleSummary &c)
+    void print_done(const std::size_t k, const std::size_t n, const CycleSummary &c)
     {
-      std::printf("cycle %zu/3 (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n", k + 1,
-                  c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds, c.newton_iterations,
+      std::printf("cycle %zu/%zu (%s): %s %.1f s, %u Newton iterations, %u factorisations, largest |u| %.4g um\n", k + 1,
+                  n, c.name.c_str(), c.resumed ? "from the journal;" : "", c.seconds, c.newton_iterations,
                   c.factorisations, c.max_displacement_um);
       std::fflush(stdout);
     }
@@ -117,56 +117,86 @@ namespace jointcal
     }
   } // namespace
 
+  namespace
+  {
+    // The cycles `summaries` names (their rates set), at the scene's loading: from the journal when
+    // a run did them already, else run (over the ranks, or concurrently on this rank's cores) and
+    // journaled. Every result is taken from its record, so it is the same wherever a cycle ran.
+    std::vector<HumerusCycleResult> run_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
+                                               const GrowthParameters &growth, const SolverParameters &solver,
+                                               EvaluationJournal *journal, const bool progress,
+                                               std::vector<CycleSummary> &summaries, const bool over_ranks)
+    {
+      const std::size_t n = summaries.size();
+      const std::vector<double> loading = loading_values(scene.loading); // keys the cycles of many loadings
+      std::vector<HumerusCycleResult> results(n);
+      std::vector<std::size_t> missing;
+      JournaledCache cache(journal, {"cycle", "kb", "km", "loading"});
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          CycleSummary &c = summaries[k];
+          const json key = {{"cycle", c.name}, {"kb", c.kb}, {"km", c.km}, {"loading", loading}};
+          if (const JournaledCache::Entry *done = cache.find(key))
+            {
+              results[k] = cycle_from_record(done->record, c);
+              if (progress)
+                print_done(k, n, c);
+            }
+          else
+            missing.push_back(k);
+        }
+      const auto run = [&](const std::size_t i) {
+        CycleSummary c = summaries[missing[i]];
+        if (progress)
+          std::printf("cycle %zu/%zu (%s: k_b = %.3g 1/s, k_m = %.3g 1/(kPa s)) ...\n", missing[i] + 1, n,
+                      c.name.c_str(), c.kb, c.km), std::fflush(stdout);
+        GrowthParameters g = growth;
+        g.biological_rate = c.kb, g.mechanical_rate = c.km;
+        const HumerusCycleResult r = run_humerus_cycle(scene, material, g, solver);
+        c.seconds = r.seconds, c.max_displacement_um = r.max_displacement_um;
+        c.newton_iterations = r.statistics.newton_iterations, c.factorisations = r.statistics.factorisations;
+        if (progress)
+          print_done(missing[i], n, c);
+        json record = cycle_record(c, r);
+        record["loading"] = loading;
+        return record;
+      };
+      const bool spread = over_ranks && mpi_ranks() > 1;
+      std::vector<json> records;
+      if (spread)
+        records = spread_over_ranks(missing.size(), run);
+      else
+        records = run_on_threads(missing.size(), run, cache);
+      for (std::size_t i = 0; i < missing.size(); ++i)
+        {
+          if (spread)
+            cache.store(records[i]);
+          results[missing[i]] = cycle_from_record(records[i], summaries[missing[i]]);
+          summaries[missing[i]].resumed = false;
+        }
+      return results;
+    }
+  } // namespace
+
   GrowthResponse response_cycles(const HumerusCycleParameters &scene, const MaterialParameters &material,
                                  const GrowthParameters &growth, const SolverParameters &solver, const double kb,
                                  const double km, EvaluationJournal *journal, const bool progress,
                                  std::vector<CycleSummary> &summaries, const bool over_ranks)
   {
     summaries = {CycleSummary{"no growth", 0, 0}, CycleSummary{"biological", kb, 0}, CycleSummary{"mechanical", 0, km}};
-    std::vector<HumerusCycleResult> results(3);
-    std::vector<std::size_t> missing;
-    JournaledCache cache(journal, {"cycle", "kb", "km"});
-    for (std::size_t k = 0; k < 3; ++k)
-      {
-        CycleSummary &c = summaries[k];
-        if (const JournaledCache::Entry *done = cache.find({{"cycle", c.name}, {"kb", c.kb}, {"km", c.km}}))
-          {
-            results[k] = cycle_from_record(done->record, c);
-            if (progress)
-              print_done(k, c);
-          }
-        else
-          missing.push_back(k);
-      }
-    // The missing cycles are independent: run them (over the ranks), journal them, and take every
-    // one from its record, so that the response is the same wherever a cycle ran.
-    const auto run = [&](const std::size_t i) {
-      CycleSummary c = summaries[missing[i]];
-      if (progress)
-        std::printf("cycle %zu/3 (%s: k_b = %.3g 1/s, k_m = %.3g 1/(kPa s)) ...\n", missing[i] + 1, c.name.c_str(),
-                    c.kb, c.km), std::fflush(stdout);
-      GrowthParameters g = growth;
-      g.biological_rate = c.kb, g.mechanical_rate = c.km;
-      const HumerusCycleResult r = run_humerus_cycle(scene, material, g, solver);
-      c.seconds = r.seconds, c.max_displacement_um = r.max_displacement_um;
-      c.newton_iterations = r.statistics.newton_iterations, c.factorisations = r.statistics.factorisations;
-      if (progress)
-        print_done(missing[i], c);
-      return cycle_record(c, r);
-    };
-    const bool spread = over_ranks && mpi_ranks() > 1;
-    std::vector<json> records;
-    if (spread)
-      records = spread_over_ranks(missing.size(), run);
-    else
-      records = run_on_threads(missing.size(), run, cache);
-    for (std::size_t i = 0; i < missing.size(); ++i)
-      {
-        if (spread)
-          cache.store(records[i]);
-        results[missing[i]] = cycle_from_record(records[i], summaries[missing[i]]);
-        summaries[missing[i]].resumed = false;
-      }
-    return growth_response(results[0], results[1], kb, results[2], km, growth_window_seconds(HumerusCycleScene(scene)));
+    const std::vector<HumerusCycleResult> r =
+      run_cycles(scene, material, growth, solver, journal, progress, summaries, over_ranks);
+    return growth_response(r[0], r[1], kb, r[2], km, growth_window_seconds(HumerusCycleScene(scene)));
+  }
+
+  GrowthResponse response_at_loading(const GrowthResponse &base, const HumerusCycleParameters &scene,
+                                     const MaterialParameters &material, const GrowthParameters &growth,
+                                     const SolverParameters &solver, const double km, EvaluationJournal *journal,
+                                     const bool progress, std::vector<CycleSummary> &summaries, const bool over_ranks)
+  {
+    summaries = {CycleSummary{"no growth", 0, 0}, CycleSummary{"mechanical", 0, km}};
+    const std::vector<HumerusCycleResult> r =
+      run_cycles(scene, material, growth, solver, journal, progress, summaries, over_ranks);
+    return with_mechanical(base, r[0], r[1], km);
   }
 } // namespace jointcal

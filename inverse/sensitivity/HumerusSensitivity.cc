@@ -64,7 +64,7 @@ namespace jointcal
     l.material.shear_modulus = value_or(p, "mu", l.material.shear_modulus);
     l.material.lame_lambda = value_or(p, "lambda", l.material.lame_lambda);
     for (const LoadParameter &q : load_parameters()) // the ranges name only those of loading_parameters
-      q.value(l.scene.loading) = value_or(p, q.name, q.of(l.scene.loading));
+      q.set(l.scene.loading, value_or(p, q.name, q.of(l.scene.loading)));
     return l;
   }
 
