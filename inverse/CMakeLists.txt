@@ -4,6 +4,7 @@ add_library(jointcal_inverse
   EvaluationJournal.cc
   EvaluationPool.cc
   JournaledCache.cc
+  NloptStage.cc
   ResultTree.cc
   RunOutputs.cc
   Resources.cc

@@ -1,6 +1,7 @@
 #include "inverse/EvaluationPool.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/BiphasicSolver.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -64,9 +65,22 @@ namespace jointcal
   std::vector<json> spread_over_ranks(const std::size_t n, const std::function<json(std::size_t)> &f)
   {
     const unsigned int rank = mpi_rank(), ranks = mpi_ranks();
+    // A failure is gathered like a result, so that every rank reaches the gather and then throws
+    // the same error (the first by index): the ranks stay in step whatever a caller does next.
     json mine = json::array();
     for (std::size_t i = rank; i < n; i += ranks)
-      mine.push_back(f(i));
+      try
+        {
+          mine.push_back(f(i));
+        }
+      catch (const InputError &e)
+        {
+          mine.push_back({{"spread_failure", e.what()}, {"input_error", true}});
+        }
+      catch (const std::exception &e)
+        {
+          mine.push_back({{"spread_failure", e.what()}, {"input_error", false}});
+        }
     std::vector<json> all(n);
     const std::vector<std::string> parts =
       ranks > 1 ? dealii::Utilities::MPI::all_gather(world, mine.dump()) : std::vector<std::string>{mine.dump()};
@@ -76,6 +90,14 @@ namespace jointcal
         for (std::size_t k = 0; k < part.size(); ++k)
           all[r + k * ranks] = part[k];
       }
+    for (const json &a : all)
+      if (a.is_object() && a.contains("spread_failure"))
+        {
+          const std::string message = a["spread_failure"].get<std::string>();
+          if (a["input_error"].get<bool>())
+            throw InputError(message);
+          throw SolverFailure(message);
+        }
     return all;
   }
 

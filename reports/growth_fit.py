@@ -102,7 +102,8 @@ def patch_path(values, names, side):
     azimuth = np.degrees(np.arctan2(points[:, 1], points[:, 0]))
     z = points[:, 2]
     y = np.where(z >= 0, 3.0 + np.arcsin(np.clip(z, -1, 1)), 3.0 + z)  # cap: elevation; below it: shaft height
-    return azimuth, y
+    seam = np.flatnonzero(np.abs(np.diff(azimuth)) > 180) + 1  # a path across the map's edge is drawn in two
+    return np.insert(azimuth, seam, np.nan), np.insert(y, seam, np.nan)
 
 
 def loading_figure(f, measured):
@@ -134,7 +135,7 @@ def loading_figure(f, measured):
             for side, colour in (("radius", "k"), ("ulna", "m")):
                 a, y = patch_path(g[loading][()], names, side)
                 ax.plot(a, y, style, color=colour, lw=1.5)
-                ax.plot(a[-1], y[-1], "o", color=colour, ms=3)
+                ax.plot(a[-1], y[-1], "o", color=colour, ms=3)  # where the path ends (peak flexion)
         ax.set_ylim(0, 3.0 + np.pi / 2)
     fig.colorbar(im, ax=fig.axes[-1], label="h")
     fig.tight_layout()

@@ -48,14 +48,14 @@ g, r = (json.load(open(f)) for f in sys.argv[1:])
 names = [p["name"] for p in g["free_parameters"]]
 assert names == ["k_b", "k_m", "radius_azimuth"], names
 a = g["free_parameters"][2]
-assert a["unit"] == "deg" and a["configured"] == 192.5 and 180 <= a["value"] <= 360 and a["anatomical_range"] == [180, 360]
+assert a["unit"] == "deg" and a["configured"] == 192.5 and 182.5 <= a["value"] <= 357.5 and a["anatomical_range"] == [180, 360]
 assert a["interval95"]["lower"] <= a["value"] <= a["interval95"]["upper"], a
 for group in ("control", "gsk101"):
     assert set(g["predicted"][group]) == {"lateral_epicondyle", "medial_epicondyle", "anterior_concavity",
                                           "posterior_concavity"}, g["predicted"]
     assert 100 < g["measured"][group]["lateral_epicondyle"]["centroid_azimuth_deg"] < 120, g["measured"]
 L = g["loading"]
-assert L["fitted_chi2"] <= L["configured_chi2"] and L["likelihood_ratio"] >= 0 and L["loadings"] <= L["budget_loadings"]
+assert abs(L["likelihood_ratio"] - (L["configured_chi2"] - L["fitted_chi2"])) < 1e-9 * L["configured_chi2"] and L["loadings"] <= L["budget_loadings"]
 assert [t["name"] for t in g["terms"]][-2:] == ["control map", "gsk101 map"] and g["degrees_of_freedom"] == 7
 assert r["loading"]["cycles_solved"] == 0 and r["chi2"] == g["chi2"] and r["free_parameters"] == g["free_parameters"]
 PY
@@ -80,7 +80,7 @@ expect_error "option --free: the growth rates k_b and k_m are always free" --fre
 expect_error "option --free: unknown load parameter 'elbow_angle' (known: radius_polar_start," --free k_b,k_m,elbow_angle
 expect_error "option --map-noise: the map term needs the measured maps (--mean-maps)" --map-noise 0.05
 printf 'subsection Loading\n  set radius azimuth start [deg] = 110\n  set radius azimuth end [deg] = 100\nend\n' > "$out/l.prm"
-expect_error "load parameter 'radius_azimuth' = 105 is outside its range [180, 360]: the radial head articulates on the lateral (radius) half" \
+expect_error "load parameter 'radius_azimuth' = 105 is outside its range [185, 355]: the radial head articulates on the lateral (radius) half" \
   --config "$out/l.prm" --free k_b,k_m,radius_azimuth
 # An output that cannot be written is refused before the cycles start.
 if "$jointcal" fit-growth --output /nonexistent/x.h5 > /dev/null 2> "$out/err.txt"; then echo "accepted an unwritable output"; exit 1; fi

@@ -95,13 +95,25 @@ namespace jointcal
     return v;
   }
 
-  void check_within_anatomy(const LoadParameter &p, const double v)
+  std::pair<double, double> LoadParameter::range(const HumerusLoading &l) const
   {
-    if (v >= p.lower && v <= p.upper)
+    if (value)
+      return {lower, upper};
+    const ContactPatch &p = path(const_cast<HumerusLoading &>(l));
+    const double half_sweep = 0.5 * std::abs(p.azimuth_start_deg - p.azimuth_end_deg);
+    return {lower + half_sweep, upper - half_sweep};
+  }
+
+  void check_within_anatomy(const LoadParameter &p, const double v, const HumerusLoading &at)
+  {
+    const auto [lower, upper] = p.range(at);
+    if (v >= lower && v <= upper)
       return;
     std::ostringstream s;
-    s << "load parameter '" << p.name << "' = " << v << " is outside its range [" << p.lower << ", " << p.upper
+    s << "load parameter '" << p.name << "' = " << v << " is outside its range [" << lower << ", " << upper
       << "]: " << p.reason;
+    if (!p.in_file())
+      s << " (the path's mid azimuth: both its ends, " << p.upper - upper << " deg either side, stay within it)";
     throw InputError(s.str());
   }
 

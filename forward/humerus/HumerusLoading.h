@@ -11,6 +11,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace jointcal
@@ -61,12 +62,16 @@ namespace jointcal
     const char *unit() const { return kind == Kind::angle ? "deg" : kind == Kind::angular_radius ? "rad" : "kPa"; }
     double of(const HumerusLoading &l) const;
     void set(HumerusLoading &l, double v) const;
+    // The values anatomy allows at loading l: [lower, upper]; for a path parameter, the mid
+    // azimuths that keep both ends of l's sweep within [lower, upper].
+    std::pair<double, double> range(const HumerusLoading &l) const;
   };
   const std::vector<LoadParameter> &load_parameters();
   // The parameter of that name; InputError listing the names when there is none.
   const LoadParameter &load_parameter(const std::string &name);
   // The values of the stored (.prm) parameters in that order: a loading's identity, e.g. in journal keys.
   std::vector<double> loading_values(const HumerusLoading &l);
-  // InputError "load parameter 'NAME' = V is outside its range [LO, HI]: REASON" unless lower <= v <= upper.
-  void check_within_anatomy(const LoadParameter &p, double v);
+  // InputError "load parameter 'NAME' = V is outside its range [LO, HI]: REASON" unless v lies in
+  // p.range(at).
+  void check_within_anatomy(const LoadParameter &p, double v, const HumerusLoading &at = HumerusLoading());
 } // namespace jointcal

@@ -73,17 +73,20 @@ namespace jointcal
     if (s.map_noise > 0 && targets.maps.empty())
       throw InputError("option --map-noise: the map term needs the measured maps (--mean-maps)");
     targets.map_noise = s.map_noise, targets.map_from_height = s.map_from;
-    s.loads.free = free_load_parameters(s.free);
+
+    HumerusConfiguration c = read_humerus_configuration(s.config);
+    s.scene.loading = c.loading;
+    s.loads.free = free_load_parameters(s.free, c.loading); // before any cycle
     if (!s.load_evaluations.empty())
       s.loads.global_evaluations = s.load_evaluations[0], s.loads.local_evaluations = s.load_evaluations[1];
     s.loads.progress = !s.quiet;
     if (!s.loads.free.empty())
-      s.loads.validate();
-
-    HumerusConfiguration c = read_humerus_configuration(s.config);
-    s.scene.loading = c.loading;
-    for (const auto &f : s.loads.free) // before any cycle: the search starts from the configured loading
-      check_within_anatomy(*f.parameter, f.parameter->of(c.loading));
+      {
+        s.loads.validate();
+        if (std::isfinite(s.fit.max_seconds))
+          throw InputError("option --max-time: not with free load parameters (each loading's rate search would stop "
+                           "at a clock time, not at the same point on every rank)");
+      }
     if (!c.growth.mechanical())
       throw InputError("Growth/law: the fit needs a mechanical stimulus ('pressure' or 'seepage divergence'), not '" +
                        word(growth_laws(), c.growth.law) + "'");
@@ -107,11 +110,8 @@ namespace jointcal
     const std::string journal_file = s.output + ".journal";
     nlohmann::json inputs = identity(s.model, s.scene, c, reference_kb, reference_km);
     inputs["fit"] = "growth";
-    if (targets.map_term())
-      inputs["map_term"] = {{"mean_maps", hash_or_none(s.mean_maps)}, {"noise_R", s.map_noise},
-                            {"from_height_R", s.map_from}};
-    else if (!s.mean_maps.empty())
-      inputs["mean_maps"] = hash_or_none(s.mean_maps); // the journal holds each evaluation's map misfit
+    if (!s.mean_maps.empty()) // the journal holds each evaluation's map misfit; the noise only weighs it
+      inputs["mean_maps"] = {{"file", hash_or_none(s.mean_maps)}, {"from_height_R", s.map_from}};
     if (!s.loads.free.empty())
       inputs["free"] = s.free;
     EvaluationJournal journal(journal_file, inputs, s.resume);
@@ -217,14 +217,14 @@ namespace jointcal
     cmd->add_option("--free", s->free, "free parameters: k_b,k_m (the default), then any load parameters, e.g. "
                                        "k_b,k_m,radius_azimuth (README: section Loading)")->delimiter(',');
     cmd->add_option("--load-evaluations", s->load_evaluations, "loadings of the load search: DIRECT-L,local "
-                                                               "(default 12,8)")->delimiter(',')->expected(2);
+                                                               "(default 12,8)")->delimiter(',')->expected(2)->check(checks::nonnegative());
     cmd->add_option("--load-profile-points", s->loads.profile_points, "profile points per free load parameter "
                                                                       "(0: none; default 5)");
     cmd->add_option("--map-noise", s->map_noise, "noise [R] of a mean map's RMS misfit: adds (RMS/noise)^2 per map "
                                                  "to chi2 (needs --mean-maps; default 0: no map term)")
       ->check(checks::positive());
     cmd->add_option("--map-from", s->map_from, "the map term counts bins at heights Y >= this [R] (3: the cap; "
-                                               "default 0: all)")->check(checks::nonnegative());
+                                               "default 0: all)")->check(checks::closed_interval(0, 4.5));
     cmd->add_option("--output", s->output, "HDF5 result (default growth-fit.h5; the journal is OUTPUT.journal)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure: chi2 map, profiles, metrics, maps (PNG; empty: none)");

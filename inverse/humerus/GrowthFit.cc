@@ -4,6 +4,7 @@
 #include "forward/humerus/HumerusCycle.h"
 #include "inverse/FitStatistics.h"
 #include "inverse/JournaledCache.h"
+#include "inverse/NloptStage.h"
 
 #include <deal.II/base/timer.h>
 
@@ -46,10 +47,11 @@ namespace jointcal
           {
             e.control = done.record.at("control").get<MetricValues>();
             e.gsk101 = done.record.at("gsk101").get<MetricValues>();
-            if (done.record.contains("map_rms"))
+            if (done.record.contains("map_rms")) // JSON writes a NaN as null
               {
-                const auto m = done.record.at("map_rms").get<std::array<double, 3>>();
-                e.map = {m[0], m[1], m[2]};
+                const auto &m = done.record.at("map_rms");
+                const auto at = [&](int k) { return m[k].is_number() ? m[k].get<double>() : e.map.control; };
+                e.map = {at(0), at(1), at(2)};
               }
           }
         e.seconds = done.record.at("seconds").get<double>();
@@ -57,9 +59,14 @@ namespace jointcal
         if (e.error.empty())
           {
             e.chi2 = chi_square(chi_square_terms(objective_, e.control, e.gsk101, targets_, e.map));
-            worst_ = std::max(worst_, e.chi2);
+            if (!std::isfinite(e.chi2))
+              e.error = "chi2 is not a finite number (a map term without bins in common with the measured maps?)";
+            else
+              worst_ = std::max(worst_, e.chi2);
           }
-        else
+        if (!e.error.empty())
+          e.chi2 = std::numeric_limits<double>::quiet_NaN();
+        if (!e.error.empty())
           std::fprintf(stderr, "evaluation %zu (%s) at k_b = %.4g 1/s, k_m = %.4g 1/(kPa s) failed: %s\n",
                        out_.size() + 1, stage.c_str(), std::pow(10.0, lkb), std::pow(10.0, lkm), e.error.c_str());
         if (progress_ && e.seconds > 2)
@@ -127,42 +134,9 @@ namespace jointcal
       return s.profiled == 0 ? (*s.evaluate)(s.held, x[0], s.name) : (*s.evaluate)(x[0], s.held, s.name);
     }
 
-    std::string termination(const nlopt::result r)
-    {
-      switch (r)
-        {
-          case nlopt::SUCCESS: return "success";
-          case nlopt::STOPVAL_REACHED: return "objective below the stop value";
-          case nlopt::FTOL_REACHED: return "objective tolerance reached";
-          case nlopt::XTOL_REACHED: return "parameter tolerance reached";
-          case nlopt::MAXEVAL_REACHED: return "evaluation limit reached";
-          case nlopt::MAXTIME_REACHED: return "time limit reached";
-          default: return "stopped (" + std::to_string(int(r)) + ")";
-        }
-    }
-
-    // Runs one NLopt stage; NLopt's own failures (round-off) end the stage, not the fit.
     std::string run_stage(nlopt::opt &opt, std::vector<double> &x, Stage &stage, double tolerance)
     {
-      opt.set_min_objective(objective, &stage);
-      opt.set_xtol_abs(tolerance);
-      double f = 0;
-      try
-        {
-          return termination(opt.optimize(x, f));
-        }
-      catch (const nlopt::roundoff_limited &)
-        {
-          return "round-off limited";
-        }
-    }
-
-    std::vector<double> grid(double a, double b, unsigned int n)
-    {
-      std::vector<double> x;
-      for (unsigned int i = 0; i < n; ++i)
-        x.push_back(n == 1 ? 0.5 * (a + b) : a + (b - a) * i / (n - 1));
-      return x;
+      return run_nlopt_stage(opt, x, objective, &stage, std::vector<double>(x.size(), tolerance));
     }
 
     // The 95 % profile set of a parameter: χ² within χ²₁(0.95) of its least value χ²_min.
@@ -266,8 +240,8 @@ namespace jointcal
     {
       GrowthFitResult &r = search.r;
       const unsigned int n = search.o.map_points;
-      r.map_log10_kb = grid(search.lower[0], search.upper[0], n);
-      r.map_log10_km = grid(search.lower[1], search.upper[1], n);
+      r.map_log10_kb = even_grid(search.lower[0], search.upper[0], n);
+      r.map_log10_km = even_grid(search.lower[1], search.upper[1], n);
       for (const double a : r.map_log10_kb)
         for (const double b : r.map_log10_km)
           r.map_chi2.push_back(search.evaluate(a, b, "map"));
@@ -292,7 +266,7 @@ namespace jointcal
         return best;
       };
       std::vector<ProfilePoint> points;
-      for (const double held : grid(lower[p], upper[p], o.profile_points))
+      for (const double held : even_grid(lower[p], upper[p], o.profile_points))
         {
           const GrowthEvaluation *start = best_held(held);
           std::vector<double> y{coordinate(start ? *start : r.evaluations[search.best()], other)};

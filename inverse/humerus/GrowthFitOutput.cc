@@ -39,6 +39,15 @@ namespace jointcal
             measured.gsk101};
   }
 
+  nlohmann::json feature_azimuths(const std::vector<double> &control, const std::vector<double> &gsk101)
+  {
+    nlohmann::json j;
+    for (const auto &[group, map] : {std::pair{"control", &control}, std::pair{"gsk101", &gsk101}})
+      for (const auto &[feature, azimuth] : centroid_azimuths(*map))
+        j[group][feature]["centroid_azimuth_deg"] = finite_or_null(azimuth);
+    return j;
+  }
+
   void print_growth_fit(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d, std::FILE *out)
   {
     const GrowthEvaluation &b = r.evaluations[r.best];
@@ -277,15 +286,8 @@ namespace jointcal
                   : json();
     };
     // Where each feature lies: predicted at the estimate and, with the mean maps, measured.
-    json predicted, measured;
-    for (const auto &[group, map] : {std::pair{"control", &r.best_prediction.control.map.h},
-                                     std::pair{"gsk101", &r.best_prediction.gsk101.map.h}})
-      for (const auto &[feature, azimuth] : centroid_azimuths(*map))
-        predicted[group][feature]["centroid_azimuth_deg"] = finite_or_null(azimuth);
-    if (!d.measured_control.empty())
-      for (const auto &[group, map] : {std::pair{"control", &d.measured_control}, std::pair{"gsk101", &d.measured_gsk101}})
-        for (const auto &[feature, azimuth] : centroid_azimuths(*map))
-          measured[group][feature]["centroid_azimuth_deg"] = finite_or_null(azimuth);
+    const json predicted = feature_azimuths(r.best_prediction.control.map.h, r.best_prediction.gsk101.map.h);
+    const json measured = d.measured_control.empty() ? json::object() : feature_azimuths(d.measured_control, d.measured_gsk101);
     json free = json::array({{{"name", "k_b"}, {"value", std::pow(10.0, b.log10_kb)}, {"unit", "1/s"},
                               {"interval95", interval(r.kb, !r.profile_kb.empty())}},
                              {{"name", "k_m"}, {"value", std::pow(10.0, b.log10_km)}, {"unit", "1/(kPa s)"},
@@ -320,7 +322,7 @@ namespace jointcal
             {"failed_evaluations", r.failed},
             {"free_parameters", free},
             {"predicted", predicted},
-            {"measured", measured.is_null() ? json::object() : measured},
+            {"measured", measured},
             {"seconds", r.seconds}};
     if (loads)
       summary["loading"] = load_fit_summary(*loads, *load_options, in.targets);

@@ -37,6 +37,9 @@ namespace jointcal
   };
   MapDifference map_difference(const MeanMaps &measured, const GroupPrediction &p);
 
+  // {"control": {FEATURE: {"centroid_azimuth_deg": …}}, "gsk101": …} of two maps (null where not found).
+  nlohmann::json feature_azimuths(const std::vector<double> &control, const std::vector<double> &gsk101);
+
   void print_growth_fit(const GrowthFitInputs &in, const GrowthFitResult &r, const MapDifference &d, std::FILE *out);
   // loads: the load fit r was made at the fitted loading of (null: the configured loading only).
   void write_growth_fit_result(const std::string &file, const GrowthFitInputs &in, const GrowthFitResult &r,

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "inverse/FitStatistics.h"
+#include "inverse/NloptStage.h"
 
 #include <deal.II/base/timer.h>
 
@@ -17,7 +18,8 @@
 
 namespace jointcal
 {
-  std::vector<FreeLoadParameter> free_load_parameters(const std::vector<std::string> &names)
+  std::vector<FreeLoadParameter> free_load_parameters(const std::vector<std::string> &names,
+                                                      const HumerusLoading &configured)
   {
     std::vector<FreeLoadParameter> free;
     bool kb = false, km = false;
@@ -37,7 +39,8 @@ namespace jointcal
             for (const auto &f : free)
               if (f.parameter == &p)
                 throw InputError("'" + name + "' is named twice");
-            free.push_back({&p, p.lower, p.upper});
+            const auto [lower, upper] = p.range(configured);
+            free.push_back({&p, lower, upper});
           }
         catch (const InputError &e)
           {
@@ -47,6 +50,8 @@ namespace jointcal
     if (!kb || !km)
       throw InputError("option --free: the growth rates k_b and k_m are always free; name them first, then the "
                        "load parameters (e.g. --free k_b,k_m,radius_azimuth)");
+    for (const auto &f : free) // the search starts there, and the test of the added parameters needs it inside
+      check_within_anatomy(*f.parameter, f.parameter->of(configured), configured);
     return free;
   }
 
@@ -205,20 +210,7 @@ namespace jointcal
 
     std::string run(nlopt::opt &opt, std::vector<double> &x, Stage &stage, const std::vector<double> &tolerance)
     {
-      opt.set_min_objective(objective, &stage);
-      opt.set_xtol_abs(tolerance);
-      double f = 0;
-      try
-        {
-          const nlopt::result r = opt.optimize(x, f);
-          return r == nlopt::MAXEVAL_REACHED ? "evaluation limit reached"
-                 : r == nlopt::XTOL_REACHED  ? "parameter tolerance reached"
-                                             : "stopped (" + std::to_string(int(r)) + ")";
-        }
-      catch (const nlopt::roundoff_limited &)
-        {
-          return "round-off limited";
-        }
+      return run_nlopt_stage(opt, x, objective, &stage, tolerance);
     }
 
     std::size_t best_of(const std::vector<LoadEvaluation> &e)
@@ -228,14 +220,6 @@ namespace jointcal
         if (e[k].error.empty() && (!e[b].error.empty() || e[k].chi2 < e[b].chi2))
           b = k;
       return b;
-    }
-
-    std::vector<double> grid(const double a, const double b, const unsigned int n)
-    {
-      std::vector<double> x;
-      for (unsigned int i = 0; i < n; ++i)
-        x.push_back(a + (b - a) * i / (n - 1));
-      return x;
     }
 
     // The profile of χ² along free load parameter p: at each grid value the least χ² over the other
@@ -252,7 +236,7 @@ namespace jointcal
         return y;
       };
       std::vector<std::pair<double, std::size_t>> points; // value, the evaluation of least χ² there
-      for (const double held : grid(o.free[p].lower, o.free[p].upper, o.profile_points))
+      for (const double held : even_grid(o.free[p].lower, o.free[p].upper, o.profile_points))
         {
           if (n > 1)
             {
@@ -285,7 +269,6 @@ namespace jointcal
           const std::vector<double> y = others(r.evaluations[k].values);
           q.others.insert(q.others.end(), y.begin(), y.end());
         }
-      q.set = profile_likelihood(q.values, q.chi2, r.evaluations[best_of(r.evaluations)].chi2, chi_squared_95(1));
       if (o.progress)
         std::printf("profile of chi2 along %s: %zu points\n", o.free[p].parameter->name.c_str(), q.values.size());
       return q;
@@ -297,8 +280,9 @@ namespace jointcal
       const double configured = r.configured_fit.evaluations[r.configured_fit.best].chi2;
       const double fitted = r.fitted_fit.evaluations[r.fitted_fit.best].chi2;
       const unsigned int n = unsigned(o.free.size());
-      r.likelihood_ratio = std::max(0.0, configured - fitted);
-      r.likelihood_ratio_p = boost::math::cdf(boost::math::complement(boost::math::chi_squared(n), r.likelihood_ratio));
+      r.likelihood_ratio = configured - fitted; // < 0 only if the search's quick rate fits misjudged a loading
+      r.likelihood_ratio_p =
+        boost::math::cdf(boost::math::complement(boost::math::chi_squared(n), std::max(0.0, r.likelihood_ratio)));
       const unsigned int terms = unsigned(r.fitted_fit.terms.size());
       r.degrees_of_freedom = terms > 2 + n ? terms - 2 - n : 0;
       r.p_value = r.degrees_of_freedom > 0
@@ -321,8 +305,8 @@ namespace jointcal
           if (v - o.free[k].lower < resolution(p) || o.free[k].upper - v < resolution(p))
             {
               std::ostringstream s;
-              s << p.name << " = " << v << " " << p.unit() << " is at the end of its anatomical range [" << p.lower
-                << ", " << p.upper << "]: the data pull it beyond what anatomy allows (" << p.reason << ")";
+              s << p.name << " = " << v << " " << p.unit() << " is at the end of its anatomical range [" << o.free[k].lower
+                << ", " << o.free[k].upper << "]: the data pull it beyond what anatomy allows (" << p.reason << ")";
               r.findings.push_back(s.str());
             }
         }
@@ -341,8 +325,10 @@ namespace jointcal
     std::vector<double> start, lower, upper, tolerance;
     for (const auto &f : o.free)
       {
-        check_within_anatomy(*f.parameter, f.parameter->of(configured)); // the test of the added parameters is nested
-        start.push_back(f.parameter->of(configured));
+        const double v = f.parameter->of(configured);
+        if (!(v >= f.lower && v <= f.upper)) // the test of the added parameters is nested
+          throw InputError("load fit: the configured " + f.parameter->name + " lies outside its search range");
+        start.push_back(v);
         lower.push_back(f.lower), upper.push_back(f.upper), tolerance.push_back(resolution(*f.parameter));
       }
     LoadSearch search(configured, model_at, targets, rates, o, journal, r);
@@ -355,7 +341,7 @@ namespace jointcal
         const double per_loading = seconds_per_loading + r.evaluations.front().seconds;
         std::printf("load search over %zu free load parameter%s; budget: at most %u loadings (1 configured, %u "
                     "DIRECT-L, %u local, %u profile), 2 cycles each, about %.0f min (2 cycles %.0f s, a rate fit "
-                    "%.0f s, measured here; journaled loadings are read back)\n",
+                    "%.0f s, measured here; journaled loadings are read back; no surrogate: each a true pair of cycles)\n",
                     o.free.size(), o.free.size() > 1 ? "s" : "", o.budget(), o.global_evaluations,
                     o.local_evaluations, o.budget() - 1 - o.global_evaluations - o.local_evaluations,
                     o.budget() * per_loading / 60, seconds_per_loading, r.evaluations.front().seconds);
@@ -391,6 +377,8 @@ namespace jointcal
       for (std::size_t p = 0; p < n; ++p)
         r.profiles.push_back(profile(search, o, r, p, lower, upper, tolerance));
     r.best = best_of(r.evaluations);
+    for (auto &q : r.profiles) // against the least χ² of all, which a later profile may have found
+      q.set = profile_likelihood(q.values, q.chi2, r.evaluations[r.best].chi2, chi_squared_95(1));
     r.fitted = search.loading(r.evaluations[r.best].values);
     if (o.progress)
       std::printf("rate fits (with the map and profiles asked for) at the configured and the fitted loading ...\n"),

@@ -26,8 +26,10 @@ namespace jointcal
   };
 
   // The free parameters of `--free`: "k_b" and "k_m" (both required), then load parameters, each
-  // once; InputError naming the one that is not.
-  std::vector<FreeLoadParameter> free_load_parameters(const std::vector<std::string> &names);
+  // once, searched over the range anatomy allows at the configured loading (LoadParameter::range);
+  // InputError naming the one that is not, or whose configured value is outside its range.
+  std::vector<FreeLoadParameter> free_load_parameters(const std::vector<std::string> &names,
+                                                      const HumerusLoading &configured);
 
   struct LoadFitOptions
   {
@@ -77,6 +79,14 @@ namespace jointcal
     unsigned int failed = 0;
     std::vector<std::string> findings;
     double seconds = 0;
+
+    unsigned int cycles_solved() const
+    {
+      unsigned int n = 0;
+      for (const auto &e : evaluations)
+        n += e.cycles_run;
+      return n;
+    }
   };
 
   // The model of the response at a loading (its cycles run or read back); cycles_run: how many it solved.

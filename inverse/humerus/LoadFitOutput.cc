@@ -1,6 +1,7 @@
 #include "inverse/humerus/LoadFitOutput.h"
 
 #include "inverse/RunOutputs.h"
+#include "inverse/humerus/GrowthFitOutput.h"
 
 #include <cmath>
 #include <limits>
@@ -71,9 +72,7 @@ namespace jointcal
 
   void print_load_fit(const LoadFitResult &r, const LoadFitOptions &o, const GrowthTargets &t, std::FILE *out)
   {
-    unsigned int cycles = 0;
-    for (const auto &e : r.evaluations)
-      cycles += e.cycles_run;
+    const unsigned int cycles = r.cycles_solved();
     std::fprintf(out, "\nload fit: %zu free load parameter%s, %zu loadings (budget %u), %u cycles solved, %u failed; "
                       "%.1f s\n",
                  o.free.size(), o.free.size() > 1 ? "s" : "", r.evaluations.size(), o.budget(), cycles, r.failed,
@@ -201,6 +200,7 @@ namespace jointcal
                         {"configured", p.of(r.configured)},
                         {"unit", p.unit()},
                         {"anatomical_range", {p.lower, p.upper}},
+                        {"search_range", {o.free[k].lower, o.free[k].upper}},
                         {"interval95", r.profiles.empty() ? json() : interval(r.profiles[k].set, true)}});
       }
     return list;
@@ -208,19 +208,12 @@ namespace jointcal
 
   nlohmann::json load_fit_summary(const LoadFitResult &r, const LoadFitOptions &o, const GrowthTargets &t)
   {
-    unsigned int cycles = 0;
-    for (const auto &e : r.evaluations)
-      cycles += e.cycles_run;
     const MapMisfit mc = misfit(r.configured_fit, t), mf = misfit(r.fitted_fit, t);
-    json configured_azimuth, fitted_azimuth;
-    const Azimuths ac = azimuths(r.configured_fit.best_prediction);
-    for (const auto &[group, list] : {std::pair{"control", &ac.control}, std::pair{"gsk101", &ac.gsk101}})
-      for (const auto &[feature, azimuth] : *list)
-        configured_azimuth[group][feature]["centroid_azimuth_deg"] = finite_or_null(azimuth);
+    const GroupPrediction &configured = r.configured_fit.best_prediction;
     return {{"free", names(o)},
             {"loadings", r.evaluations.size()},
             {"budget_loadings", o.budget()},
-            {"cycles_solved", cycles},
+            {"cycles_solved", r.cycles_solved()},
             {"failed_loadings", r.failed},
             {"configured_chi2", best(r.configured_fit).chi2},
             {"fitted_chi2", best(r.fitted_fit).chi2},
@@ -232,7 +225,7 @@ namespace jointcal
             {"map_rms_difference",
              {{"configured", {{"control", finite_or_null(mc.control)}, {"gsk101", finite_or_null(mc.gsk101)}}},
               {"fitted", {{"control", finite_or_null(mf.control)}, {"gsk101", finite_or_null(mf.gsk101)}}}}},
-            {"configured_predicted", configured_azimuth},
+            {"configured_predicted", feature_azimuths(configured.control.map.h, configured.gsk101.map.h)},
             {"findings", r.findings},
             {"seconds", r.seconds}};
   }
