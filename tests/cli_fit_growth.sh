@@ -1,7 +1,8 @@
 #!/bin/bash
 # End-to-end: `jointcal fit-growth` on the idealised humerus with short cycles (Δt = 0.25 s) and
 # small budgets: its summary, a resumed run that solves nothing again, the same fit with its cycles
-# on 3 MPI ranks, and the one-line messages for bad options.
+# on 3 MPI ranks; a fit with the radius patch's path free, resumed and on 2 ranks; and the one-line
+# messages for bad options.
 set -euo pipefail
 jointcal=$1
 data=$2
@@ -58,6 +59,15 @@ L = g["loading"]
 assert abs(L["likelihood_ratio"] - (L["configured_chi2"] - L["fitted_chi2"])) < 1e-9 * L["configured_chi2"] and L["loadings"] <= L["budget_loadings"]
 assert [t["name"] for t in g["terms"]][-2:] == ["control map", "gsk101 map"] and g["degrees_of_freedom"] == 7
 assert r["loading"]["cycles_solved"] == 0 and r["chi2"] == g["chi2"] and r["free_parameters"] == g["free_parameters"]
+PY
+# Each loading's two cycles on 2 MPI ranks: the same load fit to the last digit.
+mpirun --allow-run-as-root --oversubscribe -np 2 "$jointcal" fit-growth "${fit[@]}" "${load[@]}" --quiet \
+  --output "$out/lm.h5" --summary "$out/lm.json" > /dev/null
+/usr/bin/python3 - "$out/l.json" "$out/lm.json" <<'PY'
+import json, sys
+g, m = (json.load(open(f)) for f in sys.argv[1:])
+assert m["chi2"] == g["chi2"] and m["free_parameters"] == g["free_parameters"], (m["chi2"], g["chi2"])
+assert m["loading"]["loadings"] == g["loading"]["loadings"]
 PY
 
 expect_error() { # expected message, then the command's options

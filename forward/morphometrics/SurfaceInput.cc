@@ -70,63 +70,6 @@ namespace jointcal
       std::size_t line_ = 0;
     };
 
-    struct Hdf5Dataset
-    {
-      std::vector<hsize_t> shape;
-      std::vector<double> values; // row-major
-      std::string shape_text() const // e.g. "209 x 152"
-      {
-        if (shape.empty())
-          return "a single value";
-        std::string t;
-        for (const hsize_t d : shape)
-          t += (t.empty() ? "" : " x ") + std::to_string(d);
-        return t;
-      }
-    };
-
-    // A dataset of numbers; throws InputError "FILE: no readable dataset 'PATH' (WHAT)" when the
-    // file is not HDF5 or PATH is no such dataset. Read with the C library, errors not printed:
-    // deal.II's HDF5 classes check only in Debug builds, and abort the run when an exception passes
-    // one of them.
-    Hdf5Dataset read_hdf5_dataset(const std::string &file, const std::string &path, const std::string &what)
-    {
-      if (!std::ifstream(file))
-        throw InputError(file + ": cannot open the file");
-      const std::string unreadable = file + ": no readable dataset '" + path + "' (" + what + ")";
-      if (!hdf5_has_object(file, path))
-        throw InputError(unreadable);
-      H5E_auto2_t handler = nullptr;
-      void *handler_data = nullptr;
-      H5Eget_auto2(H5E_DEFAULT, &handler, &handler_data);
-      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      Hdf5Dataset dataset;
-      bool read = false;
-      const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-      const hid_t d = f < 0 ? -1 : H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-      const hid_t space = d < 0 ? -1 : H5Dget_space(d);
-      const int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims(space);
-      if (rank >= 0)
-        {
-          dataset.shape.resize(std::size_t(rank));
-          H5Sget_simple_extent_dims(space, dataset.shape.data(), nullptr);
-          std::size_t size = 1;
-          for (const hsize_t n : dataset.shape)
-            size *= n;
-          dataset.values.resize(size);
-          read = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, dataset.values.data()) >= 0;
-        }
-      if (space >= 0)
-        H5Sclose(space);
-      if (d >= 0)
-        H5Dclose(d);
-      if (f >= 0)
-        H5Fclose(f);
-      H5Eset_auto2(H5E_DEFAULT, handler, handler_data);
-      if (!read)
-        throw InputError(unreadable);
-      return dataset;
-    }
   } // namespace
 
   std::vector<Point<3>> read_vtk_surface(const std::string &file, const double displacement_scale,

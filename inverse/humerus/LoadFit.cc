@@ -105,8 +105,10 @@ namespace jointcal
         return l;
       }
 
-      double operator()(const std::vector<double> &values, const std::string &stage)
+      double operator()(std::vector<double> values, const std::string &stage)
       {
+        for (std::size_t k = 0; k < values.size(); ++k)
+          values[k] = on_grid(k, values[k]);
         const auto seen = seen_.find(values);
         if (seen != seen_.end())
           return score(r_.evaluations[seen->second]);
@@ -149,6 +151,16 @@ namespace jointcal
         return fit_growth(configured || !best_model_ ? *configured_model_ : *best_model_, targets_, full, journal_, key(l));
       }
       void set_full_options(const GrowthFitOptions &o) { rates_full_ = o; }
+
+      // Free parameter k's value v on a grid of 1e-9 of its range through its configured value: a
+      // local search's start, which NLopt rescales, is then the point the global stage scored (and
+      // its cycles are found in the journal by their loading).
+      double on_grid(const std::size_t k, const double v) const
+      {
+        const FreeLoadParameter &f = o_.free[k];
+        const double step = 1e-9 * (f.upper - f.lower), origin = f.parameter->of(configured_);
+        return origin + std::round((v - origin) / step) * step;
+      }
       bool configured_scored() const { return configured_model_.has_value(); }
 
     private:
@@ -236,13 +248,15 @@ namespace jointcal
         return y;
       };
       std::vector<std::pair<double, std::size_t>> points; // value, the evaluation of least χ² there
-      for (const double held : even_grid(o.free[p].lower, o.free[p].upper, o.profile_points))
+      for (const double value : even_grid(o.free[p].lower, o.free[p].upper, o.profile_points))
         {
+          const double held = search.on_grid(p, value);
           if (n > 1)
             {
-              std::vector<double> y = others(r.evaluations[best_of(r.evaluations)].values), step;
+              std::vector<double> x = r.evaluations[best_of(r.evaluations)].values, step;
               for (std::size_t k = 0; k < n; ++k)
-                step.push_back(0.05 * (upper[k] - lower[k]));
+                x[k] = std::clamp(x[k], lower[k], upper[k]), step.push_back(0.05 * (upper[k] - lower[k]));
+              std::vector<double> y = others(x);
               nlopt::opt cobyla(nlopt::LN_COBYLA, unsigned(n - 1));
               cobyla.set_lower_bounds(others(lower)), cobyla.set_upper_bounds(others(upper));
               cobyla.set_initial_step(others(step));
@@ -360,6 +374,8 @@ namespace jointcal
     if (o.local_evaluations > 0)
       {
         x = r.evaluations[best_of(r.evaluations)].values;
+        for (unsigned int k = 0; k < n; ++k) // a value on the grid may lie a grid step outside
+          x[k] = std::clamp(x[k], lower[k], upper[k]);
         nlopt::opt local(n > 1 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, n);
         local.set_lower_bounds(lower), local.set_upper_bounds(upper);
         std::vector<double> step;

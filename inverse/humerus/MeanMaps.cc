@@ -5,9 +5,6 @@
 #include "forward/morphometrics/EpicondyleMetrics.h"
 #include "forward/morphometrics/SurfaceMap.h"
 
-#include <deal.II/base/hdf5.h>
-#include <deal.II/lac/full_matrix.h>
-
 #include <cmath>
 #include <limits>
 
@@ -15,31 +12,16 @@ namespace jointcal
 {
   MeanMaps read_mean_maps(const std::string &file)
   {
-    const std::string layout = file + ": no readable datasets DMSO_HeatmapMean and GSK_HeatmapMean (heatmap_means.h5 layout)";
-    if (!hdf5_has_object(file, "/DMSO_HeatmapMean") || !hdf5_has_object(file, "/GSK_HeatmapMean"))
-      throw InputError(layout);
     MeanMaps m;
     m.file = file;
-    try
-      {
-        dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
-        const auto dmso = h5.open_dataset("DMSO_HeatmapMean").read<dealii::FullMatrix<double>>();
-        const auto gsk = h5.open_dataset("GSK_HeatmapMean").read<dealii::FullMatrix<double>>();
-        if (dmso.m() != SurfaceMap::n_azimuth || dmso.n() != SurfaceMap::n_height || gsk.m() != dmso.m() ||
-            gsk.n() != dmso.n())
-          throw InputError(file + ": the mean maps must be 209 x 152 (azimuth x proximo-distal bins)");
-        for (unsigned int i = 0; i < SurfaceMap::n_azimuth; ++i)
-          for (unsigned int j = 0; j < SurfaceMap::n_height; ++j)
-            m.control.push_back(dmso(i, j)), m.gsk101.push_back(gsk(i, j));
-      }
-    catch (const InputError &)
-      {
-        throw;
-      }
-    catch (const std::exception &)
-      {
-        throw InputError(layout);
-      }
+    const std::string what = "heatmap_means.h5 layout: 209 x 152 azimuth x proximo-distal bins";
+    const Hdf5Dataset dmso = read_hdf5_dataset(file, "/DMSO_HeatmapMean", what); // read-only: ranks read at once
+    const Hdf5Dataset gsk = read_hdf5_dataset(file, "/GSK_HeatmapMean", what);
+    const std::vector<hsize_t> shape{SurfaceMap::n_azimuth, SurfaceMap::n_height};
+    if (dmso.shape != shape || gsk.shape != shape)
+      throw InputError(file + ": the mean maps must be 209 x 152 (azimuth x proximo-distal bins), not " +
+                       dmso.shape_text() + " and " + gsk.shape_text());
+    m.control = dmso.values, m.gsk101 = gsk.values; // row-major [i * 152 + j], the layout of SurfaceMap::h
     return m;
   }
 
