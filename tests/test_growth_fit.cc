@@ -272,7 +272,7 @@ TEST_F(GrowthFitTest, LoadFitRecoversAMovedRadiusPatch)
       largest = std::max(largest, truth.response().per_biological[k].norm());
       difference = std::max(difference, (truth.response().per_biological[k] - model->response().per_biological[k]).norm());
     }
-  EXPECT_LT(difference, 1e-6 * largest); // measured 1.4e-8
+  EXPECT_LT(difference, 1e-6 * largest); // uniform growth is stress-free: U_b hardly depends on the loading
 
   GrowthTargets targets = targets_of(truth, 2e-5, 1e-5);
   const GroupPrediction p = truth.predict(2e-5, 1e-5);
