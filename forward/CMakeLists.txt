@@ -24,6 +24,7 @@ add_library(jointcal_forward
   humerus/HumerusConfiguration.cc
   humerus/GrowthModel.cc
   morphometrics/SurfaceMap.cc
+  morphometrics/InterpolatedMap.cc
   morphometrics/MapRegions.cc
   morphometrics/EpicondyleMetrics.cc
   morphometrics/SurfaceInput.cc

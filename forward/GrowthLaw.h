@@ -1,6 +1,7 @@
 #pragma once
-// Growth laws ϑ̇ = k_b + k_m⟨Ξ⟩ (paper eqs. 2–4): a rate made of constants and one stimulus Ξ,
-// a small function of the converged quadrature-point state.
+// Growth laws ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ (paper eqs. 2–4 for b ≡ 1 and γ = 1; MODEL.md,
+// "The wider family"): a biological rate shaped along the proximo-distal axis and one stimulus Ξ,
+// a small function of the converged quadrature-point state, through the Macaulay bracket.
 
 #include "forward/GrowthParameters.h"
 
@@ -17,6 +18,7 @@ namespace jointcal
     double Je_minus_one;     // Je − 1 at the end of the step
     double Je_old_minus_one; // Je − 1 at the start of the step
     double dt;         // step length [s]
+    double z;          // reference height of the point [µm] (the biological profile's χ)
   };
 
   using Stimulus = double (*)(const GrowthPointState &);
@@ -34,26 +36,33 @@ namespace jointcal
   class GrowthLaw
   {
   public:
-    GrowthLaw(double biological_rate, double mechanical_rate, Stimulus stimulus)
-      : kb_(biological_rate), km_(mechanical_rate), stimulus_(stimulus) {}
+    GrowthLaw(double biological_rate, double mechanical_rate, Stimulus stimulus, const GrowthParameters &shape = {})
+      : kb_(biological_rate), km_(mechanical_rate), stimulus_(stimulus), shape_(shape) {}
 
     // ϑ̇ [1/s]; only compression (Ξ > 0) adds mechanical growth (Macaulay bracket).
-    double rate(const GrowthPointState &s) const { return kb_ + km_ * std::max(stimulus_(s), 0.0); }
-    double stimulus(const GrowthPointState &s) const { return std::max(stimulus_(s), 0.0); }
+    double rate(const GrowthPointState &s) const { return kb_ * shape_.biological_profile_at(s.z) + km_ * stimulus(s); }
+    // The mechanical drive Ξ_ref ⟨Ξ/Ξ_ref⟩^γ (⟨Ξ⟩ for γ = 1), in the stimulus's unit.
+    double stimulus(const GrowthPointState &s) const
+    {
+      const double x = std::max(stimulus_(s), 0.0);
+      const double gamma = shape_.mechanical_exponent, reference = shape_.stimulus_reference;
+      return gamma == 1.0 ? x : reference * std::pow(x / reference, gamma);
+    }
     bool grows() const { return kb_ != 0.0 || km_ != 0.0; }
 
   private:
     double kb_, km_;
     Stimulus stimulus_;
+    GrowthParameters shape_; // exponent, reference and biological profile
   };
 
   inline GrowthLaw make_growth_law(const GrowthParameters &g)
   {
     switch (g.law)
       {
-        case GrowthLawKind::constant: return {g.biological_rate, 0.0, no_stimulus};
-        case GrowthLawKind::pressure: return {g.biological_rate, g.mechanical_rate, pore_pressure};
-        case GrowthLawKind::seepage_divergence: return {g.biological_rate, g.mechanical_rate, seepage_divergence};
+        case GrowthLawKind::constant: return {g.biological_rate, 0.0, no_stimulus, g};
+        case GrowthLawKind::pressure: return {g.biological_rate, g.mechanical_rate, pore_pressure, g};
+        case GrowthLawKind::seepage_divergence: return {g.biological_rate, g.mechanical_rate, seepage_divergence, g};
         case GrowthLawKind::none: break;
       }
     return {0.0, 0.0, no_stimulus};

@@ -5,6 +5,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
+
 namespace jointcal
 {
   // The stimulus Ξ of the rate: none (no growth), constant (k_b only), pore pressure p, or the
@@ -35,6 +37,21 @@ namespace jointcal
     // true: elastic energy per grown volume (τ = ϑ³τ_E − pJ I, storage weighted by ϑ³);
     // false: the paper's convention without the ϑ³ weights.
     bool consistent_volume = true;
+
+    // The wider family (MODEL.md): ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ. γ = 1 is the paper's law,
+    // whatever Ξ_ref; k_m keeps its units for every γ.
+    double mechanical_exponent = 1;  // γ > 0
+    double stimulus_reference = 1;   // Ξ_ref > 0 [kPa for Ξ = p; 1/s for Ξ = div w]
+    // b(χ) = c0 + c1 χ + c2 χ² + c3 χ³ (proportional to chondrocyte density), χ = (z + L − R)/L:
+    // 0 at the humerus's proximal cut, 1 at the cap's apex. The paper used b ≡ 1 (a flat density).
+    std::array<double, 4> biological_profile{{1, 0, 0, 0}};
+    double joint_length = 1250;      // L [µm]: 500 µm × the humerus's grid scale 2.5
+    double cap_radius = 250;         // R [µm]: 100 µm × 2.5
+    // The treated (GSK101) group's mechanosensitivity: k_m(GSK101) = α k_m, α ∈ [0, 1] (the paper: 0).
+    double treated_mechanosensitivity = 0;
+
+    // b at reference height z [µm].
+    double biological_profile_at(double z) const;
 
     // The entries of this section with `defaults` as their defaults (a file then changes only what it sets).
     static void declare(dealii::ParameterHandler &prm, const GrowthParameters &defaults);

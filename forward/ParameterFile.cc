@@ -114,6 +114,16 @@ namespace jointcal
       reject(name, value, "must be a non-negative finite number");
   }
 
+  void require_closed_interval(const char *name, double value, double low, double high)
+  {
+    if (!(value >= low && value <= high))
+      {
+        std::ostringstream rule;
+        rule << "must lie in [" << low << ", " << high << "]";
+        reject(name, value, rule.str());
+      }
+  }
+
   void require_open_interval(const char *name, double value, double low, double high)
   {
     if (!(value > low && value < high))

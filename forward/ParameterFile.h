@@ -19,4 +19,5 @@ namespace jointcal
   void require_positive(const char *name, double value);
   void require_nonnegative(const char *name, double value);
   void require_open_interval(const char *name, double value, double low, double high);
+  void require_closed_interval(const char *name, double value, double low, double high);
 } // namespace jointcal

@@ -5,9 +5,12 @@
 #include "forward/SolverParameters.h"
 #include "forward/humerus/HumerusLoading.h"
 
+#include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 using dealii::ParameterHandler;
 using dealii::Patterns::Bool;
@@ -202,6 +205,19 @@ namespace jointcal
                     "k_m (dimensionless for the seepage-divergence stimulus)");
         list.either("volume convention", g.consistent_volume, "consistent", "paper",
                     "consistent: energy per grown volume (ϑ³ weights); paper: without them");
+        list.number("mechanical exponent", g.mechanical_exponent,
+                    "γ > 0 of the mechanical rate k_m Ξ_ref <Ξ/Ξ_ref>^γ (1: the paper's k_m <Ξ>)");
+        list.number("stimulus reference", g.stimulus_reference,
+                    "Ξ_ref > 0, in the stimulus's unit (kPa for the pressure, 1/s for the seepage divergence)");
+        const char *const power[] = {"c0", "c1", "c2", "c3"};
+        for (unsigned int k = 0; k < 4; ++k)
+          list.number(std::string("biological profile ") + power[k], g.biological_profile[k],
+                      "of b(χ) = c0 + c1 χ + c2 χ² + c3 χ³, the biological rate's shape along χ = (z + L − R)/L "
+                      "(0 at the proximal cut, 1 at the cap's apex; b must stay >= 0 on [0, 1])");
+        list.number("joint length [um]", g.joint_length, "L of χ (500 µm × the humerus's grid scale 2.5)");
+        list.number("cap radius [um]", g.cap_radius, "R of χ (100 µm × 2.5)");
+        list.number("treated mechanosensitivity", g.treated_mechanosensitivity,
+                    "α in [0, 1]: k_m of the treated (GSK101) group = α k_m (the paper: 0)");
       });
     }
 
@@ -312,6 +328,42 @@ namespace jointcal
   {
     require_nonnegative("Growth/biological rate [1/s]", biological_rate);
     require_nonnegative("Growth/mechanical rate [1/(kPa s)]", mechanical_rate);
+    require_positive("Growth/mechanical exponent", mechanical_exponent);
+    require_positive("Growth/stimulus reference", stimulus_reference);
+    require_positive("Growth/joint length [um]", joint_length);
+    require_nonnegative("Growth/cap radius [um]", cap_radius);
+    require_closed_interval("Growth/treated mechanosensitivity", treated_mechanosensitivity, 0, 1);
+    for (const double c : biological_profile)
+      if (!std::isfinite(c))
+        throw InputError("parameter 'Growth/biological profile': its coefficients must be finite numbers");
+    // b ≥ 0 over χ ∈ [0, 1] (the cubic's least value there, at an end or where b' = 0).
+    const auto &c = biological_profile;
+    std::vector<double> at = {0.0, 1.0};
+    const double a = 3 * c[3], b = 2 * c[2], d = c[1]; // b'(χ) = a χ² + b χ + d
+    if (a != 0 && b * b - 4 * a * d >= 0)
+      for (const double sign : {-1.0, 1.0})
+        at.push_back((-b + sign * std::sqrt(b * b - 4 * a * d)) / (2 * a));
+    else if (a == 0 && b != 0)
+      at.push_back(-d / b);
+    double least = std::numeric_limits<double>::max(), where = 0;
+    for (const double chi : at)
+      if (const double value = c[0] + chi * (c[1] + chi * (c[2] + chi * c[3])); chi >= 0 && chi <= 1 && value < least)
+        least = value, where = chi;
+    const double scale = std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]);
+    if (least < -1e-12 * scale) // zero at a point is allowed; round-off is not a negative rate
+      {
+        std::ostringstream m;
+        m << "parameter 'Growth/biological profile' gives b(" << where << ") = " << least
+          << " < 0 within the joint (χ in [0, 1]): growth would resorb tissue";
+        throw InputError(m.str());
+      }
+  }
+
+  double GrowthParameters::biological_profile_at(const double z) const
+  {
+    const double chi = (z + joint_length - cap_radius) / joint_length;
+    const auto &c = biological_profile;
+    return c[0] + chi * (c[1] + chi * (c[2] + chi * c[3])); // b(χ) = c0 + c1 χ + c2 χ² + c3 χ³
   }
 
   void HumerusLoading::declare(ParameterHandler &prm, const HumerusLoading &d)

@@ -53,7 +53,8 @@ def figures(f):
     ax.legend(fontsize=7)
 
     ax = fig.add_subplot(rows, 3, 2)
-    for name, label in (("kb", "k_b [1/s]"), ("km", "k_m [1/(kPa s)]")):
+    for name, label in (("kb", "k_b [1/s]"), ("km", "k_m [1/(kPa s)]"),
+                        ("combination", "S k_m/(1 + S k_b t) [1/(kPa s)]")):
         if name in f["profiles"]:
             p = f["profiles"][name]
             ax.plot(p["log10_value"][()], p["chi2"][()] - est["chi2"], "o-", ms=3, label=f"log10 {label}")
@@ -154,7 +155,7 @@ def tables(f):
     estimates = [["k_b", number(e["kb_per_s"]), "1/s", profile_interval(e, "kb") if "kb" in f["profiles"] else "–"],
                  ["k_m", number(e["km_per_kPa_s"]), "1/(kPa s)", profile_interval(e, "km") if "km" in f["profiles"] else "–"],
                  ["S k_m/(1 + S k_b t_active)", number(e["combination_per_kPa_s"]), "1/(kPa s)",
-                  f"[{number(e['combination_lower_per_kPa_s'])}, {number(e['combination_upper_per_kPa_s'])}]"]]
+                  profile_interval(e, "combination") if "combination" in f["profiles"] else "–"]]
     fit = [["chi2", number(e["chi2"])], ["degrees of freedom", str(e["degrees_of_freedom"])],
            ["p-value", number(e["p_value"], 3)], ["objective", text(f["inputs"].attrs["objective"])],
            ["fidelity", text(f["inputs"].attrs["fidelity"])],

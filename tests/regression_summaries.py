@@ -4,24 +4,49 @@ references in tests/regression/ (ctest `regression.summaries`).
 
 Usage: regression_summaries.py JOINTCAL WORK SOURCE SHARED [--update] [--only NAME,...]
 
-Numbers agree when |a - b| <= 1e-4 max(|a|, |b|) + 1e-6. Forward results (statistics, shape
-metrics) agree to round-off; a fit stops at a relative tolerance of 1e-3 in its parameters, so a
-change of the path to its optimum (a predictor, mixing, another order of sums) moves its other
-outputs by up to ~1e-5 relative (measured: 5e-6 in a χ² term), while a change of the model or the
-data moves them by more. Times, dates, versions, command lines, cost plans, the solver's and the
-optimiser's counters (iterations, factorisations, evaluations) and rankings (ties within the
-tolerance may swap; the indices they order are compared) are not compared. --update rewrites the
-references.
+Numbers agree when |a - b| <= rtol max(|a|, |b|) + 1e-6, with rtol stated per field from what
+determines it:
+- 1e-4 by default. Forward results (statistics, shape metrics) agree to round-off; a fit's other
+  outputs (its χ² and terms, the predicted metrics) are stationary at a determined optimum, so a
+  change of the path to it (a predictor, mixing, another order of sums, another CPU's last digits)
+  moves them by up to ~1e-5 relative (measured: 5e-6 in a χ² term), while a change of the model or
+  the data moves them by more.
+- The growth fit (`fit-growth`): its estimates' values ln(10) 1e-3 = 2.3e-3 (its searches stop at
+  1e-3 decades in log10 k_b and k_m); the ends of its 95 % intervals ln(10) 1e-2 = 2.3e-2 (each end
+  is bisected between profile points down to 1e-2 decades, then interpolated).
+- A fit that reports a free parameter as not identified (its 95 % interval open at both ends) has no
+  unique estimate: its search may end anywhere along the valley the data leave undetermined (k_b of
+  the growth fit). Then no estimate's value is compared but the combination the data do determine
+  (`estimates.combination`), nor anything evaluated at the estimate (`terms`, `metrics`,
+  `predicted`, `map_rms_difference`): between two paths to the same χ² (within 1e-6 of it) they
+  differed by 5e-4 in a metric and 5e-3 in a χ² term. χ² itself, the degrees of freedom, the floor
+  and the intervals, properties of the profiles rather than of one point, are compared.
+A p-value is not compared (a function of χ² and the degrees of freedom, which are: at χ² = 368 a
+change of 1e-5 in χ² moves p by 2e-3). Sentences (`findings`) are compared with their numbers
+masked: their numbers are the structured fields', compared there with their own tolerances. Times,
+dates, versions, command lines, cost plans, the solver's and the optimiser's counters (iterations,
+factorisations, evaluations) and rankings (ties within the tolerance may swap; the indices they
+order are compared) are not compared. --update rewrites the references.
 """
 import json
+import math
 import os
+import re
 import subprocess
 import sys
 
 RTOL, ATOL = 1e-4, 1e-6
+# rtol of the fields of a command's summary that the default does not suit (see above): by the
+# field's key, wherever it lies in the summary.
+FIT_RTOL, INTERVAL_RTOL = math.log(10) * 1e-3, math.log(10) * 1e-2
+FIELD_RTOL = {"fit-growth": {"value": FIT_RTOL, "interval95": INTERVAL_RTOL}}
+# What a fit with an unidentified parameter evaluates at its (not unique) estimate.
+AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference")
+NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 # Keys whose values describe the run, not its result.
 IGNORED = {"seconds", "date", "version", "command_line", "journal", "resumed", "outputs", "identity", "resolved_parameters", "plan",
-           "ranking"}
+           "ranking", "p_value"}
+SENTENCES = {"findings"}
 COUNTERS = ("iterations", "factorisations", "cutbacks", "halvings", "krylov", "evaluations")
 
 
@@ -71,7 +96,31 @@ def deep(value, strip):
     return strip(value)
 
 
-def differences(a, b, where, strip):
+def not_identified(estimate):
+    """An estimate whose 95 % interval is open at both ends."""
+    interval = estimate.get("interval95") if isinstance(estimate, dict) else None
+    return isinstance(interval, dict) and interval.get("open_below") is True and interval.get("open_above") is True
+
+
+def determined(summary):
+    """The summary without what a fit with an unidentified parameter does not determine (see above)."""
+    if not isinstance(summary, dict) or not isinstance(summary.get("estimates"), dict):
+        return summary
+    if not any(not_identified(e) for e in summary["estimates"].values()):
+        return summary
+    out = {k: v for k, v in summary.items() if k not in AT_THE_ESTIMATE}
+    out["estimates"] = {k: ({f: x for f, x in e.items() if f != "value"} if k != "combination" else e)
+                        for k, e in summary["estimates"].items()}
+    if isinstance(summary.get("free_parameters"), list):
+        out["free_parameters"] = [{f: x for f, x in p.items() if f != "value"} for p in summary["free_parameters"]]
+    return out
+
+
+def differences(a, b, where, strip, rtol=RTOL, tolerances=None):
+    """The differences of b from the reference a; tolerances: rtol by key (FIELD_RTOL)."""
+    if tolerances is None:
+        tolerances = FIELD_RTOL.get(a.get("command"), {}) if isinstance(a, dict) else {}
+        a, b = determined(a), determined(b)
     if isinstance(a, dict) and isinstance(b, dict):
         out = []
         for k in sorted(set(a) | set(b)):
@@ -79,18 +128,22 @@ def differences(a, b, where, strip):
                 continue
             if k not in a or k not in b:
                 out.append(f"{where}.{k}: only in the {'reference' if k in a else 'new run'}")
+            elif k in SENTENCES:
+                mask = lambda v: deep(v, lambda x: NUMBER.sub("#", strip(x)) if isinstance(x, str) else x)
+                out += differences(mask(a[k]), mask(b[k]), f"{where}.{k}", strip, rtol, {})
             else:
-                out += differences(a[k], b[k], f"{where}.{k}", strip)
+                out += differences(a[k], b[k], f"{where}.{k}", strip, tolerances.get(k, rtol), tolerances)
         return out
     if isinstance(a, list) and isinstance(b, list):
         if len(a) != len(b):
             return [f"{where}: {len(a)} entries in the reference, {len(b)} now"]
-        return [d for i, (x, y) in enumerate(zip(a, b)) for d in differences(x, y, f"{where}[{i}]", strip)]
+        return [d for i, (x, y) in enumerate(zip(a, b)) for d in differences(x, y, f"{where}[{i}]", strip, rtol, tolerances)]
     if isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str) or isinstance(b, str) or a is None or b is None:
         return [] if strip(a) == strip(b) else [f"{where}: {a!r} in the reference, {b!r} now"]
-    if abs(a - b) <= RTOL * max(abs(a), abs(b)) + ATOL:
+    if abs(a - b) <= rtol * max(abs(a), abs(b)) + ATOL:
         return []
-    return [f"{where}: {a!r} in the reference, {b!r} now (relative {abs(a - b) / max(abs(a), abs(b)):.2e})"]
+    return [f"{where}: {a!r} in the reference, {b!r} now (relative {abs(a - b) / max(abs(a), abs(b)):.2e}, "
+            f"tolerance {rtol:.1e})"]
 
 
 def main():

@@ -3,6 +3,7 @@
 // growth is nearly a uniform dilation, so the GSK101 shape metrics hardly depend on k_b), the fit's
 // recovery of the rates behind synthetic targets, and a resumed fit that repeats nothing.
 #include "forward/ParameterFile.h"
+#include "inverse/FitStatistics.h"
 #include "inverse/humerus/GrowthFit.h"
 #include "inverse/humerus/LoadFit.h"
 #include "inverse/humerus/ResponseCycles.h"
@@ -176,10 +177,84 @@ TEST_F(GrowthFitTest, FitRecoversTheRatesBehindSyntheticTargets)
   EXPECT_GE(r.kb.upper(), std::log10(kb) - 1e-9);
   EXPECT_LE(r.km.lower(), std::log10(km));
   EXPECT_GE(r.km.upper(), std::log10(km));
+  // The combination's interval is its own profile's 95 % set, closed at both ends, holding the truth.
   const double truth = growth_combination(*model, kb, km);
+  EXPECT_FALSE(r.combination_set.open_below || r.combination_set.open_above);
   EXPECT_LE(r.combination_lower, truth);
   EXPECT_GE(r.combination_upper, truth);
+  EXPECT_DOUBLE_EQ(r.combination_lower, std::pow(10.0, r.combination_set.lower()));
   EXPECT_EQ(r.failed, 0u);
+  // Each profile is the lower envelope of its inner searches: near the minimum (both neighbours
+  // within 1000 of it: far out, where the grown shapes are absurd, the profile need not be
+  // unimodal) no point lies more than the 95 % threshold above both of its neighbours.
+  const double chi2_min = b.chi2;
+  for (const auto *profile : {&r.profile_kb, &r.profile_km, &r.profile_combination})
+    {
+      ASSERT_GE(profile->size(), 5u);
+      unsigned int checked = 0;
+      for (std::size_t i = 1; i + 1 < profile->size(); ++i)
+        if (std::max((*profile)[i - 1].chi2, (*profile)[i + 1].chi2) < chi2_min + 1000)
+          {
+            ++checked;
+            EXPECT_LE((*profile)[i].chi2, std::max((*profile)[i - 1].chi2, (*profile)[i + 1].chi2) + chi_squared_95(1))
+              << "profile point " << i << " at " << (*profile)[i].log10_value;
+          }
+      EXPECT_GE(checked, 1u);
+    }
+}
+
+TEST_F(GrowthFitTest, TreatedGroupKeepsItsShareOfTheMechanosensitivity)
+{
+  // k_m(GSK101) = α k_m: with α = ½ the GSK101 shape is the control shape of (k_b, k_m/2), exactly;
+  // α = 0 (the paper's) leaves it at (k_b, 0), independent of k_m.
+  GrowthParameters half = growth;
+  half.treated_mechanosensitivity = 0.5;
+  const GrowthModel treated(model->response(), GrowthModelSettings{}, scene, MaterialParameters{}, half, solver);
+  const double kb = 2e-5, km = 3e-5;
+  const MetricValues gsk101 = treated.predict(kb, km).gsk101.metrics, control = model->predict(kb, km / 2).control.metrics;
+  for (std::size_t m = 0; m < n_fitted_metrics; ++m)
+    EXPECT_EQ(gsk101[m], control[m]) << fitted_metrics[m];
+  EXPECT_EQ(model->predict(kb, km).gsk101.metrics, model->predict(kb, 0.0).control.metrics);
+}
+
+TEST_F(GrowthFitTest, PredictedMetricsAreContinuousInTheRates)
+{
+  // The observation operator (the map interpolated from the surface, the soft choice of regions)
+  // makes every metric a continuous function of the shape, so of k_m: along 21 values of log10 k_m
+  // within ±0.05 decades of 1e-5, no step changes a metric by more than 3 times its mean step plus
+  // 1e-6, and the central-difference elasticity d ln(metric)/d ln(k_m) at two steps (1 % and 0.1 %)
+  // agrees within 10 % (a binned map or a hard cut gives jumps that make them disagree by far more).
+  const double kb = 2e-5, km = 1e-5;
+  std::vector<MetricValues> along;
+  for (int k = -10; k <= 10; ++k)
+    along.push_back(model->predict(kb, km * std::pow(10.0, 0.005 * k)).control.metrics);
+  for (std::size_t m = 0; m < n_fitted_metrics; ++m)
+    {
+      double mean = 0, largest = 0;
+      for (std::size_t k = 0; k + 1 < along.size(); ++k)
+        {
+          const double step = std::abs(along[k + 1][m] - along[k][m]);
+          mean += step / (along.size() - 1), largest = std::max(largest, step);
+        }
+      EXPECT_LE(largest, 3 * mean + 1e-6) << fitted_metrics[m];
+    }
+  const auto elasticity = [&](double h) {
+    const MetricValues up = model->predict(kb, km * (1 + h)).control.metrics;
+    const MetricValues down = model->predict(kb, km * (1 - h)).control.metrics;
+    MetricValues e{};
+    for (std::size_t m = 0; m < n_fitted_metrics; ++m)
+      e[m] = (up[m] - down[m]) / (2 * h * 0.5 * (up[m] + down[m]));
+    return e;
+  };
+  const MetricValues coarse = elasticity(1e-2), fine = elasticity(1e-3);
+  const MetricValues at = model->predict(kb, km).control.metrics;
+  for (std::size_t m = 0; m < n_fitted_metrics; ++m)
+    if (at[m] > 0)
+      {
+        std::printf("%s = %.5g: elasticity %.5g (1 %% step), %.5g (0.1 %% step)\n", fitted_metrics[m].c_str(), at[m],
+                    coarse[m], fine[m]);
+        EXPECT_NEAR(fine[m], coarse[m], 0.1 * std::abs(coarse[m]) + 1e-3) << fitted_metrics[m];
+      }
 }
 
 TEST_F(GrowthFitTest, ResumedFitRepeatsNoEvaluationAndEndsIdentically)

@@ -107,6 +107,35 @@ TEST(Humerus, UnloadedBiologicalGrowthIsAStressFreeDilation)
     }
 }
 
+TEST(Humerus, BiologicalProfileGrowsEachPointByItsShare)
+{
+  // The paper's code's chondrocyte-density profile b(χ) (0.14, −0.87, 4.40, −2.66), unloaded, 4
+  // growing steps of 0.01 s: every quadrature point grows ϑ − 1 = 4 × 0.01 s × k_b × b(χ(z)) at its
+  // reference height z, to round-off.
+  HumerusCycleParameters p = coarse_mesh();
+  p.loading.q_max_kPa = p.loading.q_min_kPa = 0;
+  p.load_end_s = 0.05;
+  GrowthParameters g;
+  g.law = GrowthLawKind::constant;
+  g.biological_rate = 1e-2;
+  g.biological_profile = {{0.14, -0.87, 4.40, -2.66}};
+  SolverParameters s;
+  s.adaptive_time_step = false;
+  s.reuse_factorisation = true;
+  const HumerusCycleResult r = run_humerus_cycle(p, MaterialParameters{}, g, s);
+  ASSERT_EQ(r.theta.size(), r.quadrature_points.size());
+  double lowest = 1, highest = 0;
+  for (std::size_t q = 0; q < r.theta.size(); ++q)
+    {
+      const double b = g.biological_profile_at(r.quadrature_points[q][2]);
+      EXPECT_NEAR(r.theta[q] - 1, 4 * 0.01 * 1e-2 * b, 1e-15) << "point " << q;
+      lowest = std::min(lowest, b), highest = std::max(highest, b);
+    }
+  // The mesh spans the joint: b from near its least (0.094 at χ = 0.11) to near the apex's 1.01.
+  EXPECT_LT(lowest, 0.2);
+  EXPECT_GT(highest, 0.9);
+}
+
 // The cycle's load on both supports, at a coarse time step (Δt = 0.05 s, 21 steps). Pinned, the
 // patches' net lateral load goes through the bottom vertex on the axis: the stimulus ∫⟨p⟩dt at the
 // quadrature points of the cells around it is singular, several times the largest cell mean of

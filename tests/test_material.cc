@@ -60,10 +60,10 @@ TEST(GrowthLaw, OnlyCompressionGrowsTissue)
   g.biological_rate = 2e-5;
   g.mechanical_rate = 1e-5;
   const GrowthLaw law = make_growth_law(g);
-  EXPECT_DOUBLE_EQ(law.rate({10.0, 0, 0, 0.01}), 2e-5 + 1e-4);
-  EXPECT_DOUBLE_EQ(law.rate({-10.0, 0, 0, 0.01}), 2e-5);
+  EXPECT_DOUBLE_EQ(law.rate({10.0, 0, 0, 0.01, 0}), 2e-5 + 1e-4);
+  EXPECT_DOUBLE_EQ(law.rate({-10.0, 0, 0, 0.01, 0}), 2e-5);
   g.law = GrowthLawKind::constant;
-  EXPECT_DOUBLE_EQ(make_growth_law(g).rate({10.0, 0, 0, 0.01}), 2e-5);
+  EXPECT_DOUBLE_EQ(make_growth_law(g).rate({10.0, 0, 0, 0.01, 0}), 2e-5);
   g.law = GrowthLawKind::none;
   EXPECT_FALSE(make_growth_law(g).grows());
 }
@@ -76,8 +76,44 @@ TEST(GrowthLaw, SeepageDivergenceIsTheRateOfSolidCompression)
   g.mechanical_rate = 2.0;
   const GrowthLaw law = make_growth_law(g);
   // Je falls from 1 to 0.99 in 0.1 s: div w = −ln(0.99)/0.1 = 0.1005 1/s.
-  EXPECT_NEAR(law.stimulus({0, -0.01, 0.0, 0.1}), -std::log(0.99) / 0.1, 1e-12);
-  EXPECT_DOUBLE_EQ(law.rate({0, 0.01, 0.0, 0.1}), 0.0); // expansion does not grow
+  EXPECT_NEAR(law.stimulus({0, -0.01, 0.0, 0.1, 0}), -std::log(0.99) / 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(law.rate({0, 0.01, 0.0, 0.1, 0}), 0.0); // expansion does not grow
+}
+
+TEST(GrowthLaw, MechanicalExponentActsOnTheStimulusOverItsReference)
+{
+  // ϑ̇ = k_b + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ: with Ξ_ref = 10 kPa, p = 20 kPa gives 10 × 2² = 40 kPa at
+  // γ = 2 and 10 × √2 at γ = ½; γ = 1 is k_m⟨p⟩ whatever Ξ_ref; tension grows nothing.
+  GrowthParameters g;
+  g.law = GrowthLawKind::pressure;
+  g.biological_rate = 2e-5;
+  g.mechanical_rate = 1e-5;
+  g.stimulus_reference = 10;
+  g.mechanical_exponent = 2;
+  EXPECT_DOUBLE_EQ(make_growth_law(g).stimulus({20.0, 0, 0, 0.01, 0}), 40.0);
+  EXPECT_DOUBLE_EQ(make_growth_law(g).rate({20.0, 0, 0, 0.01, 0}), 2e-5 + 1e-5 * 40.0);
+  EXPECT_EQ(make_growth_law(g).stimulus({-20.0, 0, 0, 0.01, 0}), 0.0);
+  g.mechanical_exponent = 0.5;
+  EXPECT_DOUBLE_EQ(make_growth_law(g).stimulus({20.0, 0, 0, 0.01, 0}), 10 * std::sqrt(2.0));
+  g.mechanical_exponent = 1;
+  EXPECT_EQ(make_growth_law(g).stimulus({20.0, 0, 0, 0.01, 0}), 20.0);
+}
+
+TEST(GrowthLaw, BiologicalProfileIsACubicAlongTheProximoDistalAxis)
+{
+  // b(χ) = c0 + c1 χ + c2 χ² + c3 χ³ with χ = (z + L − R)/L, L = 1250 µm and R = 250 µm: χ = 0 at the
+  // proximal cut z = −1000 µm, ½ at z = −375 µm, 1 at the apex z = 250 µm. With the coefficients of
+  // the paper's code (0.14, −0.87, 4.40, −2.66): b = 0.14, 0.4725 and 1.01 there.
+  GrowthParameters g;
+  g.law = GrowthLawKind::constant;
+  g.biological_rate = 2e-5;
+  g.biological_profile = {{0.14, -0.87, 4.40, -2.66}};
+  EXPECT_NEAR(g.biological_profile_at(-1000), 0.14, 1e-15);
+  EXPECT_NEAR(g.biological_profile_at(-375), 0.14 - 0.435 + 1.1 - 0.3325, 1e-15);
+  EXPECT_NEAR(g.biological_profile_at(250), 1.01, 1e-14);
+  EXPECT_NEAR(make_growth_law(g).rate({0, 0, 0, 0.01, -375}), 2e-5 * 0.4725, 1e-20);
+  g.biological_profile = {{1, 0, 0, 0}}; // the paper's flat density
+  EXPECT_EQ(make_growth_law(g).rate({0, 0, 0, 0.01, -375}), 2e-5);
 }
 
 TEST(GrowthLaw, ConfinedGrowthPastTheCompactionPointStopsWithAClearMessage)

@@ -5,6 +5,7 @@
 // the published mean maps and their metrics, with and without the cylinder refit; bad map input.
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
+#include "forward/morphometrics/InterpolatedMap.h"
 #include "forward/morphometrics/SurfaceInput.h"
 #include "forward/morphometrics/SurfaceMap.h"
 
@@ -99,6 +100,42 @@ namespace
     return p;
   }
 
+  // The same bullet as a quadrilateral surface: vertices on a grid of `per_bin` steps per bin in
+  // azimuth and map height, rows of quadrilaterals between them, periodic in azimuth, closed at the
+  // pole by a ring of quadrilaterals with two corners on it; shifted by `turn` radians in azimuth.
+  struct QuadBullet
+  {
+    std::vector<Point<3>> vertices;
+    std::vector<Quadrilateral> quads;
+  };
+  QuadBullet quad_bullet(double R, double z0, const Field &h, double per_bin = 1.5, double turn = 0)
+  {
+    QuadBullet b;
+    const double step = s / per_bin;
+    const unsigned int columns = unsigned(std::lround(2 * M_PI / step));
+    const double dX = 2 * M_PI / columns;
+    const int first = -int(std::ceil(0.5 / step)), last = int(std::floor((H + M_PI / 2 - 0.5 * step) / step));
+    for (int row = first; row <= last; ++row)
+      for (unsigned int a = 0; a < columns; ++a)
+        {
+          const double X = -M_PI + a * dX + turn, Y = row * step, r = R * (1 + h(X, Y));
+          if (Y <= H)
+            b.vertices.emplace_back(r * std::cos(X), r * std::sin(X), z0 + R * (Y - H));
+          else
+            b.vertices.emplace_back(r * std::cos(Y - H) * std::cos(X), r * std::cos(Y - H) * std::sin(X),
+                                    z0 + r * std::sin(Y - H));
+        }
+    const unsigned int rows = unsigned(last - first + 1), pole = unsigned(b.vertices.size());
+    b.vertices.emplace_back(0, 0, z0 + R * (1 + h(0, H + M_PI / 2)));
+    const auto at = [columns](unsigned int row, unsigned int a) { return row * columns + a % columns; };
+    for (unsigned int row = 0; row + 1 < rows; ++row)
+      for (unsigned int a = 0; a < columns; ++a)
+        b.quads.push_back({{at(row, a), at(row, a + 1), at(row + 1, a + 1), at(row + 1, a)}});
+    for (unsigned int a = 0; a < columns; ++a)
+      b.quads.push_back({{at(rows - 1, a), at(rows - 1, a + 1), pole, pole}});
+    return b;
+  }
+
   // The map whose bins hold h at their coordinates.
   SurfaceMap map_of(const Field &h)
   {
@@ -180,6 +217,89 @@ TEST(Morphometrics, PipelineRecoversBumpsOfASyntheticBullet)
   const SurfaceMap map = surface_map(bullet(250.0, 0.0, sum_of(cap_bumps)), no_trim);
   EXPECT_NEAR(map.frame.radius, 250.0, 0.1);
   expect_whole(epicondyle_metrics(map), cap_bumps, cap_bump_features, discretisation);
+}
+
+TEST(Morphometrics, InterpolatedMapOfASurfaceRecoversBumpsAndIsContinuousInIt)
+{
+  // A quadrilateral bullet (vertices every 2/3 bin, each quadrilateral on a 3 × 3 lattice): h on the
+  // grid is the surface's interpolant, whose error from the bumps' h is of the map's own order.
+  const double R = 250.0;
+  const QuadBullet b = quad_bullet(R, 0.0, sum_of(cap_bumps));
+  const SurfaceMap map = interpolated_surface_map(b.vertices, b.quads, 3, no_trim);
+  EXPECT_NEAR(map.frame.radius, R, 0.1);
+  EXPECT_NEAR(map.frame.cap_centre_z, 0.0, 1e-3 * R);
+  expect_whole(epicondyle_metrics(map), cap_bumps, cap_bump_features,
+               [](const Bump &bump) { return 3 * bump.discretisation(); });
+  // Nodes on the shaft hold h of the surface's chords: within (step²/8) max|h''| of the bumps' h.
+  const Field exact = sum_of(cap_bumps);
+  double largest = 0;
+  for (unsigned int i = 0; i < n; ++i)
+    for (unsigned int j = 10; j < 95; ++j)
+      largest = std::max(largest, std::abs(map.at(i, j) - exact(SurfaceMap::azimuth(i), SurfaceMap::height(j))));
+  EXPECT_LT(largest, 1e-3);
+
+  // Turned by a fraction of a bin, the surface's metrics change by little and continuously: in 10
+  // turns of 0.01 bin, the lateral epicondyle's area moves by at most 1e-3 of itself per turn.
+  double previous = epicondyle_metrics(map).feature("lateral_epicondyle").area;
+  for (int k = 1; k <= 10; ++k)
+    {
+      const QuadBullet turned = quad_bullet(R, 0.0, sum_of(cap_bumps), 1.5, 0.01 * k * s);
+      const double area =
+        epicondyle_metrics(interpolated_surface_map(turned.vertices, turned.quads, 3, no_trim)).feature("lateral_epicondyle").area;
+      EXPECT_LT(std::abs(area - previous), 1e-3 * area) << "turn " << k;
+      previous = area;
+    }
+}
+
+TEST(Morphometrics, CandidacyAndSideSharesAreSmoothsteps)
+{
+  EXPECT_EQ(candidacy(0.039), 0.0);
+  EXPECT_DOUBLE_EQ(candidacy(minimum_candidate_area), 0.5);
+  EXPECT_DOUBLE_EQ(candidacy(0.055), 0.84375); // smoothstep at 3/4 of its ramp: 3(3/4)² − 2(3/4)³
+  EXPECT_EQ(candidacy(0.061), 1.0);
+  EXPECT_EQ(side_share(90, 90), 1.0);
+  EXPECT_EQ(side_share(-90, 90), 0.0);
+  EXPECT_DOUBLE_EQ(side_share(0, 90), 0.5);
+  EXPECT_DOUBLE_EQ(side_share(180, 90), 0.5);
+  EXPECT_DOUBLE_EQ(side_share(5, 90), 0.84375);
+  EXPECT_DOUBLE_EQ(side_share(5, 90) + side_share(5, -90), 1.0);
+  EXPECT_DOUBLE_EQ(side_share(-175, 180), side_share(175, 180));
+  EXPECT_EQ(side_share(10, 90), 1.0);
+}
+
+TEST(Morphometrics, AFeatureCrossingASidesEndIsSharedContinuously)
+{
+  // A bump on the cap moved from +20° to −20° in azimuth: lateral and medial areas add up to its
+  // area at every step (the shares of opposite sides add to 1), each changes monotonically, and at
+  // 0° each side holds exactly half.
+  double lateral_before = 1, medial_before = 0;
+  for (int k = 0; k <= 8; ++k)
+    {
+      const Bump bump{0.5, 0.2, (20 - 5 * k) * degree, 3.9};
+      const EpicondyleMetrics m = epicondyle_metrics(map_of(bump));
+      const Feature &lateral = m.feature("lateral_epicondyle"), &medial = m.feature("medial_epicondyle");
+      ASSERT_EQ(m.regions.size(), 1u);
+      const MapRegion &r = m.regions[0].region;
+      EXPECT_NEAR(lateral.area + medial.area, r.area, 1e-12 * r.area);
+      EXPECT_NEAR(lateral.volume + medial.volume, r.volume, 1e-12 * r.volume);
+      EXPECT_NEAR(lateral.area, side_share(r.centroid_azimuth_deg, 90) * r.area, 1e-12);
+      // The shares change monotonically (the region's own area only by the discretisation).
+      EXPECT_LE(lateral.area / r.area, lateral_before);
+      EXPECT_GE(medial.area / r.area, medial_before);
+      lateral_before = lateral.area / r.area, medial_before = medial.area / r.area;
+      if (k == 4)
+        {
+          EXPECT_NEAR(lateral.presence, 0.5, std::abs(r.centroid_azimuth_deg) / side_ramp_deg + 1e-9);
+        }
+    }
+  // A region of candidacy c, alone on its side, counts c of its area: a bump near the cut.
+  const Bump small{0.4, 0.1, 100 * degree, 3.9}; // area 2π 0.1² ln 2 = 0.044 R²
+  const EpicondyleMetrics m = epicondyle_metrics(map_of(small));
+  ASSERT_EQ(m.regions.size(), 1u);
+  const double c = candidacy(m.regions[0].region.area);
+  EXPECT_GT(c, 0.0);
+  EXPECT_LT(c, 1.0);
+  EXPECT_NEAR(m.feature("lateral_epicondyle").area, c * m.regions[0].region.area, 1e-12);
 }
 
 TEST(Morphometrics, BumpsAcrossTheCapBaseAndTheSeamAreWhole)
@@ -274,15 +394,20 @@ TEST(Morphometrics, RegionsTouchingTheProximalEdgeAreNeverChosen)
 
 TEST(Morphometrics, PureBulletHasNoFeaturesAndItsCylinderIsExact)
 {
-  const SurfaceMap map = surface_map(bullet(120.0, 40.0, [](double, double) { return 0.0; }), no_trim);
-  EXPECT_NEAR(2 * map.frame.radius, 240.0, 1e-9);
+  const double R = 120.0;
+  const SurfaceMap map = surface_map(bullet(R, 40.0, [](double, double) { return 0.0; }), no_trim);
+  EXPECT_NEAR(2 * map.frame.radius, 2 * R, 1e-9);
   EXPECT_NEAR(map.tilt_deg, 0.0, 1e-6);
-  EXPECT_NEAR(map.frame.cap_centre_z, 40.0, 1e-9);
+  // The cap top's quadratic fit leaves out the sphere's quartic term: below (3w)⁴/(8R³), w = 0.05 R
+  // (the pole is a sample); h on the cap then errs by the shift of its centre over R at most.
+  const double w = 0.05 * R, shift = map.frame.cap_centre_z - 40.0;
+  std::printf("cap centre of the pure bullet: shift %.3e (bound %.3e)\n", shift, std::pow(3 * w, 4) / (8 * R * R * R));
+  EXPECT_LT(std::abs(shift), std::pow(3 * w, 4) / (8 * R * R * R));
   double largest = 0;
   for (const double h : map.h)
     if (!std::isnan(h))
       largest = std::max(largest, std::abs(h));
-  EXPECT_LT(largest, 1e-9);
+  EXPECT_LE(largest, std::abs(shift) / R + 1e-9);
   EXPECT_TRUE(epicondyle_metrics(map).regions.empty());
 }
 
@@ -380,8 +505,10 @@ TEST(Morphometrics, RefittedMeanSurfacesShowTheirEpicondylesWhole)
 TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoLateralEpicondyle)
 {
   // MODEL.md: the 17-dpa mesh has no lateral epicondyle. Its published surface (FE frame, turned
-  // 180° about z) shows a medial one near −90° and, on the radius side, only a sliver of 0.011 R²
-  // at the cap top, no candidate (against 1.02 ± 0.07 R² in the GSK101 group at 33 dpa).
+  // 180° about z) shows a medial one near −90° of 0.680 R² (0.690 with the cap top at the point
+  // nearest the axis instead of the smooth fit) and, on the radius side, only slivers: 0.010 R² at
+  // the cap top and 0.030 R² at 141°, no candidates (against 1.02 ± 0.07 R² in the GSK101 group at
+  // 33 dpa).
   std::vector<Point<3>> points = read_vtk_surface(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
   EXPECT_EQ(points.size(), 896u * 121u); // 11 × 11 per quadrilateral
   rotate_half_turn_about_z(points);
@@ -389,7 +516,7 @@ TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoLateralEpicondyle
   const Feature &medial = m.feature("medial_epicondyle"), &lateral = m.feature("lateral_epicondyle");
   ASSERT_TRUE(medial.found);
   EXPECT_NEAR(medial.region.centroid_azimuth_deg, -88, 2);
-  EXPECT_NEAR(medial.region.area, 0.69, 0.01);
+  EXPECT_NEAR(medial.region.area, 0.68, 0.01);
   EXPECT_FALSE(lateral.found);
   EXPECT_EQ(lateral.region.area, 0.0);
   bool sliver = false;
@@ -397,6 +524,16 @@ TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoLateralEpicondyle
     if (c.region.level > 0 && c.region.centroid_azimuth_deg > 0 && c.region.centroid_azimuth_deg < 180)
       sliver = sliver || (!c.candidate && c.region.area < minimum_candidate_area && c.region.area > 0.005);
   EXPECT_TRUE(sliver);
+
+  // Its quadrilaterals interpolated onto the map (as `morphometrics` maps a VTK surface and the fit
+  // its FE shapes) give the same features within 2 % of the binned lattice's.
+  QuadSurface surface = read_vtk_quadrilaterals(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
+  rotate_half_turn_about_z(surface.vertices);
+  const EpicondyleMetrics interpolated = epicondyle_metrics(interpolated_surface_map(surface.vertices, surface.quads, 11, {}));
+  std::printf("17-dpa medial epicondyle: binned %.4f R2, interpolated %.4f R2\n", medial.area,
+              interpolated.feature("medial_epicondyle").area);
+  EXPECT_NEAR(interpolated.feature("medial_epicondyle").area / medial.area, 1.0, 0.02);
+  EXPECT_FALSE(interpolated.feature("lateral_epicondyle").found);
 }
 
 TEST(Morphometrics, BadMapOrPointCloudDatasetsAreOneLineMessagesNamingFileAndDataset)

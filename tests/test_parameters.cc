@@ -63,6 +63,26 @@ TEST(Parameters, ZeroTimeStep)
             "parameter 'Time stepping/time step [s]' = 0 must be a positive finite number");
 }
 
+TEST(Parameters, GrowthFamilyOutsideItsRangeIsRefusedByName)
+{
+  EXPECT_EQ(error_of("subsection Growth\n set mechanical exponent = 0\nend\n"),
+            "parameter 'Growth/mechanical exponent' = 0 must be a positive finite number");
+  EXPECT_EQ(error_of("subsection Growth\n set stimulus reference = -1\nend\n"),
+            "parameter 'Growth/stimulus reference' = -1 must be a positive finite number");
+  EXPECT_EQ(error_of("subsection Growth\n set treated mechanosensitivity = 1.5\nend\n"),
+            "parameter 'Growth/treated mechanosensitivity' = 1.5 must lie in [0, 1]");
+  // b(χ) = 1 − 3χ + χ² is negative from χ = 0.382 on; its least value on [0, 1] is at χ = 1 (b' = 0 at 1.5).
+  EXPECT_EQ(error_of("subsection Growth\n set biological profile c1 = -3\n set biological profile c2 = 1\nend\n"),
+            "parameter 'Growth/biological profile' gives b(1) = -1 < 0 within the joint (χ in [0, 1]): growth would "
+            "resorb tissue");
+  // An interior minimum: b(χ) = 1 − 2.2χ + 1.2χ³ has b' = 0 at χ = 0.7817, where b = −0.147.
+  const std::string interior = error_of("subsection Growth\n set biological profile c1 = -2.2\n set biological profile c3 = 1.2\nend\n");
+  EXPECT_EQ(interior.rfind("parameter 'Growth/biological profile' gives b(0.78", 0), 0u) << interior;
+  EXPECT_EQ(error_of("subsection Growth\n set biological profile c0 = 0.14\n set biological profile c1 = -0.87\n"
+                     " set biological profile c2 = 4.40\n set biological profile c3 = -2.66\nend\n"),
+            ""); // the paper's code's defaults: positive on [0, 1]
+}
+
 // deal.II's Selection pattern lets a brace inside a word through; the word must still be one of the list.
 TEST(Parameters, SelectionOutsideItsWordsIsRefusedByName)
 {

@@ -3,6 +3,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/io/InputIdentity.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
+#include "forward/morphometrics/InterpolatedMap.h"
 #include "forward/morphometrics/SurfaceInput.h"
 
 #include <deal.II/base/timer.h>
@@ -40,10 +41,12 @@ namespace jointcal
 
   ShapePrediction shape_metrics(const SurfaceSample &surface, const GrowthModelSettings &s)
   {
-    std::vector<dealii::Point<3>> points = sampled_shape(surface, s.lattice);
-    rotate_half_turn_about_z(points); // FE frame → the aligned frame of the metrics
+    std::vector<dealii::Point<3>> vertices = surface.points;
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+      vertices[k] += surface.displacement[k];
+    rotate_half_turn_about_z(vertices); // FE frame → the aligned frame of the metrics
     ShapePrediction p;
-    p.map = surface_map(points, s.map);
+    p.map = interpolated_surface_map(vertices, surface_quads(surface), s.lattice, s.map);
     p.metrics = fitted_metric_values(epicondyle_metrics(p.map));
     return p;
   }
@@ -80,9 +83,10 @@ namespace jointcal
   {
     GroupPrediction g;
     g.control = shape(kb, km);
-    auto it = gsk101_.find(kb);
+    const std::pair<double, double> treated{kb, growth_.treated_mechanosensitivity * km}; // (k_b, α k_m)
+    auto it = gsk101_.find(treated);
     if (it == gsk101_.end())
-      it = gsk101_.emplace(kb, shape(kb, 0.0)).first;
+      it = gsk101_.emplace(treated, shape(treated.first, treated.second)).first;
     g.gsk101 = it->second;
     return g;
   }

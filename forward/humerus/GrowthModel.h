@@ -1,6 +1,7 @@
 #pragma once
 // The forward model of the growth fit: (k_b, k_m) → the predicted shapes of both groups after a
-// horizon of S cycles (control ← (k_b, k_m), GSK101 ← (k_b, 0)) at a fidelity level → their
+// horizon of S cycles (control ← (k_b, k_m), GSK101 ← (k_b, α k_m), α the treated group's
+// mechanosensitivity of the growth parameters, 0 in the paper) at a fidelity level → their
 // epicondyle metrics through the same surface → map → metrics pipeline as the measured limbs
 // (MORPHOMETRICS.md, FE frame turned 180° about z).
 
@@ -16,6 +17,7 @@
 
 #include <array>
 #include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -97,6 +99,6 @@ namespace jointcal
     MaterialParameters material_;
     GrowthParameters growth_;
     SolverParameters solver_;
-    mutable std::map<double, ShapePrediction> gsk101_; // by k_b: the GSK101 shape does not depend on k_m
+    mutable std::map<std::pair<double, double>, ShapePrediction> gsk101_; // by (k_b, α k_m): α = 0 shares one per k_b
   };
 } // namespace jointcal

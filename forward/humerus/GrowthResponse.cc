@@ -30,6 +30,8 @@ namespace jointcal
     GrowthResponse r;
     r.growth_window_s = window;
     per_unit(biological, none, kb, r.per_biological, r.per_biological_dofs);
+    for (const double theta : biological.theta) // the biological cycle grew k_b t_active b(χ) at each point
+      r.biological_increment.push_back((theta - 1) / kb);
     return with_mechanical(std::move(r), none, mechanical, km);
   }
 
@@ -66,8 +68,9 @@ namespace jointcal
   {
     std::vector<double> d;
     d.reserve(r.stimulus_integral.size());
-    for (const double I : r.stimulus_integral)
-      d.push_back(kb * r.growth_window_s + km * I); // Δϑ = k_b·t_active + k_m ∫⟨p⟩dt
+    for (std::size_t q = 0; q < r.stimulus_integral.size(); ++q) // Δϑ = k_b t_active b(χ) + k_m ∫Ξ_ref⟨Ξ/Ξ_ref⟩^γ dt
+      d.push_back(kb * (r.biological_increment.empty() ? r.growth_window_s : r.biological_increment[q]) +
+                  km * r.stimulus_integral[q]);
     return d;
   }
 

@@ -21,6 +21,7 @@ namespace jointcal
     std::vector<dealii::Tensor<1, 3>> per_mechanical;   // U_m = [u(0, k_m) − u(0, 0)]/k_m [µm·kPa·s]
     std::vector<double> per_biological_dofs, per_mechanical_dofs; // the same for every dof (pressure dofs 0)
     std::vector<double> stimulus_integral;              // ∫⟨p⟩dt per quadrature point of the (0, 0) cycle [kPa·s]
+    std::vector<double> biological_increment;           // Δϑ per unit k_b of one cycle, per quadrature point: t_active b(χ) [s]
     double growth_window_s = 0;                         // t_active: the growth-active time of one cycle
   };
 
@@ -41,7 +42,7 @@ namespace jointcal
   // S·(k_b·U_b + k_m·U_m) at every dof: the level-(a) displacement, the predictor of level (b).
   std::vector<double> extrapolated_dofs(const GrowthResponse &response, double kb, double km, double horizon_cycles);
 
-  // Per-cycle growth increment Δϑ(X) = k_b·t_active + k_m·∫⟨p⟩dt per quadrature point (DESIGN.md).
+  // Per-cycle growth increment Δϑ(X) = k_b·t_active·b(χ) + k_m·∫Ξ_ref⟨Ξ/Ξ_ref⟩^γ dt per quadrature point (DESIGN.md).
   std::vector<double> growth_increment(const GrowthResponse &response, double kb, double km);
 
   // The growth-active time of one cycle of the scene [s] (its steps land on its output times).

@@ -56,14 +56,6 @@ namespace jointcal
     return quads;
   }
 
-  std::vector<Point<3>> sampled_shape(const SurfaceSample &s, const unsigned int lattice)
-  {
-    std::vector<Point<3>> x = s.points;
-    for (std::size_t k = 0; k < x.size(); ++k)
-      x[k] += s.displacement[k];
-    return sample_quadrilaterals(x, surface_quads(s), lattice);
-  }
-
   void write_surface_vtk(const SurfaceSample &s, const std::string &file)
   {
     const std::size_t n = s.points.size();

@@ -62,8 +62,6 @@ namespace jointcal
   SurfaceSample sample_surface(const BiphasicSolver<3> &solver);
   // The four quadrilaterals of each face's lattice (indices into SurfaceSample::points).
   std::vector<Quadrilateral> surface_quads(const SurfaceSample &surface);
-  // The deformed surface X + u on an n × n bilinear lattice per quadrilateral (the shape metrics' input).
-  std::vector<dealii::Point<3>> sampled_shape(const SurfaceSample &surface, unsigned int lattice = 11);
   // Legacy-VTK unstructured grid of the sampled surface with its displacement (the published layout).
   void write_surface_vtk(const SurfaceSample &surface, const std::string &file);
 } // namespace jointcal

@@ -19,7 +19,13 @@ namespace jointcal
     return {{"law", word(growth_laws(), g.law)},
             {"biological_rate_per_s", g.biological_rate},
             {"mechanical_rate", g.mechanical_rate},
-            {"consistent_volume", g.consistent_volume}};
+            {"consistent_volume", g.consistent_volume},
+            {"mechanical_exponent", g.mechanical_exponent},
+            {"stimulus_reference", g.stimulus_reference},
+            {"biological_profile", g.biological_profile},
+            {"joint_length_um", g.joint_length},
+            {"cap_radius_um", g.cap_radius},
+            {"treated_mechanosensitivity", g.treated_mechanosensitivity}};
   }
 
   nlohmann::json identity(const SolverParameters &s)

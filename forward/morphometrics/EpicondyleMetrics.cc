@@ -1,30 +1,40 @@
 #include "forward/morphometrics/EpicondyleMetrics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace jointcal
 {
   namespace
   {
-    // Step 9: a feature's sign and azimuth range, open at both ends (degrees); the posterior
-    // concavity's range is the complement of the anterior one's.
+    // 0 below −1, 1 above 1, the cubic smoothstep 3s² − 2s³ of s = (x + 1)/2 between.
+    double smoothstep(const double x)
+    {
+      const double s = std::clamp(0.5 * (x + 1), 0.0, 1.0);
+      return s * s * (3 - 2 * s);
+    }
+
+    // Step 9: a feature's sign and the centre of its side (the side spans ±90° about it).
     struct Side
     {
       const char *name;
-      double sign, from_deg, to_deg;
-      bool complement;
-      bool holds(const MapRegion &r) const
-      {
-        const bool within = r.centroid_azimuth_deg > from_deg && r.centroid_azimuth_deg < to_deg;
-        return (r.level > 0) == (sign > 0) && within != complement;
-      }
+      double sign, centre_deg;
     };
-    const Side sides[] = {{"lateral_epicondyle", +1, 0, 180, false},
-                          {"medial_epicondyle", +1, -180, 0, false},
-                          {"anterior_concavity", -1, -90, 90, false},
-                          {"posterior_concavity", -1, -90, 90, true}};
+    const Side sides[] = {{"lateral_epicondyle", +1, 90},
+                          {"medial_epicondyle", +1, -90},
+                          {"anterior_concavity", -1, 0},
+                          {"posterior_concavity", -1, 180}};
   } // namespace
+
+  double candidacy(const double area) { return smoothstep((area - minimum_candidate_area) / candidate_area_ramp); }
+
+  double side_share(const double azimuth_deg, const double centre_deg)
+  {
+    // How far inside the side the azimuth lies [deg] (negative outside): 90° less its angle from the centre.
+    const double inside = 90 - std::abs(std::remainder(azimuth_deg - centre_deg, 360.0));
+    return smoothstep(inside / side_ramp_deg);
+  }
 
   const Feature &EpicondyleMetrics::feature(const std::string &name) const
   {
@@ -42,21 +52,49 @@ namespace jointcal
         std::vector<MapRegion> found = map_regions(map.h, l);
         std::sort(found.begin(), found.end(), [](const MapRegion &a, const MapRegion &b) { return a.area > b.area; });
         for (const auto &r : found)
-          m.regions.push_back({r, r.area >= minimum_candidate_area && !r.touches_proximal_edge, ""});
+          {
+            const double c = r.touches_proximal_edge ? 0.0 : candidacy(r.area);
+            m.regions.push_back({r, c, c > 0, ""});
+          }
       }
-    // Step 9: the largest candidate on each side (the regions are in decreasing area). Not the one
-    // nearest the side's direction: on the control mean surface that is a sliver at the proximal edge.
+    // The soft maximum over the regions of each side (EpicondyleMetrics.h).
     for (const auto &side : sides)
       {
-        Feature f{side.name, false, {}};
+        Feature f{side.name, false, 0, 0, 0, {}};
         f.region.level = side.sign * level;
-        for (auto &choice : m.regions)
-          if (choice.candidate && side.holds(choice.region))
+        std::vector<double> q(m.regions.size(), 0.0);
+        double largest = 0;
+        for (std::size_t k = 0; k < m.regions.size(); ++k)
+          {
+            const MapRegion &r = m.regions[k].region;
+            if ((r.level > 0) == (side.sign > 0))
+              q[k] = m.regions[k].candidacy * side_share(r.centroid_azimuth_deg, side.centre_deg);
+            largest = std::max(largest, q[k] * r.area);
+          }
+        std::vector<double> w(q.size(), 0.0);
+        double total = 0;
+        for (std::size_t k = 0; k < q.size(); ++k)
+          if (q[k] > 0)
+            total += w[k] = q[k] * std::exp((q[k] * m.regions[k].region.area - largest) / largest_temperature);
+        std::size_t dominant = q.size();
+        for (std::size_t k = 0; k < q.size(); ++k)
+          if (w[k] > 0)
             {
-              choice.chosen_as = side.name;
-              f = {side.name, true, choice.region};
-              break;
+              w[k] /= std::max(1.0, total);
+              f.area += w[k] * m.regions[k].region.area;
+              f.volume += w[k] * m.regions[k].region.volume;
+              f.presence += w[k];
+              if (dominant == q.size() || w[k] > w[dominant])
+                dominant = k;
             }
+        if (dominant < q.size())
+          {
+            f.found = true;
+            f.region = m.regions[dominant].region;
+            // A region weighs most in one feature of its sign (the shares of opposite sides add to 1).
+            if (m.regions[dominant].chosen_as.empty())
+              m.regions[dominant].chosen_as = side.name;
+          }
         m.features.push_back(f);
       }
     return m;
@@ -73,7 +111,7 @@ namespace jointcal
         const std::string &name = fitted_metrics[k];
         const bool volume = name.find("_volume") != std::string::npos;
         const Feature &f = m.feature(name.substr(0, name.rfind('_')));
-        values[k] = f.found ? (volume ? f.region.volume : f.region.area) : 0.0;
+        values[k] = volume ? f.volume : f.area;
       }
     return values;
   }

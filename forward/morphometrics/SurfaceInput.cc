@@ -72,8 +72,7 @@ namespace jointcal
 
   } // namespace
 
-  std::vector<Point<3>> read_vtk_surface(const std::string &file, const double displacement_scale,
-                                         const unsigned int lattice)
+  QuadSurface read_vtk_quadrilaterals(const std::string &file, const double displacement_scale)
   {
     Tokens t(file);
     std::vector<Point<3>> x;
@@ -142,8 +141,14 @@ namespace jointcal
                            std::to_string(x.size()) + " points of the last POINTS section");
     for (std::size_t k = 0; k < u.size(); ++k)
       x[k] += displacement_scale * u[k];
+    return {x, quads};
+  }
 
-    return sample_quadrilaterals(x, quads, lattice);
+  std::vector<Point<3>> read_vtk_surface(const std::string &file, const double displacement_scale,
+                                         const unsigned int lattice)
+  {
+    const QuadSurface s = read_vtk_quadrilaterals(file, displacement_scale);
+    return sample_quadrilaterals(s.vertices, s.quads, lattice);
   }
 
   std::vector<Point<3>> sample_quadrilaterals(const std::vector<Point<3>> &x, const std::vector<Quadrilateral> &quads,

@@ -19,7 +19,15 @@ namespace jointcal
   // The n × n bilinear lattice of every quadrilateral (MORPHOMETRICS.md step 1).
   std::vector<dealii::Point<3>> sample_quadrilaterals(const std::vector<dealii::Point<3>> &vertices,
                                                       const std::vector<Quadrilateral> &quads, unsigned int lattice);
-  // Points X + displacement_scale · u; throws InputError "FILE:LINE: ..." for malformed files.
+  // A surface with its connectivity: vertices and their quadrilaterals.
+  struct QuadSurface
+  {
+    std::vector<dealii::Point<3>> vertices;
+    std::vector<Quadrilateral> quads;
+  };
+  // Vertices X + displacement_scale · u; throws InputError "FILE:LINE: ..." for malformed files.
+  QuadSurface read_vtk_quadrilaterals(const std::string &file, double displacement_scale);
+  // The same, sampled on the n × n lattice of every quadrilateral.
   std::vector<dealii::Point<3>> read_vtk_surface(const std::string &file, double displacement_scale,
                                                  unsigned int lattice = 11);
   // Throw InputError "FILE: ..." naming the dataset when it is missing, unreadable or of another shape.

@@ -5,6 +5,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -14,13 +15,13 @@ namespace jointcal
 
   namespace
   {
-    // Radial residuals ρ_i − R of points about a vertical axis through (x0, y0) (step 3), with the
-    // analytic Jacobian: one block holds every point (plain least squares) or one point (a robust
-    // loss acts per point).
+    // Weighted radial residuals √w_i (ρ_i − R) of points about a vertical axis through (x0, y0)
+    // (step 3), with the analytic Jacobian: one block holds every point (plain least squares) or one
+    // point (a robust loss acts per point).
     class RadialResiduals : public ceres::CostFunction
     {
     public:
-      explicit RadialResiduals(std::vector<std::array<double, 2>> xy) : xy_(std::move(xy))
+      explicit RadialResiduals(std::vector<std::array<double, 3>> xyw) : xy_(std::move(xyw))
       {
         set_num_residuals(int(xy_.size()));
         mutable_parameter_block_sizes()->assign({2, 1});
@@ -30,17 +31,18 @@ namespace jointcal
         for (std::size_t i = 0; i < xy_.size(); ++i)
           {
             const double dx = xy_[i][0] - p[0][0], dy = xy_[i][1] - p[0][1], rho = std::hypot(dx, dy);
-            r[i] = rho - p[1][0];
+            const double sw = std::sqrt(xy_[i][2]);
+            r[i] = sw * (rho - p[1][0]);
             if (J && J[0])
-              J[0][2 * i] = -dx / rho, J[0][2 * i + 1] = -dy / rho;
+              J[0][2 * i] = -sw * dx / rho, J[0][2 * i + 1] = -sw * dy / rho;
             if (J && J[1])
-              J[1][i] = -1;
+              J[1][i] = -sw;
           }
         return true;
       }
 
     private:
-      std::vector<std::array<double, 2>> xy_;
+      std::vector<std::array<double, 3>> xy_; // x, y, weight
     };
 
     // Distance to a free axis through (x0, y0, z_ref) along (a, b, 1), minus R (the tilt diagnostic).
@@ -73,14 +75,30 @@ namespace jointcal
     }
 
 
-    // (x0, y0, R) of the shaft points below z_max − R_guess.
-    void fit_cylinder(const std::vector<Point<3>> &p, double z_max, const SurfaceMapOptions &o, double axis[2],
-                      double &R)
+    // 0 below −1, 1 above 1, the cubic smoothstep between (of s = (x + 1)/2: 3s² − 2s³).
+    double smoothstep(const double x)
     {
-      std::vector<std::array<double, 2>> shaft;
+      const double t = std::clamp(0.5 * (x + 1), 0.0, 1.0);
+      return t * t * (3 - 2 * t);
+    }
+
+    // The weight of a point in the cylinder fit (step 3): the shaft more than one radius below the
+    // distal end and above the trim, each bound a smoothstep over 0.1 R on the shaft's side of it (a
+    // hard cut would make the frame jump as a point crosses it, and every h with it).
+    double shaft_weight(const double z, const double z_max, const double z_cut, const double R)
+    {
+      const double band = 0.05 * R;
+      return smoothstep((z_max - R - z) / band - 1) * smoothstep((z - z_cut) / band - 1);
+    }
+
+    // (x0, y0, R) of the shaft points below z_max − R_guess, each weighted by shaft_weight.
+    void fit_cylinder(const std::vector<Point<3>> &p, double z_max, double z_cut, const SurfaceMapOptions &o,
+                      double axis[2], double &R)
+    {
+      std::vector<std::array<double, 3>> shaft; // x, y, weight
       for (const auto &x : p)
-        if (x[2] < z_max - R)
-          shaft.push_back({{x[0], x[1]}});
+        if (const double w = shaft_weight(x[2], z_max, z_cut, R); w > 0)
+          shaft.push_back({{x[0], x[1], w}});
       if (shaft.size() < 3)
         throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
       ceres::Problem problem;
@@ -90,6 +108,32 @@ namespace jointcal
         for (const auto &xy : shaft)
           problem.AddResidualBlock(new RadialResiduals({xy}), new ceres::HuberLoss(0.05 * R), axis, &R);
       solve(problem);
+    }
+
+    // Step 4's cap top: the intercept a of z ≈ a + c d², fitted by least squares to the distal
+    // points weighted by a Gaussian of their distance d from the axis, of width max(0.05 R, 2 d_min),
+    // and by a smoothstep over 0.1 R above z_max − R (not the z of the point nearest the axis, which
+    // jumps from one sample to the next as the shape changes). On a sphere of radius R the error is
+    // that of the quartic term left out, below (3w)⁴/(8R³) for width w.
+    double cap_top(const std::vector<Point<3>> &points, const double z_max, const double axis[2], const double R)
+    {
+      double nearest = std::numeric_limits<double>::max();
+      for (const auto &x : points)
+        if (x[2] > z_max - R)
+          nearest = std::min(nearest, std::hypot(x[0] - axis[0], x[1] - axis[1]));
+      const double width = std::max(0.05 * R, 2 * nearest);
+      double S0 = 0, S2 = 0, S4 = 0, Z0 = 0, Z2 = 0; // Σ w dⁿ, Σ w z dⁿ
+      for (const auto &x : points)
+        if (x[2] > z_max - R)
+          {
+            const double d2 = std::pow(x[0] - axis[0], 2) + std::pow(x[1] - axis[1], 2);
+            const double w = std::exp(-d2 / (width * width)) * smoothstep((x[2] - (z_max - R)) / (0.05 * R) - 1);
+            S0 += w, S2 += w * d2, S4 += w * d2 * d2, Z0 += w * x[2], Z2 += w * x[2] * d2;
+          }
+      if (!(S0 > 0))
+        return z_max;
+      const double det = S0 * S4 - S2 * S2;
+      return det > 1e-9 * S0 * S4 ? (S4 * Z0 - S2 * Z2) / det : Z0 / S0; // one ring of points: its mean
     }
 
     // Linear interpolation of a line of bins over its empty ones, between the nearest data on both
@@ -162,8 +206,9 @@ namespace jointcal
 
     // Steps 3–4: the shaft cylinder, started from the median radial distance about the centroid
     // axis, fitted, then refitted once on the shaft points the fitted radius selects; then the
-    // hemisphere on the point of the distal end nearest the axis.
-    BulletFrame fit_bullet(const std::vector<Point<3>> &points, double z_max, const SurfaceMapOptions &o, double &tilt_deg)
+    // hemisphere on the cap top.
+    BulletFrame fit_bullet(const std::vector<Point<3>> &points, double z_max, double z_cut, const SurfaceMapOptions &o,
+                           double &tilt_deg)
     {
       double axis[2] = {0, 0};
       for (const auto &x : points)
@@ -173,8 +218,8 @@ namespace jointcal
         rho.push_back(std::hypot(x[0] - axis[0], x[1] - axis[1]));
       std::nth_element(rho.begin(), rho.begin() + rho.size() / 2, rho.end());
       double R = rho[rho.size() / 2];
-      fit_cylinder(points, z_max, o, axis, R);
-      fit_cylinder(points, z_max, o, axis, R);
+      fit_cylinder(points, z_max, z_cut, o, axis, R);
+      fit_cylinder(points, z_max, z_cut, o, axis, R);
       if (!(R > 0))
         throw InputError("morphometrics: the cylinder fit gave no positive radius");
 
@@ -191,20 +236,11 @@ namespace jointcal
           solve(problem);
           tilt_deg = std::atan(std::hypot(tilted[2], tilted[3])) * 180 / M_PI;
         }
-
-      double nearest = std::numeric_limits<double>::max(), z_top = z_max;
-      for (const auto &x : points)
-        if (x[2] > z_max - R)
-          {
-            const double d = std::hypot(x[0] - axis[0], x[1] - axis[1]);
-            if (d < nearest)
-              nearest = d, z_top = x[2];
-          }
-      return {R, axis[0], axis[1], z_top - R};
+      return {R, axis[0], axis[1], cap_top(points, z_max, axis, R) - R};
     }
   } // namespace
 
-  SurfaceMap surface_map(std::vector<Point<3>> points, const SurfaceMapOptions &o)
+  PreparedSurface prepare_surface(std::vector<Point<3>> points, const SurfaceMapOptions &o)
   {
     if (points.size() < 10)
       throw InputError("morphometrics: the surface has " + std::to_string(points.size()) + " points (at least 10)");
@@ -222,44 +258,58 @@ namespace jointcal
     for (const auto &x : points)
       keyed.push_back({{{std::llround(x[0] / quantum), std::llround(x[1] / quantum), std::llround(x[2] / quantum)}}, x});
     std::sort(keyed.begin(), keyed.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
-    points.clear();
+    PreparedSurface p;
     for (std::size_t k = 0; k < keyed.size(); ++k)
       if (k == 0 || keyed[k].first != keyed[k - 1].first)
-        points.push_back(keyed[k].second);
+        p.points.push_back(keyed[k].second);
 
     // Step 2: trim the proximal end.
-    const double cut = z_min + o.trim_fraction * (z_max - z_min);
-    points.erase(std::remove_if(points.begin(), points.end(), [&](const Point<3> &x) { return x[2] < cut; }), points.end());
+    p.trim_z = z_min + o.trim_fraction * (z_max - z_min);
+    p.points.erase(std::remove_if(p.points.begin(), p.points.end(), [&](const Point<3> &x) { return x[2] < p.trim_z; }),
+                   p.points.end());
+    p.frame = o.frame.radius > 0 ? o.frame : fit_bullet(p.points, z_max, p.trim_z, o, p.tilt_deg);
+    return p;
+  }
 
+  MapPoint map_point(const Point<3> &x, const BulletFrame &frame, const double shaft_height)
+  {
+    const double R = frame.radius, dx = x[0] - frame.axis_x, dy = x[1] - frame.axis_y, dz = x[2] - frame.cap_centre_z;
+    MapPoint q;
+    q.X = std::atan2(dy, dx);
+    if (dz <= 0)
+      {
+        q.h = (std::hypot(dx, dy) - R) / R;
+        q.Y = shaft_height + dz / R;
+      }
+    else
+      {
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        q.h = (d - R) / R;
+        q.Y = shaft_height + std::asin(std::min(1.0, dz / d));
+      }
+    return q;
+  }
+
+  SurfaceMap surface_map(std::vector<Point<3>> points, const SurfaceMapOptions &o)
+  {
+    PreparedSurface prepared = prepare_surface(std::move(points), o);
     SurfaceMap map;
-    map.frame = o.frame.radius > 0 ? o.frame : fit_bullet(points, z_max, o, map.tilt_deg);
-    const double R = map.frame.radius, axis[2] = {map.frame.axis_x, map.frame.axis_y};
+    map.frame = prepared.frame;
+    map.tilt_deg = prepared.tilt_deg;
 
     // Steps 5–7: signed normalised distance, unwrapped, binned (mean per bin), empty bins filled.
-    const double s = SurfaceMap::bin_width(), H = o.shaft_height;
+    const double s = SurfaceMap::bin_width();
     const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
     std::vector<double> sum(n * m, 0.0);
     std::vector<unsigned int> count(n * m, 0);
-    for (const auto &x : points)
+    for (const auto &x : prepared.points)
       {
-        const double dx = x[0] - axis[0], dy = x[1] - axis[1], dz = x[2] - map.frame.cap_centre_z;
-        double h, Y;
-        if (dz <= 0)
-          {
-            h = (std::hypot(dx, dy) - R) / R;
-            Y = H + dz / R;
-            if (Y < 0)
-              continue;
-          }
-        else
-          {
-            const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-            h = (d - R) / R;
-            Y = H + std::asin(std::min(1.0, dz / d));
-          }
-        const long i = (std::lround((std::atan2(dy, dx) + M_PI) / s) - 1 + long(n)) % long(n);
-        const unsigned int j = std::min<unsigned int>(unsigned(std::lround(Y / s)), m - 1);
-        sum[i * m + j] += h;
+        const MapPoint q = map_point(x, map.frame, o.shaft_height);
+        if (q.Y < 0)
+          continue;
+        const long i = (std::lround((q.X + M_PI) / s) - 1 + long(n)) % long(n);
+        const unsigned int j = std::min<unsigned int>(unsigned(std::lround(q.Y / s)), m - 1);
+        sum[i * m + j] += q.h;
         ++count[i * m + j];
         ++map.points_used;
       }

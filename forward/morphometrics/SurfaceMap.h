@@ -65,7 +65,27 @@ namespace jointcal
     unsigned int points_used = 0;
   };
 
-  // Steps 2–7 on a point cloud (duplicates are removed first).
+  // Steps 1–4 on a point cloud: duplicates removed, the proximal end trimmed, the bullet fitted
+  // (or the given frame taken). The frame is continuous in the points: the cylinder's shaft points
+  // and the cap top are chosen by smooth weights, not by hard cuts (SurfaceMap.cc).
+  struct PreparedSurface
+  {
+    std::vector<dealii::Point<3>> points; // without duplicates and trimmed
+    BulletFrame frame;
+    double tilt_deg = 0;
+    double trim_z = 0;                    // points below were cut (step 2)
+  };
+  PreparedSurface prepare_surface(std::vector<dealii::Point<3>> points, const SurfaceMapOptions &options);
+
+  // Steps 5–6 for one point: its map coordinates (azimuth X ∈ (−π, π], height Y) and h.
+  struct MapPoint
+  {
+    double X = 0, Y = 0, h = 0;
+  };
+  MapPoint map_point(const dealii::Point<3> &x, const BulletFrame &frame, double shaft_height);
+
+  // Steps 1–7 on a point cloud: the mean h of the points in each bin (InterpolatedMap.h maps a
+  // surface with connectivity by interpolation instead).
   SurfaceMap surface_map(std::vector<dealii::Point<3>> points, const SurfaceMapOptions &options);
   // Step 7: fills every empty bin of h[i * 152 + j] that has data on both sides in azimuth
   // (periodic) or along the proximo-distal direction, by linear interpolation between them.

@@ -2,6 +2,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/morphometrics/EpicondyleMetrics.h"
+#include "forward/morphometrics/InterpolatedMap.h"
 #include "forward/morphometrics/SurfaceInput.h"
 #include "forward/io/AtomicFile.h"
 #include "forward/io/RunRecord.h"
@@ -31,13 +32,21 @@ namespace jointcal
       return o;
     }
 
-    // The map of the input: an existing one (steps 8–10 only), or that of the surface or point cloud.
+    // The map of the input: an existing one (steps 8–10 only), that of a point cloud (binned), or
+    // that of a VTK surface (interpolated, on the 11 × 11 lattice of each quadrilateral).
     SurfaceMap input_map(const MorphometricsSettings &s, std::size_t &points_read)
     {
       if (!s.map_dataset.empty())
         return read_surface_map(s.surface, s.map_dataset);
-      std::vector<dealii::Point<3>> points = s.dataset.empty() ? read_vtk_surface(s.surface, s.displacement_scale)
-                                                               : read_point_cloud(s.surface, s.dataset);
+      if (s.dataset.empty())
+        {
+          QuadSurface surface = read_vtk_quadrilaterals(s.surface, s.displacement_scale);
+          points_read = surface.vertices.size();
+          if (s.frame == SurfaceFrame::fe)
+            rotate_half_turn_about_z(surface.vertices);
+          return interpolated_surface_map(surface.vertices, surface.quads, 11, map_options(s));
+        }
+      std::vector<dealii::Point<3>> points = read_point_cloud(s.surface, s.dataset);
       points_read = points.size();
       if (s.frame == SurfaceFrame::fe)
         rotate_half_turn_about_z(points);
@@ -51,7 +60,7 @@ namespace jointcal
         return c.chosen_as;
       if (c.candidate)
         return "candidate, not the largest on its side";
-      return c.region.touches_proximal_edge ? "no candidate: touches the proximal edge" : "no candidate: area < 0.05";
+      return c.region.touches_proximal_edge ? "no candidate: touches the proximal edge" : "no candidate: area < 0.04";
     }
 
     // The index in m.features of the feature a region was chosen as, −1 for none.
@@ -78,17 +87,19 @@ namespace jointcal
                     "tilt of a free axis %.2f deg, cap centre z = %.4g\n",
                     s.surface.c_str(), points_read, map.points_used, 2 * map.frame.radius, map.frame.axis_x,
                     map.frame.axis_y, map.tilt_deg, map.frame.cap_centre_z);
-      std::printf("%-20s %6s %10s %10s %10s %9s\n", "feature", "level", "area [R2]", "volume[R3]", "azimuth", "height");
+      std::printf("%-20s %6s %10s %10s %10s %9s %8s\n", "feature", "level", "area [R2]", "volume[R3]", "azimuth", "height",
+                  "presence");
       for (const auto &f : m.features)
         if (f.found)
-          std::printf("%-20s %+6.1f %10.4f %10.4f %9.1f° %9.3f\n", f.name.c_str(), f.region.level, f.region.area,
-                      f.region.volume, f.region.centroid_azimuth_deg, f.region.centroid_height);
+          std::printf("%-20s %+6.1f %10.4f %10.4f %9.1f° %9.3f %8.3f\n", f.name.c_str(), f.region.level, f.area, f.volume,
+                      f.region.centroid_azimuth_deg, f.region.centroid_height, f.presence);
         else
           std::printf("%-20s %+6.1f %10s %10s   (absent: counts as area 0, volume 0)\n", f.name.c_str(), f.region.level,
                       "0", "0");
-      std::printf("%zu regions beyond +-0.2 (candidates: area >= %.2f R2, not touching the proximal edge; each "
-                  "feature the largest on its side):\n",
-                  m.regions.size(), minimum_candidate_area);
+      std::printf("%zu regions beyond +-0.2 (candidacy: 0 below %.3f R2, 1 above %.3f R2, 0 touching the proximal edge; "
+                  "each feature the soft maximum of the candidates on its side, %.0f deg ramps at its ends):\n",
+                  m.regions.size(), minimum_candidate_area - candidate_area_ramp,
+                  minimum_candidate_area + candidate_area_ramp, side_ramp_deg);
       std::printf("  %6s %10s %9s %10s %10s  %s\n", "level", "azimuth", "height", "area [R2]", "volume[R3]", "chosen as");
       for (const auto &c : m.regions)
         std::printf("  %+6.1f %9.1f° %9.3f %10.4f %10.4f  %s\n", c.region.level, c.region.centroid_azimuth_deg,
@@ -134,8 +145,9 @@ namespace jointcal
           {
             auto k = features.create_group(feature.name);
             k.set_attribute("found", feature.found ? 1u : 0u);
-            k.set_attribute("area", feature.region.area);
-            k.set_attribute("volume", feature.region.volume);
+            k.set_attribute("area", feature.area);
+            k.set_attribute("volume", feature.volume);
+            k.set_attribute("presence", feature.presence);
             k.set_attribute("level", feature.region.level);
             k.set_attribute("centroid_azimuth_deg", feature.found ? feature.region.centroid_azimuth_deg : nan);
             k.set_attribute("centroid_height", feature.found ? feature.region.centroid_height : nan);
@@ -148,13 +160,14 @@ namespace jointcal
         r.set_attribute("chosen_as", "index of the feature (" + names + "), -1 for none");
         if (m.regions.empty())
           return;
-        std::vector<double> level, area, volume, centroid_azimuth, centroid_height;
+        std::vector<double> level, area, volume, centroid_azimuth, centroid_height, candidacy;
         std::vector<int> candidate, proximal_edge, chosen_as;
         for (const auto &c : m.regions)
           {
             level.push_back(c.region.level), area.push_back(c.region.area), volume.push_back(c.region.volume);
             centroid_azimuth.push_back(c.region.centroid_azimuth_deg), centroid_height.push_back(c.region.centroid_height);
             candidate.push_back(c.candidate), proximal_edge.push_back(c.region.touches_proximal_edge);
+            candidacy.push_back(c.candidacy);
             chosen_as.push_back(feature_index(m, c));
           }
         r.write_dataset("level", level);
@@ -163,6 +176,7 @@ namespace jointcal
         r.write_dataset("centroid_azimuth_deg", centroid_azimuth);
         r.write_dataset("centroid_height", centroid_height);
         r.write_dataset("candidate", candidate);
+        r.write_dataset("candidacy", candidacy);
         r.write_dataset("touches_proximal_edge", proximal_edge);
         r.write_dataset("chosen_as", chosen_as);
       });
@@ -182,11 +196,13 @@ namespace jointcal
       for (const auto &f : m.features)
         j["features"][f.name] = {{"found", f.found},
                                  {"level", f.region.level},
-                                 {"area", f.region.area},
-                                 {"volume", f.region.volume},
+                                 {"area", f.area},
+                                 {"volume", f.volume},
+                                 {"presence", f.presence},
                                  {"centroid_azimuth_deg", f.found ? nlohmann::json(f.region.centroid_azimuth_deg) : nlohmann::json()},
                                  {"centroid_height", f.found ? nlohmann::json(f.region.centroid_height) : nlohmann::json()}};
-      j["candidates"] = "regions of area >= 0.05 R^2 not touching the proximal edge; each feature the largest on its side";
+      j["candidates"] = "candidacy 0 below 0.04 R^2, 1 above 0.06 R^2 (a smoothstep), 0 touching the proximal edge; "
+                        "each feature the soft maximum (tau 0.01 R^2) of the candidates on its side, 10 deg ramps at its ends";
       j["regions"] = nlohmann::json::array();
       for (const auto &c : m.regions)
         j["regions"].push_back({{"level", c.region.level},
@@ -195,6 +211,7 @@ namespace jointcal
                                 {"area", c.region.area},
                                 {"volume", c.region.volume},
                                 {"candidate", c.candidate},
+                                {"candidacy", c.candidacy},
                                 {"touches_proximal_edge", c.region.touches_proximal_edge},
                                 {"chosen_as", c.chosen_as.empty() ? nlohmann::json() : nlohmann::json(c.chosen_as)}});
       j["status"] = "done";

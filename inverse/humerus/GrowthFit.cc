@@ -12,6 +12,8 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -118,12 +120,12 @@ namespace jointcal
       double worst_ = 0;
     };
 
+    // A search stage: over (log10 k_b, log10 k_m), or over one coordinate y along a line of them.
     struct Stage
     {
       Evaluator *evaluate;
       std::string name;
-      int profiled = -1; // 0 (k_b) or 1 (k_m): held at `held` while a 1-D search moves the other
-      double held = 0;
+      std::function<std::array<double, 2>(double)> line = {}; // y → (log10 k_b, log10 k_m); empty: 2-D
     };
 
     double objective(unsigned n, const double *x, double *, void *data)
@@ -131,7 +133,8 @@ namespace jointcal
       const Stage &s = *static_cast<Stage *>(data);
       if (n == 2)
         return (*s.evaluate)(x[0], x[1], s.name);
-      return s.profiled == 0 ? (*s.evaluate)(s.held, x[0], s.name) : (*s.evaluate)(x[0], s.held, s.name);
+      const std::array<double, 2> p = s.line(x[0]);
+      return (*s.evaluate)(p[0], p[1], s.name);
     }
 
     std::string run_stage(nlopt::opt &opt, std::vector<double> &x, Stage &stage, double tolerance)
@@ -139,13 +142,15 @@ namespace jointcal
       return run_nlopt_stage(opt, x, objective, &stage, std::vector<double>(x.size(), tolerance));
     }
 
-    // The 95 % profile set of a parameter: χ² within χ²₁(0.95) of its least value χ²_min.
-    ProfileLikelihood profile_set(const std::vector<ProfilePoint> &profile, double chi2_min)
+    // The 95 % profile set of a parameter: χ² within χ²₁(0.95) of its least value χ²_min (each end
+    // where `crossing` puts it, by default linearly between the profile points that bracket it).
+    ProfileLikelihood profile_set(const std::vector<ProfilePoint> &profile, double chi2_min,
+                                  const ProfileCrossing &crossing = {})
     {
       std::vector<double> x, chi2;
       for (const auto &p : profile)
         x.push_back(p.log10_value), chi2.push_back(p.chi2);
-      return profile_likelihood(x, chi2, chi2_min, chi_squared_95(1));
+      return profile_likelihood(x, chi2, chi2_min, chi_squared_95(1), crossing);
     }
   } // namespace
 
@@ -249,45 +254,165 @@ namespace jointcal
         std::printf("chi2 map: %u x %u points\n", n, n);
     }
 
-    // The profile of χ² along log10 k_b (p = 0) or log10 k_m (p = 1): at each grid value, COBYLA
-    // over the other parameter from the best evaluation with that value (the map's, when there is one).
-    std::vector<ProfilePoint> profile(Search &search, const int p)
+    // A profiled quantity: at each held value, the line of (log10 k_b, log10 k_m) along which the
+    // profile minimises, parametrised by y over [lower, upper] (empty when lower > upper).
+    struct ProfileLine
     {
-      const GrowthFitOptions &o = search.o;
-      const GrowthFitResult &r = search.r;
-      const std::vector<double> &lower = search.lower, &upper = search.upper;
-      const int other = 1 - p;
-      const auto coordinate = [](const GrowthEvaluation &e, int i) { return i == 0 ? e.log10_kb : e.log10_km; };
-      const auto best_held = [&](double held) {
-        const GrowthEvaluation *best = nullptr;
-        for (const auto &e : r.evaluations)
-          if (e.error.empty() && coordinate(e, p) == held && (!best || e.chi2 < best->chi2))
-            best = &e;
-        return best;
+      const char *name;                                                   // its stage: "profile NAME"
+      std::function<std::array<double, 2>(double held, double y)> point; // (log10 k_b, log10 k_m)
+      std::function<double(const GrowthEvaluation &)> held, y;            // of an evaluation
+      std::function<std::array<double, 2>(double held)> range;            // of y at a held value
+    };
+
+    // The profile of χ² along one line family: at each held value, COBYLA along its line.
+    class ProfileSearch
+    {
+    public:
+      ProfileSearch(Search &search, ProfileLine line)
+        : search_(search), line_(std::move(line)), stage_(std::string("profile ") + line_.name)
+      {}
+
+      // At each grid value (and at the best point, which brackets a minimum narrower than the grid),
+      // the search from the best evaluation on its line (the map's, when there is one) or else the
+      // best of all. Then the lower envelope: each point is searched again from the optimum of a
+      // neighbour that lies lower, sweeping up the grid and back down, so that no inner search
+      // stranded in a far valley leaves a spike.
+      std::vector<ProfilePoint> profile(const std::vector<double> &grid)
+      {
+        const GrowthEvaluation b = best(); // a copy: the searches below add evaluations
+        std::vector<ProfilePoint> points;
+        for (const double held : grid)
+          if (const auto range = line_.range(held); range[0] <= range[1])
+            {
+              const ProfilePoint known = best_on(held);
+              points.push_back(search_from(held, std::isnan(known.log10_other) ? line_.y(b) : known.log10_other));
+            }
+        const std::size_t n = points.size();
+        for (const int direction : {+1, -1})
+          for (std::size_t k = 1; k < n; ++k)
+            {
+              const std::size_t i = direction > 0 ? k : n - 1 - k;
+              const ProfilePoint &neighbour = points[i - direction];
+              if (neighbour.chi2 < points[i].chi2)
+                points[i] = search_from(points[i].log10_value, neighbour.log10_other);
+            }
+        points.push_back({line_.held(b), b.chi2, line_.y(b)});
+        sort(points);
+        if (search_.o.progress)
+          std::printf("profile of chi2 along %s: %zu points\n", line_.name, n);
+        return points;
+      }
+
+      // Each end of the 95 % set bisected between the grid points that bracket it, by further inner
+      // searches, down to 10 times the search tolerance (at most 8 halvings); the points they add
+      // join the profile. The set is then that of the refined profile.
+      void refine_set_ends(std::vector<ProfilePoint> &points, const double chi2_min)
+      {
+        const double resolution = 10 * search_.o.tolerance_decades;
+        std::vector<ProfilePoint> added;
+        const auto bisect = [&](std::size_t inside, std::size_t outside, double threshold) {
+          ProfilePoint in = points[inside], out = points[outside];
+          for (unsigned int k = 0; k < 8 && std::abs(out.log10_value - in.log10_value) > resolution; ++k)
+            {
+              const ProfilePoint mid = search_from(0.5 * (in.log10_value + out.log10_value), in.log10_other);
+              added.push_back(mid);
+              (mid.chi2 <= threshold ? in : out) = mid;
+            }
+          return in.log10_value +
+                 (threshold - in.chi2) / (out.chi2 - in.chi2) * (out.log10_value - in.log10_value);
+        };
+        profile_set(points, chi2_min, bisect);
+        points.insert(points.end(), added.begin(), added.end());
+        sort(points);
+      }
+
+    private:
+      const GrowthEvaluation &best() const { return search_.r.evaluations[search_.best()]; }
+
+      bool on_line(const GrowthEvaluation &e, const double held) const
+      {
+        return e.error.empty() && std::abs(line_.held(e) - held) <= 1e-9 * std::max(1.0, std::abs(held));
+      }
+
+      // The least χ² evaluated on the line at `held` (none: the largest double and a NaN coordinate).
+      ProfilePoint best_on(const double held) const
+      {
+        const GrowthEvaluation *b = nullptr;
+        for (const auto &e : search_.r.evaluations)
+          if (on_line(e, held) && (!b || e.chi2 < b->chi2))
+            b = &e;
+        return b ? ProfilePoint{held, b->chi2, line_.y(*b)}
+                 : ProfilePoint{held, std::numeric_limits<double>::max(), std::numeric_limits<double>::quiet_NaN()};
+      }
+
+      // COBYLA along the line at `held` from y0 (clamped to the line); the line's best point after.
+      ProfilePoint search_from(const double held, const double y0)
+      {
+        const std::array<double, 2> range = line_.range(held);
+        Stage stage{&search_.evaluate, stage_, [&](double y) { return line_.point(held, y); }};
+        std::vector<double> y{std::clamp(y0, range[0], range[1])};
+        if (range[1] - range[0] <= 1e-9) // a line of one point
+          objective(1, y.data(), nullptr, &stage);
+        else
+          {
+            nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
+            cobyla.set_lower_bounds(range[0]), cobyla.set_upper_bounds(range[1]);
+            cobyla.set_initial_step(0.05 * (range[1] - range[0]));
+            cobyla.set_maxeval(25);
+            run_stage(cobyla, y, stage, 10 * search_.o.tolerance_decades);
+          }
+        return best_on(held);
+      }
+
+      static void sort(std::vector<ProfilePoint> &points)
+      {
+        std::sort(points.begin(), points.end(),
+                  [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
+      }
+
+      Search &search_;
+      ProfileLine line_;
+      std::string stage_;
+    };
+
+    // The three profiled quantities: log10 k_b (along k_m), log10 k_m (along k_b), and log10 of the
+    // combination c = S k_m/(1 + S k_b t_active) (along k_b, with k_m = c/S + c t_active k_b).
+    ProfileLine kb_line(const Search &search)
+    {
+      const auto &lo = search.lower, &hi = search.upper;
+      return {"k_b", [](double held, double y) { return std::array<double, 2>{{held, y}}; },
+              [](const GrowthEvaluation &e) { return e.log10_kb; }, [](const GrowthEvaluation &e) { return e.log10_km; },
+              [lo, hi](double) { return std::array<double, 2>{{lo[1], hi[1]}}; }};
+    }
+    ProfileLine km_line(const Search &search)
+    {
+      const auto &lo = search.lower, &hi = search.upper;
+      return {"k_m", [](double held, double y) { return std::array<double, 2>{{y, held}}; },
+              [](const GrowthEvaluation &e) { return e.log10_km; }, [](const GrowthEvaluation &e) { return e.log10_kb; },
+              [lo, hi](double) { return std::array<double, 2>{{lo[0], hi[0]}}; }};
+    }
+    ProfileLine combination_line(const Search &search, const GrowthModel &model)
+    {
+      const double S = model.settings().horizon_cycles, t = model.response().growth_window_s;
+      const auto &lo = search.lower, &hi = search.upper;
+      const auto log10_km = [S, t](double log10_c, double log10_kb) {
+        const double c = std::pow(10.0, log10_c);
+        return std::log10(c / S + c * t * std::pow(10.0, log10_kb));
       };
-      std::vector<ProfilePoint> points;
-      for (const double held : even_grid(lower[p], upper[p], o.profile_points))
-        {
-          const GrowthEvaluation *start = best_held(held);
-          std::vector<double> y{coordinate(start ? *start : r.evaluations[search.best()], other)};
-          nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
-          cobyla.set_lower_bounds(lower[other]), cobyla.set_upper_bounds(upper[other]);
-          cobyla.set_initial_step(0.05 * (upper[other] - lower[other]));
-          cobyla.set_maxeval(25);
-          Stage stage{&search.evaluate, p == 0 ? "profile k_b" : "profile k_m", p, held};
-          run_stage(cobyla, y, stage, 10 * o.tolerance_decades);
-          const GrowthEvaluation *best = best_held(held);
-          points.push_back(best ? ProfilePoint{held, best->chi2, coordinate(*best, other)}
-                                : ProfilePoint{held, std::numeric_limits<double>::max(), y[0]});
-        }
-      // The best point belongs to both profiles: it brackets a minimum narrower than the grid.
-      const GrowthEvaluation &b = r.evaluations[search.best()];
-      points.push_back({coordinate(b, p), b.chi2, coordinate(b, other)});
-      std::sort(points.begin(), points.end(),
-                [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
-      if (o.progress)
-        std::printf("profile of chi2 along %s: %u points\n", p == 0 ? "k_b" : "k_m", o.profile_points);
-      return points;
+      // k_m within its bounds: k_b between (10^lo_m − c/S)/(c t) and (10^hi_m − c/S)/(c t).
+      const auto range = [S, t, lo, hi](double log10_c) {
+        const double c = std::pow(10.0, log10_c);
+        const auto bound = [&](double log10_km) { return (std::pow(10.0, log10_km) - c / S) / (c * t); };
+        const double from = bound(lo[1]) > 0 ? std::max(lo[0], std::log10(bound(lo[1]))) : lo[0];
+        const double to = bound(hi[1]) > 0 ? std::min(hi[0], std::log10(bound(hi[1]))) : lo[0] - 1;
+        return std::array<double, 2>{{from, to}};
+      };
+      return {"combination",
+              [log10_km](double held, double y) { return std::array<double, 2>{{y, log10_km(held, y)}}; },
+              [&model](const GrowthEvaluation &e) {
+                return std::log10(growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km)));
+              },
+              [](const GrowthEvaluation &e) { return e.log10_kb; }, range};
     }
 
     // The estimate, its χ² terms and p-value, the profile sets, the range of the determined
@@ -303,9 +428,10 @@ namespace jointcal
       r.kb = profile_set(r.profile_kb, b.chi2);
       r.km = profile_set(r.profile_km, b.chi2);
       r.combination = growth_combination(model, std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km));
-      r.combination_lower = r.combination_upper = r.combination;
+      r.combination_set = profile_set(r.profile_combination, b.chi2);
+      r.combination_lower = r.combination_set.empty() ? r.combination : std::pow(10.0, r.combination_set.lower());
+      r.combination_upper = r.combination_set.empty() ? r.combination : std::pow(10.0, r.combination_set.upper());
       r.floor = std::numeric_limits<double>::max();
-      const double within_95 = b.chi2 + chi_squared_95(1);
       for (const auto &e : r.evaluations)
         {
           if (!e.error.empty())
@@ -314,12 +440,6 @@ namespace jointcal
               continue;
             }
           r.resumed += e.resumed ? 1 : 0;
-          if (e.chi2 <= within_95)
-            {
-              const double c = growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km));
-              r.combination_lower = std::min(r.combination_lower, c);
-              r.combination_upper = std::max(r.combination_upper, c);
-            }
           r.gsk101_lateral_area_max = std::max(r.gsk101_lateral_area_max, e.gsk101[0]);
           double lateral = 0;
           for (const auto &t : chi_square_terms(GrowthObjective::absolute, e.control, e.gsk101, targets))
@@ -343,11 +463,13 @@ namespace jointcal
         r.findings.push_back(describe_profile_set("k_b", "1/s", r.kb, power_of_ten, "decades"));
       if (!r.profile_km.empty())
         r.findings.push_back(describe_profile_set("k_m", "1/(kPa s)", r.km, power_of_ten, "decades"));
-      f << "the data determine S k_m/(1 + S k_b t_active) = " << r.combination << " 1/(kPa s) (S = "
-        << model.settings().horizon_cycles << " cycles, t_active = " << model.response().growth_window_s
-        << " s): " << r.combination_lower << " to " << r.combination_upper
-        << " over the evaluations within 3.84 of the minimum";
-      r.findings.push_back(f.str());
+      if (!r.profile_combination.empty())
+        {
+          f << "c = S k_m/(1 + S k_b t_active) (S = " << model.settings().horizon_cycles << " cycles, t_active = "
+            << model.response().growth_window_s << " s) is " << r.combination << " 1/(kPa s) at the estimate; "
+            << describe_profile_set("c", "1/(kPa s)", r.combination_set, power_of_ten, "decades");
+          r.findings.push_back(f.str());
+        }
     }
   } // namespace
 
@@ -368,8 +490,18 @@ namespace jointcal
       chi2_map(search);
     if (o.profile_points > 0)
       {
-        r.profile_kb = profile(search, 0);
-        r.profile_km = profile(search, 1);
+        ProfileSearch kb(search, kb_line(search)), km(search, km_line(search));
+        ProfileSearch c(search, combination_line(search, model));
+        r.profile_kb = kb.profile(even_grid(search.lower[0], search.upper[0], o.profile_points));
+        r.profile_km = km.profile(even_grid(search.lower[1], search.upper[1], o.profile_points));
+        // The combination over the range the box spans: from (k_b max, k_m min) to (k_b min, k_m max).
+        const double c_low = growth_combination(model, power_of_ten(search.upper[0]), power_of_ten(search.lower[1]));
+        const double c_high = growth_combination(model, power_of_ten(search.lower[0]), power_of_ten(search.upper[1]));
+        r.profile_combination = c.profile(even_grid(std::log10(c_low), std::log10(c_high), o.profile_points));
+        const double chi2_min = r.evaluations[search.best()].chi2;
+        kb.refine_set_ends(r.profile_kb, chi2_min);
+        km.refine_set_ends(r.profile_km, chi2_min);
+        c.refine_set_ends(r.profile_combination, chi2_min);
       }
     r.best = search.best();
     summarise(r, model, targets, o);

@@ -62,11 +62,13 @@ namespace jointcal
     unsigned int global_evaluations = 0, local_evaluations = 0, resumed = 0, failed = 0;
 
     std::vector<double> map_log10_kb, map_log10_km, map_chi2; // map_chi2[i * n_km + j]
-    std::vector<ProfilePoint> profile_kb, profile_km;
+    std::vector<ProfilePoint> profile_kb, profile_km; // the other: log10 k_m, log10 k_b
+    std::vector<ProfilePoint> profile_combination;    // along log10 of the combination; the other: log10 k_b
     ProfileLikelihood kb, km;                    // 95 % sets {χ² ≤ χ²_min + 3.84}: log10 [1/s], log10 [1/(kPa·s)]
 
     double combination = 0;                      // S·k_m/(1 + S·k_b·t_active) at the best point [1/(kPa·s)]
-    double combination_lower = 0, combination_upper = 0; // over the evaluations within the 95 % region
+    ProfileLikelihood combination_set;           // its 95 % profile set, log10 [1/(kPa·s)]
+    double combination_lower = 0, combination_upper = 0; // the ends of that set [1/(kPa·s)]
     double floor = 0;                            // absolute: least χ² of the GSK101 lateral terms seen
     double gsk101_lateral_area_max = 0;          // largest predicted GSK101 lateral area seen [R²]
     std::vector<std::string> findings;           // what the data do and do not determine

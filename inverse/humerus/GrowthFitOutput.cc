@@ -17,14 +17,14 @@ namespace jointcal
 {
   namespace
   {
-    const char *const stages[] = {"global", "local", "map", "profile k_b", "profile k_m"};
+    const char *const stages[] = {"global", "local", "map", "profile k_b", "profile k_m", "profile combination"};
 
     unsigned int stage_code(const std::string &s)
     {
-      for (unsigned int k = 0; k < 5; ++k)
+      for (unsigned int k = 0; k < 6; ++k)
         if (s == stages[k])
           return k;
-      return 5;
+      return 6;
     }
 
     const char *metric_unit(const std::string &metric) { return metric.find("area") != std::string::npos ? "R^2" : "R^3"; }
@@ -158,7 +158,7 @@ namespace jointcal
           if (!x.error.empty())
             e.set_attribute("error_" + std::to_string(lkb.size() - 1), x.error);
         }
-      e.set_attribute("stage_codes", std::string("0 global, 1 local, 2 map, 3 profile k_b, 4 profile k_m"));
+      e.set_attribute("stage_codes", std::string("0 global, 1 local, 2 map, 3 profile k_b, 4 profile k_m, 5 profile combination"));
       e.set_attribute("metrics_layout", std::string("[evaluation * 4 + metric], metrics in /targets order"));
       e.write_dataset("log10_kb", lkb), e.write_dataset("log10_km", lkm), e.write_dataset("chi2", chi2);
       e.write_dataset("seconds", seconds), e.write_dataset("stage", stage);
@@ -180,7 +180,8 @@ namespace jointcal
       s.set_attribute("combination_lower_per_kPa_s", r.combination_lower);
       s.set_attribute("combination_upper_per_kPa_s", r.combination_upper);
       s.set_attribute("floor", r.floor);
-      for (const auto &[name, i] : {std::pair<std::string, ProfileLikelihood>{"kb", r.kb}, {"km", r.km}})
+      for (const auto &[name, i] : {std::pair<std::string, ProfileLikelihood>{"kb", r.kb}, {"km", r.km},
+                                    {"combination", r.combination_set}})
         {
           s.set_attribute("log10_" + name + "_lower95", i.lower()), s.set_attribute("log10_" + name + "_upper95", i.upper());
           s.set_attribute(name + "_open_below", i.open_below ? 1u : 0u);
@@ -212,15 +213,16 @@ namespace jointcal
           m.write_dataset("chi2", r.map_chi2);
         }
       auto p = h5.create_group("profiles");
-      for (int k = 0; k < 2; ++k)
+      p.set_attribute("log10_other", std::string("kb: log10 k_m; km: log10 k_b; combination: log10 k_b"));
+      for (const auto &[name, profile] : {std::pair{"kb", &r.profile_kb}, std::pair{"km", &r.profile_km},
+                                          std::pair{"combination", &r.profile_combination}})
         {
-          const auto &profile = k == 0 ? r.profile_kb : r.profile_km;
-          if (profile.empty())
+          if (profile->empty())
             continue;
           std::vector<double> x, y, other;
-          for (const auto &q : profile)
+          for (const auto &q : *profile)
             x.push_back(q.log10_value), y.push_back(q.chi2), other.push_back(q.log10_other);
-          auto q = p.create_group(k == 0 ? "kb" : "km");
+          auto q = p.create_group(name);
           q.write_dataset("log10_value", x), q.write_dataset("chi2", y), q.write_dataset("log10_other", other);
         }
     }
@@ -308,7 +310,7 @@ namespace jointcal
              {{"kb", {{"value", std::pow(10.0, b.log10_kb)}, {"unit", "1/s"}, {"interval95", interval(r.kb, !r.profile_kb.empty())}}},
               {"km", {{"value", std::pow(10.0, b.log10_km)}, {"unit", "1/(kPa s)"}, {"interval95", interval(r.km, !r.profile_km.empty())}}},
               {"combination", {{"name", "S km/(1 + S kb t_active)"}, {"value", r.combination}, {"unit", "1/(kPa s)"},
-                               {"range95", {r.combination_lower, r.combination_upper}}}}}},
+                               {"interval95", interval(r.combination_set, !r.profile_combination.empty())}}}}},
             {"chi2", b.chi2},
             {"degrees_of_freedom", r.degrees_of_freedom},
             {"p_value", r.p_value},

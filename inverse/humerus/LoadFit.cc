@@ -154,12 +154,15 @@ namespace jointcal
 
       // Free parameter k's value v on a grid of 1e-9 of its range through its configured value: a
       // local search's start, which NLopt rescales, is then the point the global stage scored (and
-      // its cycles are found in the journal by their loading).
+      // its cycles are found in the journal by their loading). The grid point nearest v within the
+      // range: a bound that is no grid point is not stepped over.
       double on_grid(const std::size_t k, const double v) const
       {
         const FreeLoadParameter &f = o_.free[k];
         const double step = 1e-9 * (f.upper - f.lower), origin = f.parameter->of(configured_);
-        return origin + std::round((v - origin) / step) * step;
+        const double n = std::clamp(std::round((v - origin) / step), std::ceil((f.lower - origin) / step),
+                                    std::floor((f.upper - origin) / step));
+        return std::clamp(origin + n * step, f.lower, f.upper); // the product's last bit may overstep
       }
       bool configured_scored() const { return configured_model_.has_value(); }
 
@@ -374,8 +377,6 @@ namespace jointcal
     if (o.local_evaluations > 0)
       {
         x = r.evaluations[best_of(r.evaluations)].values;
-        for (unsigned int k = 0; k < n; ++k) // a value on the grid may lie a grid step outside
-          x[k] = std::clamp(x[k], lower[k], upper[k]);
         nlopt::opt local(n > 1 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, n);
         local.set_lower_bounds(lower), local.set_upper_bounds(upper);
         std::vector<double> step;

@@ -45,6 +45,7 @@ namespace jointcal
               {"part", r.surface.part},
               {"displacement", flat(r.surface.displacement)},
               {"stimulus_integral", r.stimulus_integral},
+              {"theta", r.theta},
               {"solution", r.solution}};
     }
 
@@ -60,6 +61,7 @@ namespace jointcal
           r.surface.displacement.push_back(dealii::Tensor<1, 3>({u[k], u[k + 1], u[k + 2]}));
         }
       r.stimulus_integral = j.at("stimulus_integral").get<std::vector<double>>();
+      r.theta = j.value("theta", std::vector<double>{}); // journals before the biological profile: none
       r.solution = j.value("solution", std::vector<double>{});
       c.seconds = j.at("seconds").get<double>();
       c.newton_iterations = j.at("newton_iterations").get<unsigned int>();

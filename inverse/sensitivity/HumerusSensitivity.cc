@@ -109,7 +109,8 @@ namespace jointcal
     const GrowthResponse &r = response(p);
     const GrowthModel model(r, settings, l.scene, l.material, configuration_.growth, configuration_.solver);
     const SurfaceSample grown = model.grown_surface(kb, km);
-    const ShapePrediction control = shape_metrics(grown, settings), gsk101 = model.shape(kb, 0.0);
+    const ShapePrediction control = shape_metrics(grown, settings),
+                          gsk101 = model.shape(kb, configuration_.growth.treated_mechanosensitivity * km);
     std::vector<double> y(control.metrics.begin(), control.metrics.end());
     y.insert(y.end(), gsk101.metrics.begin(), gsk101.metrics.end());
     const std::vector<double> increment = growth_increment(r, kb, km);

@@ -3,8 +3,8 @@
 // level (a) extrapolated or (b) equilibrium. Parameters: the rates k_b, k_m and the horizon S,
 // which only recombine the response cycles (cheap), and the material (K0, μ, λ) and loading
 // (q_min, q_max, the patches' angular radii), each change of which needs three new cycles.
-// Observables: the four epicondyle metrics of both groups (control ← (k_b, k_m), GSK101 ← (k_b, 0)),
-// the largest growth ϑ − 1 = S max Δϑ of the control, and its largest surface displacement [µm].
+// Observables: the four epicondyle metrics of both groups (control ← (k_b, k_m), GSK101 ←
+// (k_b, α k_m), α = 0 in the paper), the largest growth ϑ − 1 = S max Δϑ of the control, and its largest surface displacement [µm].
 
 #include "forward/humerus/GrowthResponse.h"
 #include "forward/humerus/GrowthModel.h"
