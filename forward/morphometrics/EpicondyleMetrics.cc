@@ -1,5 +1,7 @@
 #include "forward/morphometrics/EpicondyleMetrics.h"
 
+#include "forward/morphometrics/Smoothstep.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,13 +10,6 @@ namespace jointcal
 {
   namespace
   {
-    // 0 below −1, 1 above 1, the cubic smoothstep 3s² − 2s³ of s = (x + 1)/2 between.
-    double smoothstep(const double x)
-    {
-      const double s = std::clamp(0.5 * (x + 1), 0.0, 1.0);
-      return s * s * (3 - 2 * s);
-    }
-
     // Step 9: a feature's sign and the centre of its side (the side spans ±90° about it).
     struct Side
     {

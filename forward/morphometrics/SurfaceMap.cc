@@ -1,6 +1,7 @@
 #include "forward/morphometrics/SurfaceMap.h"
 
 #include "forward/ParameterFile.h"
+#include "forward/morphometrics/Smoothstep.h"
 
 #include <ceres/ceres.h>
 
@@ -74,13 +75,6 @@ namespace jointcal
       return s;
     }
 
-
-    // 0 below −1, 1 above 1, the cubic smoothstep between (of s = (x + 1)/2: 3s² − 2s³).
-    double smoothstep(const double x)
-    {
-      const double t = std::clamp(0.5 * (x + 1), 0.0, 1.0);
-      return t * t * (3 - 2 * t);
-    }
 
     // The weight of a point in the cylinder fit (step 3): the shaft more than one radius below the
     // distal end and above the trim, each bound a smoothstep over 0.1 R on the shaft's side of it (a
