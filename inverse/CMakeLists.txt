@@ -29,6 +29,9 @@ add_library(jointcal_inverse
   humerus/ResponseCycles.cc
   humerus/GrowthObjective.cc
   humerus/GrowthFit.cc
+  humerus/GrowthFitRun.cc
+  humerus/HypothesisComparison.cc
+  humerus/HypothesisFile.cc
   humerus/GrowthFitOutput.cc
   tradeoff/IndentationTradeoff.cc
   tradeoff/HumerusTradeoff.cc
@@ -49,6 +52,7 @@ add_library(jointcal_inverse
   cli/FitPermeabilityCommand.cc
   cli/ForwardHumerusCommand.cc
   cli/FitGrowthCommand.cc
+  cli/CompareCommand.cc
   cli/MorphometricsCommand.cc
   cli/StatsCommand.cc
   cli/SensitivityCommand.cc

@@ -15,6 +15,7 @@ add_executable(jointcal_tests
   test_humerus.cc
   test_morphometrics.cc
   test_growth_fit.cc
+  test_hypotheses.cc
   test_sensitivity.cc
   test_main.cc
 )

@@ -5,6 +5,7 @@
 #include "forward/ParameterFile.h"
 #include "inverse/FitStatistics.h"
 #include "inverse/humerus/GrowthFit.h"
+#include "inverse/humerus/HypothesisComparison.h"
 #include "inverse/humerus/LoadFit.h"
 #include "inverse/humerus/ResponseCycles.h"
 
@@ -197,7 +198,7 @@ TEST_F(GrowthFitTest, FitRecoversTheRatesBehindSyntheticTargets)
           {
             ++checked;
             EXPECT_LE((*profile)[i].chi2, std::max((*profile)[i - 1].chi2, (*profile)[i + 1].chi2) + chi_squared_95(1))
-              << "profile point " << i << " at " << (*profile)[i].log10_value;
+              << "profile point " << i << " at " << (*profile)[i].value;
           }
       EXPECT_GE(checked, 1u);
     }
@@ -215,6 +216,37 @@ TEST_F(GrowthFitTest, TreatedGroupKeepsItsShareOfTheMechanosensitivity)
   for (std::size_t m = 0; m < n_fitted_metrics; ++m)
     EXPECT_EQ(gsk101[m], control[m]) << fitted_metrics[m];
   EXPECT_EQ(model->predict(kb, km).gsk101.metrics, model->predict(kb, 0.0).control.metrics);
+}
+
+TEST_F(GrowthFitTest, ComparisonRanksTheHypothesisBehindSyntheticTargetsFirst)
+{
+  // Targets made with α = ½ (the GSK101 group keeps half of the mechanosensitivity): the fit with
+  // α free recovers it and meets the targets; the paper's α = 0 cannot, and the ranking says so.
+  GrowthParameters half = growth;
+  half.treated_mechanosensitivity = 0.5;
+  const GrowthModel truth(model->response(), GrowthModelSettings{}, scene, MaterialParameters{}, half, solver);
+  const GrowthTargets targets = targets_of(truth, 2e-5, 3e-5);
+  GrowthFitOptions o = quick_options();
+  o.profile_points = 0, o.local_evaluations = 120; // BOBYQA in three dimensions
+  const GrowthFitResult paper = fit_growth(*model, targets, o, nullptr);
+  o.free_alpha = true;
+  const GrowthFitResult alpha = fit_growth(*model, targets, o, nullptr);
+  const GrowthEvaluation &b = alpha.evaluations[alpha.best];
+  EXPECT_NEAR(b.alpha, 0.5, 0.05) << "chi2 " << b.chi2 << " at " << b.log10_kb << ", " << b.log10_km; // measured 0.50
+  EXPECT_LT(b.chi2, 0.5);
+  EXPECT_EQ(alpha.degrees_of_freedom, 5u);
+  const auto score = [](const std::string &name, const GrowthFitResult &r, std::vector<std::string> free) {
+    HypothesisScore s;
+    s.name = name, s.chi2 = r.evaluations[r.best].chi2, s.free = std::move(free), s.configuration = "idealised";
+    s.observations = unsigned(r.terms.size()), s.on_bound = {"alpha"};
+    return s;
+  };
+  const HypothesisRanking ranking = rank_hypotheses(
+    {score("paper", paper, {"k_b", "k_m"}), score("alpha", alpha, {"k_b", "k_m", "alpha"})});
+  EXPECT_EQ(ranking.scores[ranking.order[0]].name, "alpha");
+  EXPECT_GT(ranking.weight[1], 0.95);
+  ASSERT_EQ(ranking.nested.size(), 1u);
+  EXPECT_LT(ranking.nested[0].likelihood_ratio_p, 1e-3);
 }
 
 TEST_F(GrowthFitTest, PredictedMetricsAreContinuousInTheRates)

@@ -79,11 +79,11 @@ namespace jointcal
     return p;
   }
 
-  GroupPrediction GrowthModel::predict(const double kb, const double km) const
+  GroupPrediction GrowthModel::predict(const double kb, const double km, const double alpha) const
   {
     GroupPrediction g;
     g.control = shape(kb, km);
-    const std::pair<double, double> treated{kb, growth_.treated_mechanosensitivity * km}; // (k_b, α k_m)
+    const std::pair<double, double> treated{kb, alpha * km}; // (k_b, α k_m)
     auto it = gsk101_.find(treated);
     if (it == gsk101_.end())
       it = gsk101_.emplace(treated, shape(treated.first, treated.second)).first;

@@ -86,7 +86,10 @@ namespace jointcal
                 const MaterialParameters &material, const GrowthParameters &growth, const SolverParameters &solver);
 
     // Throws InputError or SolverFailure with the reason when a shape cannot be made or measured.
-    GroupPrediction predict(double kb, double km) const;
+    GroupPrediction predict(double kb, double km) const { return predict(kb, km, treated_mechanosensitivity()); }
+    // With the treated group's mechanosensitivity α ∈ [0, 1] in place of the configuration's.
+    GroupPrediction predict(double kb, double km, double alpha) const;
+    double treated_mechanosensitivity() const { return growth_.treated_mechanosensitivity; }
     ShapePrediction shape(double kb, double km) const;
     SurfaceSample grown_surface(double kb, double km) const;
     const GrowthResponse &response() const { return response_; }

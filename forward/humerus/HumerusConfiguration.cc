@@ -16,14 +16,21 @@ namespace jointcal
 
   HumerusConfiguration read_humerus_configuration(const std::string &config)
   {
+    return read_humerus_configuration(config.empty() ? std::vector<std::string>{} : std::vector<std::string>{config});
+  }
+
+  HumerusConfiguration read_humerus_configuration(const std::vector<std::string> &configs)
+  {
     const HumerusConfiguration defaults = humerus_defaults();
     dealii::ParameterHandler prm;
     MaterialParameters::declare(prm, defaults.material);
     GrowthParameters::declare(prm, defaults.growth);
     SolverParameters::declare(prm, defaults.solver);
     HumerusLoading::declare(prm, defaults.loading);
-    if (!config.empty())
-      parse_parameter_file(prm, config);
+    std::string files; // as an error names them
+    for (const auto &config : configs)
+      if (!config.empty())
+        parse_parameter_file(prm, config), files += (files.empty() ? "" : " + ") + config;
     HumerusConfiguration c;
     try
       {
@@ -34,7 +41,7 @@ namespace jointcal
       }
     catch (const InputError &e) // a value out of range: name the file too
       {
-        throw InputError(config.empty() ? e.what() : config + ": " + e.what());
+        throw InputError(files.empty() ? e.what() : files + ": " + e.what());
       }
     return c;
   }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace jointcal
 {
@@ -26,6 +27,9 @@ namespace jointcal
   HumerusConfiguration humerus_defaults();
   // The defaults with what the parameter file CONFIG sets on top (empty: the defaults alone).
   HumerusConfiguration read_humerus_configuration(const std::string &config);
+  // The defaults with each file's settings on top of the previous ones (a hypothesis's file on the
+  // base configuration: it need set only what differs).
+  HumerusConfiguration read_humerus_configuration(const std::vector<std::string> &configs);
 
   // Every value of the configuration that changes a result, for a journal's identity, but the
   // loading, which the scene's identity holds.

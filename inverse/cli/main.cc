@@ -6,6 +6,7 @@
 #include "inverse/cli/IndentationDemo.h"
 #include "inverse/cli/SensitivityDemo.h"
 #include "inverse/cli/FitPermeabilityCommand.h"
+#include "inverse/cli/CompareCommand.h"
 #include "inverse/cli/FitGrowthCommand.h"
 #include "inverse/cli/ForwardHumerusCommand.h"
 #include "inverse/cli/ForwardIndentationCommand.h"
@@ -61,7 +62,7 @@ namespace
   // The commands that spread their evaluations over MPI ranks; any other runs on one.
   bool distributes_over_ranks(const std::string &command)
   {
-    return command == "sensitivity" || command == "fit-growth" || command == "tradeoff";
+    return command == "sensitivity" || command == "fit-growth" || command == "compare" || command == "tradeoff";
   }
 
   // `demo`: every verification scene, then the indentation, humerus and sensitivity demos, and the
@@ -164,6 +165,7 @@ int main(int argc, char **argv)
 
   add_fit_permeability_command(app, status);
   add_fit_growth_command(app, status);
+  add_compare_command(app, status);
   add_sensitivity_command(app, status);
   add_morphometrics_command(app, status);
   add_stats_command(app, status);

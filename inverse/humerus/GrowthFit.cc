@@ -17,7 +17,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace jointcal
 {
@@ -25,25 +27,28 @@ namespace jointcal
   {
     using nlohmann::json;
 
-    // Every (k_b, k_m) the fit asks for: from the journal when an interrupted run did it already,
-    // else from the model, then journaled. A failing forward model is reported and scored with a
-    // penalty, so the search can go round it.
+    // Every point x = (log10 k_b, log10 k_m[, α]) the fit asks for (α the configured one when it
+    // is not free): from the journal when an interrupted run did it already, else from the model,
+    // then journaled. A failing forward model is reported and scored with a penalty, so the search
+    // can go round it.
     class Evaluator
     {
     public:
       Evaluator(const GrowthModel &model, const GrowthTargets &targets, const GrowthObjective objective,
-                EvaluationJournal *journal, const json &key, bool progress, std::vector<GrowthEvaluation> &out)
-        : model_(model), targets_(targets), objective_(objective), key_(key), cache_(journal, key_fields(key)),
-          progress_(progress), out_(out)
+                const bool free_alpha, EvaluationJournal *journal, const json &key, bool progress,
+                std::vector<GrowthEvaluation> &out)
+        : model_(model), targets_(targets), objective_(objective), free_alpha_(free_alpha), key_(key),
+          cache_(journal, key_fields(key)), progress_(progress), out_(out)
       {}
 
-      double operator()(const double lkb, const double lkm, const std::string &stage)
+      double operator()(const std::vector<double> &x, const std::string &stage)
       {
+        const double lkb = x[0], lkm = x[1], alpha = free_alpha_ ? x[2] : model_.treated_mechanosensitivity();
         json key = key_;
-        key["x"] = {lkb, lkm};
-        const JournaledCache::Entry &done = cache_.get(key, [&] { return evaluate(lkb, lkm); });
+        key["x"] = x; // (log10 k_b, log10 k_m) as before α could be free: their journals stay valid
+        const JournaledCache::Entry &done = cache_.get(key, [&] { return evaluate(lkb, lkm, alpha); });
         GrowthEvaluation e;
-        e.log10_kb = lkb, e.log10_km = lkm, e.stage = stage;
+        e.log10_kb = lkb, e.log10_km = lkm, e.alpha = alpha, e.stage = stage;
         e.error = done.record.value("error", "");
         if (e.error.empty())
           {
@@ -60,7 +65,7 @@ namespace jointcal
         e.resumed = done.resumed;
         if (e.error.empty())
           {
-            e.chi2 = chi_square(chi_square_terms(objective_, e.control, e.gsk101, targets_, e.map));
+            e.chi2 = chi_square(objective_, e.control, e.gsk101, targets_, e.map);
             if (!std::isfinite(e.chi2))
               e.error = "chi2 is not a finite number (a map term without bins in common with the measured maps?)";
             else
@@ -69,24 +74,25 @@ namespace jointcal
         if (!e.error.empty())
           e.chi2 = std::numeric_limits<double>::quiet_NaN();
         if (!e.error.empty())
-          std::fprintf(stderr, "evaluation %zu (%s) at k_b = %.4g 1/s, k_m = %.4g 1/(kPa s) failed: %s\n",
-                       out_.size() + 1, stage.c_str(), std::pow(10.0, lkb), std::pow(10.0, lkm), e.error.c_str());
+          std::fprintf(stderr, "evaluation %zu (%s) at k_b = %.4g 1/s, k_m = %.4g 1/(kPa s), alpha = %.4g failed: %s\n",
+                       out_.size() + 1, stage.c_str(), std::pow(10.0, lkb), std::pow(10.0, lkm), alpha, e.error.c_str());
         if (progress_ && e.seconds > 2)
-          std::printf("  %s evaluation %zu: k_b = %.4g 1/s, k_m = %.4g 1/(kPa s): chi2 = %.5g (%.1f s)\n", stage.c_str(),
-                      out_.size() + 1, std::pow(10.0, lkb), std::pow(10.0, lkm), e.chi2, e.seconds), std::fflush(stdout);
+          std::printf("  %s evaluation %zu: k_b = %.4g 1/s, k_m = %.4g 1/(kPa s), alpha = %.4g: chi2 = %.5g (%.1f s)\n",
+                      stage.c_str(), out_.size() + 1, std::pow(10.0, lkb), std::pow(10.0, lkm), alpha, e.chi2, e.seconds),
+            std::fflush(stdout);
         out_.push_back(e);
         return e.error.empty() ? e.chi2 : 10 * std::max(worst_, 1e3); // a penalty the search avoids
       }
 
     private:
       // The record of one forward evaluation: the metrics of both groups, or the model's message.
-      json evaluate(const double lkb, const double lkm) const
+      json evaluate(const double lkb, const double lkm, const double alpha) const
       {
         dealii::Timer timer;
         json r;
         try
           {
-            const GroupPrediction p = model_.predict(std::pow(10.0, lkb), std::pow(10.0, lkm));
+            const GroupPrediction p = model_.predict(std::pow(10.0, lkb), std::pow(10.0, lkm), alpha);
             r["control"] = p.control.metrics, r["gsk101"] = p.gsk101.metrics;
             if (!targets_.maps.empty())
               {
@@ -113,28 +119,29 @@ namespace jointcal
       const GrowthModel &model_;
       const GrowthTargets &targets_;
       GrowthObjective objective_;
+      bool free_alpha_;
       json key_;
-      JournaledCache cache_; // by "x": (log10 k_b, log10 k_m), and the fields of key_
+      JournaledCache cache_; // by "x": (log10 k_b, log10 k_m[, α]), and the fields of key_
       bool progress_;
       std::vector<GrowthEvaluation> &out_;
       double worst_ = 0;
     };
 
-    // A search stage: over (log10 k_b, log10 k_m), or over one coordinate y along a line of them.
+    using Point = std::vector<double>; // (log10 k_b, log10 k_m[, α])
+
+    // A search stage: over the whole point, or over coordinates y of a line through the points.
     struct Stage
     {
       Evaluator *evaluate;
       std::string name;
-      std::function<std::array<double, 2>(double)> line = {}; // y → (log10 k_b, log10 k_m); empty: 2-D
+      std::function<Point(const std::vector<double> &)> line = {}; // y → point; empty: y is the point
     };
 
     double objective(unsigned n, const double *x, double *, void *data)
     {
       const Stage &s = *static_cast<Stage *>(data);
-      if (n == 2)
-        return (*s.evaluate)(x[0], x[1], s.name);
-      const std::array<double, 2> p = s.line(x[0]);
-      return (*s.evaluate)(p[0], p[1], s.name);
+      const std::vector<double> y(x, x + n);
+      return (*s.evaluate)(s.line ? s.line(y) : y, s.name);
     }
 
     std::string run_stage(nlopt::opt &opt, std::vector<double> &x, Stage &stage, double tolerance)
@@ -149,7 +156,7 @@ namespace jointcal
     {
       std::vector<double> x, chi2;
       for (const auto &p : profile)
-        x.push_back(p.log10_value), chi2.push_back(p.chi2);
+        x.push_back(p.value), chi2.push_back(p.chi2);
       return profile_likelihood(x, chi2, chi2_min, chi_squared_95(1), crossing);
     }
   } // namespace
@@ -166,6 +173,9 @@ namespace jointcal
       throw InputError("option --max-time: must be a positive number of seconds");
     if (map_points == 1 || profile_points == 1)
       throw InputError("options --map-points/--profile-points: 0 (none) or at least 2");
+    for (const auto &start : starts)
+      if (start.size() != (free_alpha ? 3u : 2u))
+        throw std::logic_error("growth fit: a start point has " + std::to_string(start.size()) + " coordinates");
   }
 
   double growth_combination(const GrowthModel &model, const double kb, const double km)
@@ -178,13 +188,22 @@ namespace jointcal
   {
     double power_of_ten(const double x) { return std::pow(10.0, x); }
 
+    // The point of an evaluation.
+    Point point_of(const GrowthEvaluation &e, const bool free_alpha)
+    {
+      Point x{e.log10_kb, e.log10_km};
+      if (free_alpha)
+        x.push_back(e.alpha);
+      return x;
+    }
+
     // The stages of fit_growth share the evaluations made so far, the bounds and the clock.
     struct Search
     {
       const GrowthFitOptions &o;
       GrowthFitResult &r;
       Evaluator &evaluate;
-      std::vector<double> lower, upper; // log10 k_b, log10 k_m
+      Point lower, upper; // log10 k_b, log10 k_m[, α]
       dealii::Timer timer;
 
       std::size_t best() const // the least χ² of the evaluations that did not fail
@@ -200,69 +219,83 @@ namespace jointcal
       {
         return std::isfinite(o.max_seconds) ? std::max(1e-3, o.max_seconds - timer.wall_time()) : 0.0;
       }
+      Point best_point() const { return point_of(r.evaluations[best()], o.free_alpha); }
     };
 
     // DIRECT-L over the whole box.
-    void global_stage(Search &search, std::vector<double> &x)
+    void global_stage(Search &search, Point &x)
     {
       const GrowthFitOptions &o = search.o;
       GrowthFitResult &r = search.r;
-      nlopt::opt direct(nlopt::GN_DIRECT_L, 2);
+      nlopt::opt direct(nlopt::GN_DIRECT_L, unsigned(x.size()));
       direct.set_lower_bounds(search.lower), direct.set_upper_bounds(search.upper);
       direct.set_maxeval(int(o.global_evaluations));
       direct.set_maxtime(search.remaining());
       Stage stage{&search.evaluate, "global"};
       r.global_termination = run_stage(direct, x, stage, o.tolerance_decades);
-      r.global_evaluations = unsigned(r.evaluations.size());
+      r.global_evaluations = unsigned(r.evaluations.size()) - r.start_evaluations;
       if (o.progress)
         std::printf("global stage (DIRECT-L): %u evaluations, %s; best chi2 = %.5g\n", r.global_evaluations,
                     r.global_termination.c_str(), r.evaluations[search.best()].chi2);
     }
 
     // BOBYQA from the best point so far.
-    void local_stage(Search &search, std::vector<double> &x)
+    void local_stage(Search &search, Point &x)
     {
       const GrowthFitOptions &o = search.o;
       GrowthFitResult &r = search.r;
-      const std::vector<double> &lower = search.lower, &upper = search.upper;
+      const Point &lower = search.lower, &upper = search.upper;
       if (!r.evaluations.empty())
-        x = {r.evaluations[search.best()].log10_kb, r.evaluations[search.best()].log10_km};
-      nlopt::opt bobyqa(nlopt::LN_BOBYQA, 2);
+        x = search.best_point();
+      nlopt::opt bobyqa(nlopt::LN_BOBYQA, unsigned(x.size()));
       bobyqa.set_lower_bounds(lower), bobyqa.set_upper_bounds(upper);
-      bobyqa.set_initial_step(std::vector<double>{0.05 * (upper[0] - lower[0]), 0.05 * (upper[1] - lower[1])});
+      std::vector<double> step;
+      for (std::size_t k = 0; k < x.size(); ++k)
+        step.push_back(0.05 * (upper[k] - lower[k]));
+      bobyqa.set_initial_step(step);
       bobyqa.set_maxeval(int(o.local_evaluations));
       bobyqa.set_maxtime(search.remaining());
       Stage stage{&search.evaluate, "local"};
       r.local_termination = run_stage(bobyqa, x, stage, o.tolerance_decades);
-      r.local_evaluations = unsigned(r.evaluations.size()) - r.global_evaluations;
+      r.local_evaluations = unsigned(r.evaluations.size()) - r.start_evaluations - r.global_evaluations;
       if (o.progress)
         std::printf("local stage (BOBYQA): %u evaluations, %s; best chi2 = %.5g\n", r.local_evaluations,
                     r.local_termination.c_str(), r.evaluations[search.best()].chi2);
     }
 
-    // χ² on a grid over the box.
+    // χ² on a grid over the rates' box (at the best α when it is free).
     void chi2_map(Search &search)
     {
       GrowthFitResult &r = search.r;
       const unsigned int n = search.o.map_points;
       r.map_log10_kb = even_grid(search.lower[0], search.upper[0], n);
       r.map_log10_km = even_grid(search.lower[1], search.upper[1], n);
+      Point x = search.best_point();
       for (const double a : r.map_log10_kb)
         for (const double b : r.map_log10_km)
-          r.map_chi2.push_back(search.evaluate(a, b, "map"));
+          x[0] = a, x[1] = b, r.map_chi2.push_back(search.evaluate(x, "map"));
       if (search.o.progress)
         std::printf("chi2 map: %u x %u points\n", n, n);
     }
 
-    // A profiled quantity: at each held value, the line of (log10 k_b, log10 k_m) along which the
-    // profile minimises, parametrised by y over [lower, upper] (empty when lower > upper).
+    // A profiled quantity: at each held value, the line of points along which the profile
+    // minimises, with coordinates y in a box [lower, upper] (empty when some lower > upper).
     struct ProfileLine
     {
-      const char *name;                                                   // its stage: "profile NAME"
-      std::function<std::array<double, 2>(double held, double y)> point; // (log10 k_b, log10 k_m)
-      std::function<double(const GrowthEvaluation &)> held, y;            // of an evaluation
-      std::function<std::array<double, 2>(double held)> range;            // of y at a held value
+      const char *name;                                                 // its stage: "profile NAME"
+      std::function<Point(double held, const std::vector<double> &y)> point;
+      std::function<double(const GrowthEvaluation &)> held;            // of an evaluation
+      std::function<std::vector<double>(const GrowthEvaluation &)> y;  // of an evaluation
+      std::function<std::array<std::vector<double>, 2>(double held)> range; // of y at a held value
     };
+
+    bool empty_box(const std::array<std::vector<double>, 2> &box)
+    {
+      for (std::size_t k = 0; k < box[0].size(); ++k)
+        if (box[0][k] > box[1][k])
+          return true;
+      return false;
+    }
 
     // The profile of χ² along one line family: at each held value, COBYLA along its line.
     class ProfileSearch
@@ -282,10 +315,10 @@ namespace jointcal
         const GrowthEvaluation b = best(); // a copy: the searches below add evaluations
         std::vector<ProfilePoint> points;
         for (const double held : grid)
-          if (const auto range = line_.range(held); range[0] <= range[1])
+          if (!empty_box(line_.range(held)))
             {
               const ProfilePoint known = best_on(held);
-              points.push_back(search_from(held, std::isnan(known.log10_other) ? line_.y(b) : known.log10_other));
+              points.push_back(search_from(held, known.others.empty() ? line_.y(b) : known.others));
             }
         const std::size_t n = points.size();
         for (const int direction : {+1, -1})
@@ -294,7 +327,7 @@ namespace jointcal
               const std::size_t i = direction > 0 ? k : n - 1 - k;
               const ProfilePoint &neighbour = points[i - direction];
               if (neighbour.chi2 < points[i].chi2)
-                points[i] = search_from(points[i].log10_value, neighbour.log10_other);
+                points[i] = search_from(points[i].value, neighbour.others);
             }
         points.push_back({line_.held(b), b.chi2, line_.y(b)});
         sort(points);
@@ -312,14 +345,13 @@ namespace jointcal
         std::vector<ProfilePoint> added;
         const auto bisect = [&](std::size_t inside, std::size_t outside, double threshold) {
           ProfilePoint in = points[inside], out = points[outside];
-          for (unsigned int k = 0; k < 8 && std::abs(out.log10_value - in.log10_value) > resolution; ++k)
+          for (unsigned int k = 0; k < 8 && std::abs(out.value - in.value) > resolution; ++k)
             {
-              const ProfilePoint mid = search_from(0.5 * (in.log10_value + out.log10_value), in.log10_other);
+              const ProfilePoint mid = search_from(0.5 * (in.value + out.value), in.others);
               added.push_back(mid);
               (mid.chi2 <= threshold ? in : out) = mid;
             }
-          return in.log10_value +
-                 (threshold - in.chi2) / (out.chi2 - in.chi2) * (out.log10_value - in.log10_value);
+          return in.value + (threshold - in.chi2) / (out.chi2 - in.chi2) * (out.value - in.value);
         };
         profile_set(points, chi2_min, bisect);
         points.insert(points.end(), added.begin(), added.end());
@@ -334,40 +366,55 @@ namespace jointcal
         return e.error.empty() && std::abs(line_.held(e) - held) <= 1e-9 * std::max(1.0, std::abs(held));
       }
 
-      // The least χ² evaluated on the line at `held` (none: the largest double and a NaN coordinate).
+      // The least χ² evaluated on the line at `held` (none: the largest double and no coordinates).
       ProfilePoint best_on(const double held) const
       {
         const GrowthEvaluation *b = nullptr;
         for (const auto &e : search_.r.evaluations)
           if (on_line(e, held) && (!b || e.chi2 < b->chi2))
             b = &e;
-        return b ? ProfilePoint{held, b->chi2, line_.y(*b)}
-                 : ProfilePoint{held, std::numeric_limits<double>::max(), std::numeric_limits<double>::quiet_NaN()};
+        return b ? ProfilePoint{held, b->chi2, line_.y(*b)} : ProfilePoint{held, std::numeric_limits<double>::max(), {}};
       }
 
-      // COBYLA along the line at `held` from y0 (clamped to the line); the line's best point after.
-      ProfilePoint search_from(const double held, const double y0)
+      // COBYLA along the line at `held` from y0 (clamped to the line's box) over the coordinates the
+      // box does not fix; the line's best point after.
+      ProfilePoint search_from(const double held, const std::vector<double> &y0)
       {
-        const std::array<double, 2> range = line_.range(held);
-        Stage stage{&search_.evaluate, stage_, [&](double y) { return line_.point(held, y); }};
-        std::vector<double> y{std::clamp(y0, range[0], range[1])};
-        if (range[1] - range[0] <= 1e-9) // a line of one point
-          objective(1, y.data(), nullptr, &stage);
+        const auto [lower, upper] = line_.range(held);
+        std::vector<double> y = y0;
+        std::vector<std::size_t> open; // the coordinates with room to move
+        for (std::size_t k = 0; k < y.size(); ++k)
+          {
+            y[k] = std::clamp(y[k], lower[k], upper[k]);
+            if (upper[k] - lower[k] > 1e-9)
+              open.push_back(k);
+          }
+        const auto along = [&, y](const std::vector<double> &z) { // the open coordinates → the line's point
+          std::vector<double> full = y;
+          for (std::size_t k = 0; k < open.size(); ++k)
+            full[open[k]] = z[k];
+          return line_.point(held, full);
+        };
+        Stage stage{&search_.evaluate, stage_, along};
+        std::vector<double> z, lo, hi, step;
+        for (const std::size_t k : open)
+          z.push_back(y[k]), lo.push_back(lower[k]), hi.push_back(upper[k]), step.push_back(0.05 * (upper[k] - lower[k]));
+        if (open.empty()) // a line of one point
+          search_.evaluate(along(z), stage_);
         else
           {
-            nlopt::opt cobyla(nlopt::LN_COBYLA, 1);
-            cobyla.set_lower_bounds(range[0]), cobyla.set_upper_bounds(range[1]);
-            cobyla.set_initial_step(0.05 * (range[1] - range[0]));
-            cobyla.set_maxeval(25);
-            run_stage(cobyla, y, stage, 10 * search_.o.tolerance_decades);
+            nlopt::opt cobyla(nlopt::LN_COBYLA, unsigned(open.size()));
+            cobyla.set_lower_bounds(lo), cobyla.set_upper_bounds(hi);
+            cobyla.set_initial_step(step);
+            cobyla.set_maxeval(int(25 * open.size()));
+            run_stage(cobyla, z, stage, 10 * search_.o.tolerance_decades);
           }
         return best_on(held);
       }
 
       static void sort(std::vector<ProfilePoint> &points)
       {
-        std::sort(points.begin(), points.end(),
-                  [](const ProfilePoint &x, const ProfilePoint &y) { return x.log10_value < y.log10_value; });
+        std::sort(points.begin(), points.end(), [](const ProfilePoint &x, const ProfilePoint &y) { return x.value < y.value; });
       }
 
       Search &search_;
@@ -375,26 +422,53 @@ namespace jointcal
       std::string stage_;
     };
 
-    // The three profiled quantities: log10 k_b (along k_m), log10 k_m (along k_b), and log10 of the
-    // combination c = S k_m/(1 + S k_b t_active) (along k_b, with k_m = c/S + c t_active k_b).
+    // The profiled quantities: log10 k_b (along k_m), log10 k_m (along k_b), log10 of the
+    // combination c = S k_m/(1 + S k_b t_active) (along k_b, with k_m = c/S + c t_active k_b), each
+    // along α too when it is free; and α (along both rates). `rates` makes the line's rates from
+    // the held value and its first coordinate; α, when free, is its last.
+    ProfileLine rate_line(const Search &search, const char *name,
+                          std::function<std::array<double, 2>(double held, double y)> rates,
+                          std::function<double(const GrowthEvaluation &)> held,
+                          std::function<double(const GrowthEvaluation &)> first,
+                          std::function<std::array<double, 2>(double held)> first_range)
+    {
+      const bool free_alpha = search.o.free_alpha;
+      const double alpha_lower = free_alpha ? search.lower[2] : 0, alpha_upper = free_alpha ? search.upper[2] : 0;
+      return {name,
+              [rates, free_alpha](double h, const std::vector<double> &y) {
+                const auto [kb, km] = rates(h, y[0]);
+                return free_alpha ? Point{kb, km, y[1]} : Point{kb, km};
+              },
+              held,
+              [first, free_alpha](const GrowthEvaluation &e) {
+                return free_alpha ? std::vector<double>{first(e), e.alpha} : std::vector<double>{first(e)};
+              },
+              [first_range, free_alpha, alpha_lower, alpha_upper](double h) {
+                const auto [from, to] = first_range(h);
+                return free_alpha ? std::array<std::vector<double>, 2>{{{from, alpha_lower}, {to, alpha_upper}}}
+                                  : std::array<std::vector<double>, 2>{{{from}, {to}}};
+              }};
+    }
     ProfileLine kb_line(const Search &search)
     {
-      const auto &lo = search.lower, &hi = search.upper;
-      return {"k_b", [](double held, double y) { return std::array<double, 2>{{held, y}}; },
-              [](const GrowthEvaluation &e) { return e.log10_kb; }, [](const GrowthEvaluation &e) { return e.log10_km; },
-              [lo, hi](double) { return std::array<double, 2>{{lo[1], hi[1]}}; }};
+      const double lo = search.lower[1], hi = search.upper[1];
+      return rate_line(search, "k_b", [](double held, double y) { return std::array<double, 2>{{held, y}}; },
+                       [](const GrowthEvaluation &e) { return e.log10_kb; },
+                       [](const GrowthEvaluation &e) { return e.log10_km; },
+                       [lo, hi](double) { return std::array<double, 2>{{lo, hi}}; });
     }
     ProfileLine km_line(const Search &search)
     {
-      const auto &lo = search.lower, &hi = search.upper;
-      return {"k_m", [](double held, double y) { return std::array<double, 2>{{y, held}}; },
-              [](const GrowthEvaluation &e) { return e.log10_km; }, [](const GrowthEvaluation &e) { return e.log10_kb; },
-              [lo, hi](double) { return std::array<double, 2>{{lo[0], hi[0]}}; }};
+      const double lo = search.lower[0], hi = search.upper[0];
+      return rate_line(search, "k_m", [](double held, double y) { return std::array<double, 2>{{y, held}}; },
+                       [](const GrowthEvaluation &e) { return e.log10_km; },
+                       [](const GrowthEvaluation &e) { return e.log10_kb; },
+                       [lo, hi](double) { return std::array<double, 2>{{lo, hi}}; });
     }
     ProfileLine combination_line(const Search &search, const GrowthModel &model)
     {
       const double S = model.settings().horizon_cycles, t = model.response().growth_window_s;
-      const auto &lo = search.lower, &hi = search.upper;
+      const Point lo = search.lower, hi = search.upper;
       const auto log10_km = [S, t](double log10_c, double log10_kb) {
         const double c = std::pow(10.0, log10_c);
         return std::log10(c / S + c * t * std::pow(10.0, log10_kb));
@@ -407,12 +481,20 @@ namespace jointcal
         const double to = bound(hi[1]) > 0 ? std::min(hi[0], std::log10(bound(hi[1]))) : lo[0] - 1;
         return std::array<double, 2>{{from, to}};
       };
-      return {"combination",
-              [log10_km](double held, double y) { return std::array<double, 2>{{y, log10_km(held, y)}}; },
-              [&model](const GrowthEvaluation &e) {
-                return std::log10(growth_combination(model, std::pow(10.0, e.log10_kb), std::pow(10.0, e.log10_km)));
-              },
-              [](const GrowthEvaluation &e) { return e.log10_kb; }, range};
+      return rate_line(search, "combination",
+                       [log10_km](double held, double y) { return std::array<double, 2>{{y, log10_km(held, y)}}; },
+                       [&model](const GrowthEvaluation &e) {
+                         return std::log10(growth_combination(model, power_of_ten(e.log10_kb), power_of_ten(e.log10_km)));
+                       },
+                       [](const GrowthEvaluation &e) { return e.log10_kb; }, range);
+    }
+    ProfileLine alpha_line(const Search &search)
+    {
+      const std::vector<double> lo{search.lower[0], search.lower[1]}, hi{search.upper[0], search.upper[1]};
+      return {"alpha", [](double held, const std::vector<double> &y) { return Point{y[0], y[1], held}; },
+              [](const GrowthEvaluation &e) { return e.alpha; },
+              [](const GrowthEvaluation &e) { return std::vector<double>{e.log10_kb, e.log10_km}; },
+              [lo, hi](double) { return std::array<std::vector<double>, 2>{{lo, hi}}; }};
     }
 
     // The estimate, its χ² terms and p-value, the profile sets, the range of the determined
@@ -423,12 +505,13 @@ namespace jointcal
       if (!b.error.empty())
         throw SolverFailure("growth fit: every evaluation failed; the first: " + r.evaluations.front().error);
       r.terms = chi_square_terms(o.objective, b.control, b.gsk101, targets, b.map);
-      r.degrees_of_freedom = unsigned(r.terms.size()) - 2;
+      r.degrees_of_freedom = unsigned(r.terms.size()) - r.free_parameters();
       r.p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(r.degrees_of_freedom), b.chi2));
       r.kb = profile_set(r.profile_kb, b.chi2);
       r.km = profile_set(r.profile_km, b.chi2);
       r.combination = growth_combination(model, std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km));
       r.combination_set = profile_set(r.profile_combination, b.chi2);
+      r.alpha = profile_set(r.profile_alpha, b.chi2);
       r.combination_lower = r.combination_set.empty() ? r.combination : std::pow(10.0, r.combination_set.lower());
       r.combination_upper = r.combination_set.empty() ? r.combination : std::pow(10.0, r.combination_set.upper());
       r.floor = std::numeric_limits<double>::max();
@@ -453,7 +536,7 @@ namespace jointcal
       if (o.objective == GrowthObjective::absolute)
         {
           f << "chi2 floor: the GSK101 lateral epicondyle terms add at least " << r.floor
-            << " at every evaluated (k_b, k_m) (predicted GSK101 lateral area at most " << r.gsk101_lateral_area_max
+            << " at every evaluated " << (o.free_alpha ? "(k_b, k_m, alpha)" : "(k_b, k_m)") << " (predicted GSK101 lateral area at most " << r.gsk101_lateral_area_max
             << " R^2 against " << targets.gsk101[0].mean << " +- " << targets.gsk101[0].se
             << " measured): no growth rate removes it; the treatment-effect objective does not have it";
           r.findings.push_back(f.str());
@@ -469,6 +552,13 @@ namespace jointcal
             << model.response().growth_window_s << " s) is " << r.combination << " 1/(kPa s) at the estimate; "
             << describe_profile_set("c", "1/(kPa s)", r.combination_set, power_of_ten, "decades");
           r.findings.push_back(f.str());
+          f.str("");
+        }
+      if (!r.profile_alpha.empty())
+        {
+          f << "alpha = k_m(GSK101)/k_m is " << b.alpha << " at the estimate; "
+            << describe_profile_set("alpha", "", r.alpha);
+          r.findings.push_back(f.str());
         }
     }
   } // namespace
@@ -479,9 +569,21 @@ namespace jointcal
     o.validate();
     GrowthFitResult r;
     r.objective = o.objective;
-    Evaluator evaluate(model, targets, o.objective, journal, key, o.progress, r.evaluations);
+    r.free_alpha = o.free_alpha;
+    Evaluator evaluate(model, targets, o.objective, o.free_alpha, journal, key, o.progress, r.evaluations);
     Search search{o, r, evaluate, {o.log10_kb_min, o.log10_km_min}, {o.log10_kb_max, o.log10_km_max}, {}};
-    std::vector<double> x{0.5 * (search.lower[0] + search.upper[0]), 0.5 * (search.lower[1] + search.upper[1])};
+    if (o.free_alpha)
+      search.lower.push_back(0), search.upper.push_back(1);
+    Point x;
+    for (std::size_t k = 0; k < search.lower.size(); ++k)
+      x.push_back(0.5 * (search.lower[k] + search.upper[k]));
+    for (Point start : o.starts)
+      {
+        for (std::size_t k = 0; k < start.size(); ++k)
+          start[k] = std::clamp(start[k], search.lower[k], search.upper[k]);
+        evaluate(start, "start");
+      }
+    r.start_evaluations = unsigned(o.starts.size());
     if (o.global_evaluations > 0)
       global_stage(search, x);
     if (o.local_evaluations > 0 && search.timer.wall_time() < o.max_seconds)
@@ -498,15 +600,20 @@ namespace jointcal
         const double c_low = growth_combination(model, power_of_ten(search.upper[0]), power_of_ten(search.lower[1]));
         const double c_high = growth_combination(model, power_of_ten(search.lower[0]), power_of_ten(search.upper[1]));
         r.profile_combination = c.profile(even_grid(std::log10(c_low), std::log10(c_high), o.profile_points));
+        std::optional<ProfileSearch> alpha;
+        if (o.free_alpha)
+          alpha.emplace(search, alpha_line(search)), r.profile_alpha = alpha->profile(even_grid(0, 1, o.profile_points));
         const double chi2_min = r.evaluations[search.best()].chi2;
         kb.refine_set_ends(r.profile_kb, chi2_min);
         km.refine_set_ends(r.profile_km, chi2_min);
         c.refine_set_ends(r.profile_combination, chi2_min);
+        if (alpha)
+          alpha->refine_set_ends(r.profile_alpha, chi2_min);
       }
     r.best = search.best();
     summarise(r, model, targets, o);
     const GrowthEvaluation &b = r.evaluations[r.best];
-    r.best_prediction = model.predict(std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km));
+    r.best_prediction = model.predict(std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.alpha);
     r.seconds = search.timer.wall_time();
     return r;
   }

@@ -1,7 +1,8 @@
 #pragma once
-// The NLopt fit of the growth rates (k_b, k_m) in log space (DESIGN.md): a global stage (DIRECT-L)
-// over the bounds, then BOBYQA from its best point; then the χ² map over (k_b, k_m) and the profile
-// of χ² along each parameter, which show what the data determine (MODEL.md scene 1: the floor of
+// The NLopt fit of the growth rates (k_b, k_m) in log space (DESIGN.md), and optionally of the
+// treated group's mechanosensitivity α ∈ [0, 1] (k_m(GSK101) = α k_m): a global stage (DIRECT-L)
+// over the bounds, then BOBYQA from its best point; then the χ² map over (k_b, k_m) (at the best α)
+// and the profile of χ² along each parameter, which show what the data determine (MODEL.md scene 1: the floor of
 // the absolute objective, the weakly identified k_b, the combination S·k_m/(1 + S·k_b·t_active)).
 // Every evaluation goes through the journal, so a resumed fit repeats none.
 
@@ -27,6 +28,10 @@ namespace jointcal
     double max_seconds = std::numeric_limits<double>::infinity(); // of the search (both stages)
     unsigned int map_points = 15;                  // per axis of the χ² map; 0: no map
     unsigned int profile_points = 15;              // per parameter profile; 0: no profiles
+    bool free_alpha = false;                       // α free in [0, 1]; else the configuration's
+    // Points (log10 k_b, log10 k_m[, α]) evaluated before the search, e.g. the optimum of a nested
+    // hypothesis, so that the local stage starts from the best of them and the global stage's.
+    std::vector<std::vector<double>> starts;
     bool progress = true;
 
     void validate() const;
@@ -35,19 +40,21 @@ namespace jointcal
   struct GrowthEvaluation
   {
     double log10_kb = 0, log10_km = 0;
+    double alpha = 0;              // the treated group's mechanosensitivity it was made with
     MetricValues control{}, gsk101{};
     MapMisfit map{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                   std::numeric_limits<double>::quiet_NaN()}; // [R]; NaN without measured maps
     double chi2 = std::numeric_limits<double>::quiet_NaN();
     double seconds = 0;
-    std::string stage;             // global | local | map | profile k_b | profile k_m
+    std::string stage;             // global | local | map | profile k_b | profile k_m | profile combination | profile alpha
     std::string error;             // the forward model's message when it failed; empty when it did not
     bool resumed = false;          // read back from the journal
   };
 
   struct ProfilePoint
   {
-    double log10_value, chi2, log10_other; // the profiled parameter, min χ² over the other, where
+    double value, chi2;          // the profiled quantity (log10 of a rate, or α), least χ² over the others
+    std::vector<double> others;  // where: the other coordinates of its line (see GrowthFitResult)
   };
 
   struct GrowthFitResult
@@ -56,15 +63,20 @@ namespace jointcal
     std::vector<GrowthEvaluation> evaluations;
     std::size_t best = 0;                        // index into evaluations
     std::vector<ChiSquareTerm> terms;            // at the best point
-    unsigned int degrees_of_freedom = 0;         // terms − 2
+    unsigned int degrees_of_freedom = 0;         // terms − free parameters
     double p_value = 0;                          // of χ²_min with those degrees of freedom
     std::string global_termination, local_termination;
-    unsigned int global_evaluations = 0, local_evaluations = 0, resumed = 0, failed = 0;
+    unsigned int start_evaluations = 0, global_evaluations = 0, local_evaluations = 0, resumed = 0, failed = 0;
 
     std::vector<double> map_log10_kb, map_log10_km, map_chi2; // map_chi2[i * n_km + j]
-    std::vector<ProfilePoint> profile_kb, profile_km; // the other: log10 k_m, log10 k_b
-    std::vector<ProfilePoint> profile_combination;    // along log10 of the combination; the other: log10 k_b
+    // The profiles; others: log10 k_m, log10 k_b and log10 k_b, then α when it is free; of α: log10 k_b, log10 k_m.
+    std::vector<ProfilePoint> profile_kb, profile_km;
+    std::vector<ProfilePoint> profile_combination;    // along log10 of the combination
+    std::vector<ProfilePoint> profile_alpha;          // empty unless α is free
     ProfileLikelihood kb, km;                    // 95 % sets {χ² ≤ χ²_min + 3.84}: log10 [1/s], log10 [1/(kPa·s)]
+    ProfileLikelihood alpha;                     // of α [-]
+    bool free_alpha = false;
+    unsigned int free_parameters() const { return free_alpha ? 3 : 2; }
 
     double combination = 0;                      // S·k_m/(1 + S·k_b·t_active) at the best point [1/(kPa·s)]
     ProfileLikelihood combination_set;           // its 95 % profile set, log10 [1/(kPa·s)]

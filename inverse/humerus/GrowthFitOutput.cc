@@ -17,14 +17,15 @@ namespace jointcal
 {
   namespace
   {
-    const char *const stages[] = {"global", "local", "map", "profile k_b", "profile k_m", "profile combination"};
+    const char *const stages[] = {"global", "local", "map", "profile k_b", "profile k_m", "profile combination",
+                                  "profile alpha", "start"};
 
     unsigned int stage_code(const std::string &s)
     {
-      for (unsigned int k = 0; k < 6; ++k)
+      for (unsigned int k = 0; k < 8; ++k)
         if (s == stages[k])
           return k;
-      return 6;
+      return 8;
     }
 
     const char *metric_unit(const std::string &metric) { return metric.find("area") != std::string::npos ? "R^2" : "R^3"; }
@@ -55,8 +56,10 @@ namespace jointcal
                  word(growth_objectives(), r.objective).c_str(), word(growth_fidelities(), in.model.fidelity).c_str(),
                  in.model.horizon_cycles, word(sample_units(), in.targets.unit).c_str(),
                  in.targets.source.c_str());
-    std::fprintf(out, "  k_b = %.4g 1/s   k_m = %.4g 1/(kPa s)   chi2 = %.4g with %u degrees of freedom (p = %.3g)\n",
-                 std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.chi2, r.degrees_of_freedom, r.p_value);
+    std::fprintf(out, "  k_b = %.4g 1/s   k_m = %.4g 1/(kPa s)   alpha = %.4g%s   chi2%s = %.4g with %u degrees of "
+                      "freedom (p = %.3g)\n",
+                 std::pow(10.0, b.log10_kb), std::pow(10.0, b.log10_km), b.alpha, r.free_alpha ? "" : " (fixed)",
+                 in.targets.correlated ? " (with the metrics' covariance)" : "", b.chi2, r.degrees_of_freedom, r.p_value);
     std::fprintf(out, "  %zu evaluations (%u global, %u local, then map and profiles), %u from the journal, %u failed; "
                       "%.1f s\n",
                  r.evaluations.size(), r.global_evaluations, r.local_evaluations, r.resumed, r.failed, r.seconds);
@@ -147,33 +150,39 @@ namespace jointcal
     void write_evaluations(Group &h5, const GrowthFitResult &r)
     {
       auto e = h5.create_group("evaluations");
-      std::vector<double> lkb, lkm, chi2, seconds, control, gsk101;
+      std::vector<double> lkb, lkm, alpha, chi2, seconds, control, gsk101;
       std::vector<unsigned int> stage, resumed, failed;
       for (const auto &x : r.evaluations)
         {
-          lkb.push_back(x.log10_kb), lkm.push_back(x.log10_km), chi2.push_back(x.chi2), seconds.push_back(x.seconds);
+          lkb.push_back(x.log10_kb), lkm.push_back(x.log10_km), alpha.push_back(x.alpha);
+          chi2.push_back(x.chi2), seconds.push_back(x.seconds);
           control.insert(control.end(), x.control.begin(), x.control.end());
           gsk101.insert(gsk101.end(), x.gsk101.begin(), x.gsk101.end());
           stage.push_back(stage_code(x.stage)), resumed.push_back(x.resumed), failed.push_back(!x.error.empty());
           if (!x.error.empty())
             e.set_attribute("error_" + std::to_string(lkb.size() - 1), x.error);
         }
-      e.set_attribute("stage_codes", std::string("0 global, 1 local, 2 map, 3 profile k_b, 4 profile k_m, 5 profile combination"));
+      e.set_attribute("stage_codes", std::string("0 global, 1 local, 2 map, 3 profile k_b, 4 profile k_m, 5 profile "
+                                                 "combination, 6 profile alpha, 7 start"));
       e.set_attribute("metrics_layout", std::string("[evaluation * 4 + metric], metrics in /targets order"));
-      e.write_dataset("log10_kb", lkb), e.write_dataset("log10_km", lkm), e.write_dataset("chi2", chi2);
+      e.write_dataset("log10_kb", lkb), e.write_dataset("log10_km", lkm), e.write_dataset("alpha", alpha);
+      e.write_dataset("chi2", chi2);
       e.write_dataset("seconds", seconds), e.write_dataset("stage", stage);
       e.write_dataset("resumed", resumed), e.write_dataset("failed", failed);
       e.write_dataset("control_metrics", control), e.write_dataset("gsk101_metrics", gsk101);
     }
 
     // The estimate, its profile sets, the determined combination and the χ² terms.
-    void write_estimates(Group &h5, const GrowthFitResult &r)
+    void write_estimates(Group &h5, const GrowthFitInputs &in, const GrowthFitResult &r)
     {
       const GrowthEvaluation &b = r.evaluations[r.best];
       auto s = h5.create_group("estimates");
       s.set_attribute("kb_per_s", std::pow(10.0, b.log10_kb));
       s.set_attribute("km_per_kPa_s", std::pow(10.0, b.log10_km));
+      s.set_attribute("alpha", b.alpha);
+      s.set_attribute("alpha_free", r.free_alpha ? 1u : 0u);
       s.set_attribute("chi2", b.chi2);
+      s.set_attribute("chi2_correlated", in.targets.correlated ? 1u : 0u);
       s.set_attribute("degrees_of_freedom", r.degrees_of_freedom);
       s.set_attribute("p_value", r.p_value);
       s.set_attribute("combination_per_kPa_s", r.combination);
@@ -186,6 +195,12 @@ namespace jointcal
           s.set_attribute("log10_" + name + "_lower95", i.lower()), s.set_attribute("log10_" + name + "_upper95", i.upper());
           s.set_attribute(name + "_open_below", i.open_below ? 1u : 0u);
           s.set_attribute(name + "_open_above", i.open_above ? 1u : 0u);
+        }
+      if (r.free_alpha)
+        {
+          s.set_attribute("alpha_lower95", r.alpha.lower()), s.set_attribute("alpha_upper95", r.alpha.upper());
+          s.set_attribute("alpha_open_below", r.alpha.open_below ? 1u : 0u);
+          s.set_attribute("alpha_open_above", r.alpha.open_above ? 1u : 0u);
         }
       std::string terms, findings;
       std::vector<double> predicted, measured, se;
@@ -213,17 +228,27 @@ namespace jointcal
           m.write_dataset("chi2", r.map_chi2);
         }
       auto p = h5.create_group("profiles");
-      p.set_attribute("log10_other", std::string("kb: log10 k_m; km: log10 k_b; combination: log10 k_b"));
+      p.set_attribute("log10_other", std::string("kb: log10 k_m; km: log10 k_b; combination: log10 k_b; alpha: log10 k_b"));
+      p.set_attribute("alpha", std::string("where alpha was, when it is free (kb, km, combination)"));
       for (const auto &[name, profile] : {std::pair{"kb", &r.profile_kb}, std::pair{"km", &r.profile_km},
-                                          std::pair{"combination", &r.profile_combination}})
+                                          std::pair{"combination", &r.profile_combination},
+                                          std::pair{"alpha", &r.profile_alpha}})
         {
           if (profile->empty())
             continue;
-          std::vector<double> x, y, other;
+          const bool of_alpha = std::string(name) == "alpha";
+          std::vector<double> x, y, other, alpha;
           for (const auto &q : *profile)
-            x.push_back(q.log10_value), y.push_back(q.chi2), other.push_back(q.log10_other);
+            {
+              x.push_back(q.value), y.push_back(q.chi2), other.push_back(q.others[0]);
+              if (q.others.size() > 1)
+                alpha.push_back(q.others[1]);
+            }
           auto q = p.create_group(name);
-          q.write_dataset("log10_value", x), q.write_dataset("chi2", y), q.write_dataset("log10_other", other);
+          q.write_dataset(of_alpha ? "value" : "log10_value", x), q.write_dataset("chi2", y);
+          q.write_dataset("log10_other", other);
+          if (!alpha.empty())
+            q.write_dataset(of_alpha ? "log10_km" : "alpha", alpha);
         }
     }
 
@@ -258,7 +283,7 @@ namespace jointcal
       write_targets(h5, in);
       write_cycles(h5, in);
       write_evaluations(h5, r);
-      write_estimates(h5, r);
+      write_estimates(h5, in, r);
       write_map_and_profiles(h5, r);
       write_maps(h5, r, d);
       if (loads)
@@ -294,6 +319,12 @@ namespace jointcal
                               {"interval95", interval(r.kb, !r.profile_kb.empty())}},
                              {{"name", "k_m"}, {"value", std::pow(10.0, b.log10_km)}, {"unit", "1/(kPa s)"},
                               {"interval95", interval(r.km, !r.profile_km.empty())}}});
+    const json alpha_interval = r.profile_alpha.empty() ? json()
+                                                        : json{{"lower", r.alpha.lower()}, {"upper", r.alpha.upper()},
+                                                               {"open_below", r.alpha.open_below},
+                                                               {"open_above", r.alpha.open_above}};
+    if (r.free_alpha)
+      free.push_back({{"name", "alpha"}, {"value", b.alpha}, {"unit", "1"}, {"interval95", alpha_interval}});
     if (loads)
       for (const auto &p : free_load_parameters_summary(*loads, *load_options))
         free.push_back(p);
@@ -310,8 +341,10 @@ namespace jointcal
              {{"kb", {{"value", std::pow(10.0, b.log10_kb)}, {"unit", "1/s"}, {"interval95", interval(r.kb, !r.profile_kb.empty())}}},
               {"km", {{"value", std::pow(10.0, b.log10_km)}, {"unit", "1/(kPa s)"}, {"interval95", interval(r.km, !r.profile_km.empty())}}},
               {"combination", {{"name", "S km/(1 + S kb t_active)"}, {"value", r.combination}, {"unit", "1/(kPa s)"},
-                               {"interval95", interval(r.combination_set, !r.profile_combination.empty())}}}}},
+                               {"interval95", interval(r.combination_set, !r.profile_combination.empty())}}},
+              {"alpha", {{"value", b.alpha}, {"unit", "1"}, {"free", r.free_alpha}, {"interval95", alpha_interval}}}}},
             {"chi2", b.chi2},
+            {"chi2_weights", in.targets.correlated ? "covariance of the metrics" : "diagonal"},
             {"degrees_of_freedom", r.degrees_of_freedom},
             {"p_value", r.p_value},
             {"floor", r.objective == GrowthObjective::absolute ? finite_or_null(r.floor) : json()},

@@ -5,7 +5,9 @@
 // The second removes the baseline mismatch of the 17-dpa mesh (it has no lateral epicondyle).
 // With a map noise σ, the map term adds (RMS/σ)² of each group's map misfit (absolute), or of the
 // treatment effect's map misfit with √2 σ (treatment effect): the measured maps say where the
-// epicondyles are, which the areas and volumes do not.
+// epicondyles are, which the areas and volumes do not. The metrics of one group correlate
+// (r = 0.67–0.92 over the limbs of the shared table), so a diagonal χ² counts them nearly twice;
+// the correlated χ² uses their covariance.
 
 #include "forward/humerus/GrowthModel.h"
 #include "inverse/humerus/GrowthTargets.h"
@@ -40,5 +42,11 @@ namespace jointcal
   std::vector<ChiSquareTerm> chi_square_terms(GrowthObjective objective, const MetricValues &control,
                                               const MetricValues &gsk101, const GrowthTargets &targets,
                                               const MapMisfit &maps = {});
+  // The sum of the terms' values: the diagonal χ².
   double chi_square(const std::vector<ChiSquareTerm> &terms);
+  // The objective's χ²: the diagonal one, or with targets.correlated each group's metric residuals r
+  // weighed by the inverse covariance of its means, rᵀC⁻¹r (treatment effect: C_control + C_gsk101),
+  // plus the map terms.
+  double chi_square(GrowthObjective objective, const MetricValues &control, const MetricValues &gsk101,
+                    const GrowthTargets &targets, const MapMisfit &maps = {});
 } // namespace jointcal

@@ -72,6 +72,39 @@ namespace jointcal
       return t;
     }
 
+    // The sample covariance of the group's fitted metrics over its rows, divided by their number
+    // (the covariance of the means); InputError when a value is missing.
+    MetricCovariance covariance_of_means(const MorphometricsTable &table, const std::string &group,
+                                         const std::string &file)
+    {
+      std::array<std::size_t, n_fitted_metrics> column{};
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+        column[k] = std::size_t(std::find(table.metrics.begin(), table.metrics.end(), fitted_metrics[k]) -
+                                table.metrics.begin());
+      std::vector<MetricValues> x;
+      for (const auto &row : table.rows)
+        if (lower(row.group) == group)
+          {
+            MetricValues v{};
+            for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+              if (!std::isfinite(v[k] = row.values[column[k]]))
+                throw InputError(file + ": group '" + group + "', animal " + row.animal + " " + row.side + ": no value of " +
+                                 fitted_metrics[k] + " (the covariance of the metrics needs every limb's four)");
+            x.push_back(v);
+          }
+      MetricValues mean{};
+      for (const auto &v : x)
+        for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+          mean[k] += v[k] / double(x.size());
+      MetricCovariance c{};
+      const double n = double(x.size());
+      for (const auto &v : x)
+        for (std::size_t i = 0; i < n_fitted_metrics; ++i)
+          for (std::size_t j = 0; j < n_fitted_metrics; ++j)
+            c[i][j] += (v[i] - mean[i]) * (v[j] - mean[j]) / ((n - 1) * n);
+      return c;
+    }
+
     // A per-limb table: the group statistics of each metric.
     GrowthTargets read_table(const std::string &file, const SampleUnit sample_unit)
     {
@@ -111,6 +144,9 @@ namespace jointcal
               (std::string(group) == "control" ? t.control : t.gsk101)[k] = {x.n, x.mean, x.se};
             }
         }
+      t.control_covariance = covariance_of_means(table, "control", file);
+      t.gsk101_covariance = covariance_of_means(table, "gsk101", file);
+      t.has_covariance = true;
       return t;
     }
   } // namespace

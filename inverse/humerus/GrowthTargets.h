@@ -32,11 +32,20 @@ namespace jointcal
     double mean = 0, se = 0; // [R²] areas, [R³] volumes
   };
 
+  // The covariance of a group's four means (the limbs' sample covariance / n), in the order of
+  // fitted_metrics [R⁴, R⁵, R⁶].
+  using MetricCovariance = std::array<std::array<double, n_fitted_metrics>, n_fitted_metrics>;
+
   struct GrowthTargets
   {
     std::array<MetricTarget, n_fitted_metrics> control, gsk101; // in the order of fitted_metrics
     std::string source;                   // where they came from
     SampleUnit unit = SampleUnit::limb;   // of the standard errors
+
+    // From a per-limb table: each group's covariance of the means (its diagonal the SE²). A group
+    // summary table has none. With `correlated`, χ² weighs each group's metric residuals by it.
+    MetricCovariance control_covariance{}, gsk101_covariance{};
+    bool has_covariance = false, correlated = false;
 
     // The map term (GrowthObjective.h): the measured mean maps, the stated noise σ [R] of a map's
     // RMS misfit (0: no map term) and the height Y [R] from which bins count (0: all; 3: the cap).

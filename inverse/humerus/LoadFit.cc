@@ -25,6 +25,8 @@ namespace jointcal
     bool kb = false, km = false;
     for (const std::string &name : names)
       {
+        if (name == "alpha") // the growth fit's own (GrowthFitOptions::free_alpha)
+          continue;
         if (name == "k_b" || name == "k_m")
           {
             bool &seen = name == "k_b" ? kb : km;
@@ -48,8 +50,8 @@ namespace jointcal
           }
       }
     if (!kb || !km)
-      throw InputError("option --free: the growth rates k_b and k_m are always free; name them first, then the "
-                       "load parameters (e.g. --free k_b,k_m,radius_azimuth)");
+      throw InputError("option --free: the growth rates k_b and k_m are always free; name them first, then alpha "
+                       "and load parameters (e.g. --free k_b,k_m,alpha,radius_azimuth)");
     for (const auto &f : free) // the search starts there, and the test of the added parameters needs it inside
       check_within_anatomy(*f.parameter, f.parameter->of(configured), configured);
     return free;
@@ -301,7 +303,8 @@ namespace jointcal
       r.likelihood_ratio_p =
         boost::math::cdf(boost::math::complement(boost::math::chi_squared(n), std::max(0.0, r.likelihood_ratio)));
       const unsigned int terms = unsigned(r.fitted_fit.terms.size());
-      r.degrees_of_freedom = terms > 2 + n ? terms - 2 - n : 0;
+      const unsigned int rates = r.fitted_fit.free_parameters(); // k_b, k_m[, alpha]
+      r.degrees_of_freedom = terms > rates + n ? terms - rates - n : 0;
       r.p_value = r.degrees_of_freedom > 0
                     ? boost::math::cdf(boost::math::complement(boost::math::chi_squared(r.degrees_of_freedom), fitted))
                     : std::numeric_limits<double>::quiet_NaN();

@@ -25,8 +25,8 @@ namespace jointcal
     double lower, upper; // the search range, within the parameter's anatomical range
   };
 
-  // The free parameters of `--free`: "k_b" and "k_m" (both required), then load parameters, each
-  // once, searched over the range anatomy allows at the configured loading (LoadParameter::range);
+  // The free load parameters of `--free`: "k_b" and "k_m" (both required), "alpha" (the growth
+  // fit's, skipped here), then load parameters, each once, searched over the range anatomy allows at the configured loading (LoadParameter::range);
   // InputError naming the one that is not, or whose configured value is outside its range.
   std::vector<FreeLoadParameter> free_load_parameters(const std::vector<std::string> &names,
                                                       const HumerusLoading &configured);
