@@ -714,7 +714,8 @@ namespace jointcal
             const double p = points.pressure(q);
             if (growth_window) // the stimulus is integrated even at k_b = k_m = 0 (it drives the growth levels)
               {
-                const GrowthPointState state{p, kin.Je_minus_one, h.Je_old_minus_one, dt_, points.point(q)[dim - 1]};
+                const GrowthPointState state{p, kin.Je_minus_one, h.Je_old_minus_one, dt_, points.point(q)[dim - 1],
+                                             kin.be_minus_identity};
                 h.stimulus_integral += dt_ * growth_.stimulus(state);
                 if (growth_.grows())
                   h.theta += dt_ * growth_.rate(state); // Δϑ = Δt (k_b b(χ) + k_m Ξ_ref⟨Ξ/Ξ_ref⟩^γ), from the next step on

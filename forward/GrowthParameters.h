@@ -9,31 +9,36 @@
 
 namespace jointcal
 {
-  // The stimulus Ξ of the rate: none (no growth), constant (k_b only), pore pressure p, or the
-  // divergence of the seepage velocity.
+  // The stimulus Ξ of the rate: none (no growth), constant (k_b only), pore pressure p, the
+  // divergence of the seepage velocity, the compressive stretch −Δnorm (paper eq. 11), or the
+  // tension (the largest principal Green–Lagrange strain of the elastic part).
   enum class GrowthLawKind
   {
     none,
     constant,
     pressure,
-    seepage_divergence
+    seepage_divergence,
+    stretch,
+    tension
   };
   inline const Words<GrowthLawKind> &growth_laws()
   {
     static const Words<GrowthLawKind> words{{"none", GrowthLawKind::none},
                                             {"constant", GrowthLawKind::constant},
                                             {"pressure", GrowthLawKind::pressure},
-                                            {"seepage divergence", GrowthLawKind::seepage_divergence}};
+                                            {"seepage divergence", GrowthLawKind::seepage_divergence},
+                                            {"stretch", GrowthLawKind::stretch},
+                                            {"tension", GrowthLawKind::tension}};
     return words;
   }
 
   struct GrowthParameters
   {
     GrowthLawKind law = GrowthLawKind::none;
-    // True when the law has a mechanical stimulus (pressure or seepage divergence), which a fit of k_m needs.
-    bool mechanical() const { return law == GrowthLawKind::pressure || law == GrowthLawKind::seepage_divergence; }
+    // True when the law has a mechanical stimulus (all but none and constant), which a fit of k_m needs.
+    bool mechanical() const { return law != GrowthLawKind::none && law != GrowthLawKind::constant; }
     double biological_rate = 2.0e-5; // k_b [1/s]
-    double mechanical_rate = 1.0e-5; // k_m [1/(kPa·s)] for Ξ = p; [-] for Ξ = div w
+    double mechanical_rate = 1.0e-5; // k_m [1/(kPa·s)] for Ξ = p; [-] for Ξ = div w; [1/s] for stretch, tension
     // true: elastic energy per grown volume (τ = ϑ³τ_E − pJ I, storage weighted by ϑ³);
     // false: the paper's convention without the ϑ³ weights.
     bool consistent_volume = true;
@@ -41,7 +46,7 @@ namespace jointcal
     // The wider family (MODEL.md): ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ. γ = 1 is the paper's law,
     // whatever Ξ_ref; k_m keeps its units for every γ.
     double mechanical_exponent = 1;  // γ > 0
-    double stimulus_reference = 1;   // Ξ_ref > 0 [kPa for Ξ = p; 1/s for Ξ = div w]
+    double stimulus_reference = 1;   // Ξ_ref > 0 [kPa for Ξ = p; 1/s for Ξ = div w; - for stretch, tension]
     // b(χ) = c0 + c1 χ + c2 χ² + c3 χ³ (proportional to chondrocyte density), χ = (z + L − R)/L:
     // 0 at the humerus's proximal cut, 1 at the cap's apex. The paper used b ≡ 1 (a flat density).
     std::array<double, 4> biological_profile{{1, 0, 0, 0}};

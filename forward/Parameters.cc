@@ -199,16 +199,19 @@ namespace jointcal
     {
       list.section("Growth", [&] {
         list.choice("law", g.law, growth_laws(),
-                    "growth rate: none, k_b, k_b + k_m<p>, or k_b + k_m<div w>");
+                    "growth rate: none, k_b, k_b + k_m<p>, k_b + k_m<div w>, k_b + k_m<-Δnorm> (stretch, paper eq. "
+                    "11, compression positive), or k_b + k_m<E_max> (tension: the largest principal Green-Lagrange "
+                    "strain of F_e)");
         list.number("biological rate [1/s]", g.biological_rate, "k_b");
         list.number("mechanical rate [1/(kPa s)]", g.mechanical_rate,
-                    "k_m (dimensionless for the seepage-divergence stimulus)");
+                    "k_m (dimensionless for the seepage-divergence stimulus, in 1/s for stretch and tension)");
         list.either("volume convention", g.consistent_volume, "consistent", "paper",
                     "consistent: energy per grown volume (ϑ³ weights); paper: without them");
         list.number("mechanical exponent", g.mechanical_exponent,
                     "γ > 0 of the mechanical rate k_m Ξ_ref <Ξ/Ξ_ref>^γ (1: the paper's k_m <Ξ>)");
         list.number("stimulus reference", g.stimulus_reference,
-                    "Ξ_ref > 0, in the stimulus's unit (kPa for the pressure, 1/s for the seepage divergence)");
+                    "Ξ_ref > 0, in the stimulus's unit (kPa for the pressure, 1/s for the seepage divergence, "
+                    "dimensionless for stretch and tension)");
         const char *const power[] = {"c0", "c1", "c2", "c3"};
         for (unsigned int k = 0; k < 4; ++k)
           list.number(std::string("biological profile ") + power[k], g.biological_profile[k],

@@ -69,6 +69,8 @@ add_test(NAME cli.stats_morphometrics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stats_morphometrics.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
 add_test(NAME cli.fit_growth
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_growth.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
+add_test(NAME cli.compare
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
 add_test(NAME cli.report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
 set_tests_properties(cli.report PROPERTIES TIMEOUT 600)
@@ -81,7 +83,7 @@ add_test(NAME cli.kill_resume
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT 900)
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(cli.fit_permeability cli.stats_morphometrics cli.fit_growth cli.report cli.options cli.sensitivity
+set_tests_properties(cli.fit_permeability cli.stats_morphometrics cli.fit_growth cli.compare cli.report cli.options cli.sensitivity
                      cli.kill_resume cli.install PROPERTIES LABELS cli)
 add_subdirectory(fuzz)
 

@@ -123,6 +123,33 @@ TEST(GrowthTargets, BadTargetsNameTheFileLineOrOption)
     }
 }
 
+TEST(GrowthObjective, CorrelatedChiSquareWeighsEachGroupByItsCovariance)
+{
+  // A per-limb table gives each group's covariance of the means, its diagonal the SE² (control
+  // lateral area and volume: covariance 1.0585e-3 R⁵, numpy.cov / n; correlation 0.896).
+  GrowthTargets t = read_growth_targets(measured, SampleUnit::limb);
+  ASSERT_TRUE(t.has_covariance);
+  EXPECT_FALSE(embedded_growth_targets(SampleUnit::limb).has_covariance);
+  for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+    EXPECT_NEAR(t.control_covariance[k][k], t.control[k].se * t.control[k].se, 1e-14) << fitted_metrics[k];
+  EXPECT_NEAR(t.control_covariance[0][1], 0.0010553753583817192, 1e-15);
+  // By hand: residuals (σ1, σ2) against C = [[σ1², ρσ1σ2], [ρσ1σ2, σ2²]] give rᵀC⁻¹r = 2/(1 + ρ); with
+  // ρ = 0 (a diagonal C) the correlated χ² is the diagonal one.
+  for (const double rho : {0.0, 0.5})
+    {
+      GrowthTargets two;
+      for (std::size_t k = 0; k < n_fitted_metrics; ++k)
+        {
+          two.control[k] = two.gsk101[k] = {10, 1.0, 0.1 * (k + 1)};
+          two.control_covariance[k][k] = two.gsk101_covariance[k][k] = 0.01 * (k + 1) * (k + 1);
+        }
+      two.control_covariance[0][1] = two.control_covariance[1][0] = rho * 0.1 * 0.2;
+      two.has_covariance = two.correlated = true;
+      const MetricValues control{{1.1, 1.2, 1.0, 1.0}}, gsk101{{1.0, 1.0, 1.0, 1.0}};
+      EXPECT_NEAR(chi_square(GrowthObjective::absolute, control, gsk101, two), 2 / (1 + rho), 1e-12) << rho;
+    }
+}
+
 TEST(GrowthObjective, AbsoluteAndTreatmentEffectTerms)
 {
   GrowthTargets t;

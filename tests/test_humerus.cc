@@ -196,3 +196,37 @@ TEST(Humerus, GrownEquilibriumOfUniformGrowthIsTheExactFiniteDilation)
   EXPECT_GT(largest, 100.0); // um: ϑ − 1 = 0.1 over ≈ 1270 um
   EXPECT_LT(worst, 1e-9 * largest) << "largest displacement " << largest << " um";
 }
+
+// The hypotheses' loads, at hand-computed points: a tendon pulling the distal shaft towards the
+// forearm, T = τ_peak (1 − cos 2πt/T)/2 cos(π d/2) e_z, and the ulna patch pressing with ρ_u q(t).
+TEST(Humerus, TendonPullsDistallyAndTheUlnaPatchPressesWithItsShare)
+{
+  HumerusCycleParameters p; // the idealised humerus, one cycle of T = 1 s
+  p.loading.q_max_kPa = p.loading.q_min_kPa = 0;
+  p.loading.tendon = {10, 270, -100, 0.5, 100};
+  const HumerusCycleScene pulled(p);
+  const auto at = [](double azimuth_deg, double z) {
+    const double a = azimuth_deg * M_PI / 180;
+    return dealii::Point<3>(250 * std::cos(a), 250 * std::sin(a), z);
+  };
+  const dealii::Tensor<1, 3> N({0, -1, 0});
+  const dealii::Tensor<1, 3> centre = pulled.traction(at(270, -100), N, humerus_boundary::shaft, 0.5);
+  EXPECT_NEAR(centre[2], 10, 1e-12); // peak flexion, at the centre
+  EXPECT_NEAR(centre[0], 0, 1e-15);
+  EXPECT_NEAR(centre[1], 0, 1e-15);
+  // d = ½ (Δθ = ρ/2): cos(π/4); at a quarter cycle τ = τ_peak/2; beyond the patch and at t = 0: none.
+  EXPECT_NEAR(pulled.traction(at(270 + 0.25 * 180 / M_PI, -100), N, humerus_boundary::shaft, 0.5)[2],
+              10 * std::cos(M_PI / 4), 1e-12);
+  EXPECT_NEAR(pulled.traction(at(270, -50), N, humerus_boundary::shaft, 0.25)[2], 5 * std::cos(M_PI / 4), 1e-12);
+  EXPECT_EQ(pulled.traction(at(90, -100), N, humerus_boundary::shaft, 0.5)[2], 0.0);
+  EXPECT_NEAR(pulled.traction(at(270, -100), N, humerus_boundary::shaft, 0.0)[2], 0.0, 1e-15);
+
+  HumerusCycleParameters q; // a constant q = −10 kPa; the ulna patch at its start at t = 0
+  q.loading.q_max_kPa = q.loading.q_min_kPa = -10;
+  q.loading.ulna_intensity_ratio = 2;
+  const HumerusCycleScene shared(q);
+  const dealii::Tensor<1, 3> u = shared.patch_centre(q.loading.ulna_patch, 0);
+  const dealii::Point<3> X(250 * u[0], 250 * u[1], 250 * u[2]);
+  const dealii::Tensor<1, 3> normal = u;
+  EXPECT_NEAR(shared.traction(X, normal, humerus_boundary::head, 0) * normal, -20, 1e-9);
+}

@@ -140,3 +140,31 @@ TEST(GrowthLaw, ConfinedGrowthPastTheCompactionPointStopsWithAClearMessage)
   for (const auto &h : solver.history())
     EXPECT_GT(h.Je, 0.17);
 }
+
+TEST(GrowthLaw, StretchAndTensionAreHandComputedPointValues)
+{
+  // b_e − I of F_e = diag(0.9, 1, 1), and of R diag(1.1, 1, 0.95) with R a turn of 30° about z.
+  dealii::Tensor<2, 3> squeezed, pulled, R, D;
+  squeezed[0][0] = 0.81 - 1;
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  R[0][0] = c, R[0][1] = -s, R[1][0] = s, R[1][1] = c, R[2][2] = 1;
+  D[0][0] = 1.1, D[1][1] = 1, D[2][2] = 0.95;
+  const dealii::Tensor<2, 3> F = R * D;
+  pulled = F * dealii::transpose(F) - dealii::Tensor<2, 3>(dealii::unit_symmetric_tensor<3>());
+  const GrowthPointState a{0, 0, 0, 0.01, 0, squeezed}, b{0, 0, 0, 0.01, 0, pulled};
+  GrowthParameters g;
+  g.biological_rate = 2e-5, g.mechanical_rate = 1e-3; // [1/s]
+  // Stretch (paper eq. 11, compression positive): 1 − √((0.81 + 1 + 1)/3) and 1 − √((1.21 + 1 + 0.9025)/3).
+  g.law = GrowthLawKind::stretch;
+  EXPECT_NEAR(stretch_compression(a), 0.032184590602801655, 1e-15); // python: 1 - math.sqrt(2.81 / 3)
+  EXPECT_NEAR(stretch_compression(b), -0.018577439373168136, 1e-14);
+  EXPECT_NEAR(make_growth_law(g).rate(a), 2e-5 + 1e-3 * 0.032184590602801655, 1e-18);
+  EXPECT_EQ(make_growth_law(g).rate(b), 2e-5); // expansion grows nothing
+  // Tension: the largest principal Green–Lagrange strain, ½(1.21 − 1) = 0.105 whatever the turn;
+  // a uniaxial squeeze has none.
+  g.law = GrowthLawKind::tension;
+  EXPECT_NEAR(tension(b), 0.105, 1e-14);
+  EXPECT_NEAR(make_growth_law(g).rate(b), 2e-5 + 1e-3 * 0.105, 1e-17);
+  EXPECT_EQ(make_growth_law(g).stimulus(a), 0.0);
+  EXPECT_TRUE(GrowthParameters{GrowthLawKind::tension}.mechanical());
+}

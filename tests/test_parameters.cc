@@ -87,7 +87,7 @@ TEST(Parameters, GrowthFamilyOutsideItsRangeIsRefusedByName)
 TEST(Parameters, SelectionOutsideItsWordsIsRefusedByName)
 {
   EXPECT_EQ(error_of("subsection Growth\n set law = press{ure\nend\n"),
-            "parameter 'Growth/law' = press{ure must be one of none, constant, pressure, seepage divergence");
+            "parameter 'Growth/law' = press{ure must be one of none, constant, pressure, seepage divergence, stretch, tension");
   EXPECT_EQ(error_of("subsection Growth\n set volume convention = consist{ent\nend\n"),
             "parameter 'Growth/volume convention' = consist{ent must be consistent or paper");
 }

@@ -136,14 +136,31 @@ namespace jointcal
     const double norm = X.norm();
     if (norm == 0)
       return {};
-    double g = 0; // Σ of the patch profiles cos(π d/(2ρ)), d the great-circle distance to the centre
-    for (const ContactPatch *patch : {&p_.loading.radius_patch, &p_.loading.ulna_patch})
-      {
-        const double d = std::acos(std::max(-1.0, std::min(1.0, patch_centre(*patch, t) * X / norm)));
-        if (d <= patch->angular_radius)
-          g += std::cos(M_PI * d / (2 * patch->angular_radius));
-      }
-    return intensity(t) * g * N; // T* = q (g_r + g_u) N, compressive for q < 0
+    // The patch profiles cos(π d/(2ρ)), d the great-circle distance to the centre.
+    const auto profile = [&](const ContactPatch &patch) {
+      const double d = std::acos(std::max(-1.0, std::min(1.0, patch_centre(patch, t) * X / norm)));
+      return d <= patch.angular_radius ? std::cos(M_PI * d / (2 * patch.angular_radius)) : 0.0;
+    };
+    const double g = profile(p_.loading.radius_patch) + p_.loading.ulna_intensity_ratio * profile(p_.loading.ulna_patch);
+    Tensor<1, 3> T = intensity(t) * g * N; // T* = q (g_r + ρ_u g_u) N, compressive for q < 0
+    T[2] += tendon_traction(t) * tendon_profile(X);
+    return T;
+  }
+
+  double HumerusCycleScene::tendon_traction(const double t) const
+  {
+    return p_.loading.tendon.peak_kPa * (1 - std::cos(2 * M_PI * p_.cycles * t / p_.load_end_s)) / 2;
+  }
+
+  double HumerusCycleScene::tendon_profile(const Point<3> &X) const
+  {
+    const TractionPatch &patch = p_.loading.tendon;
+    if (patch.peak_kPa == 0)
+      return 0;
+    const double azimuth = std::atan2(X[1], X[0]), centre = patch.azimuth_deg * M_PI / 180;
+    const double turn = std::remainder(azimuth - centre, 2 * M_PI); // in [−π, π]
+    const double d = std::hypot(turn / patch.angular_radius, (X[2] - patch.height_um) / patch.half_height_um);
+    return d < 1 ? std::cos(M_PI * d / 2) : 0.0;
   }
 
   double HumerusCycleScene::end_time() const { return p_.load_end_s + p_.unload_steps * p_.time_step_s; }

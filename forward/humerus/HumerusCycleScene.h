@@ -87,6 +87,9 @@ namespace jointcal
 
     // q(t) [kPa], and the patch centre (unit vector) at time t.
     double intensity(double t) const;
+    // The tendon's pull τ(t) [kPa] and its profile g(X) (HumerusLoading.h).
+    double tendon_traction(double t) const;
+    double tendon_profile(const dealii::Point<3> &X) const;
     dealii::Tensor<1, 3> patch_centre(const ContactPatch &patch, double t) const;
     // The two vertices of the `pinned` supports (reference positions, µm): the bottom vertex nearest
     // the axis (u_x = u_y = 0) and the one that stops the rotation about z (u_x = 0).

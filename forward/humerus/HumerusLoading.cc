@@ -19,7 +19,31 @@ namespace jointcal
                                      "cap), at most 0.8 rad (46 deg), less than the condyle it sits on";
     const std::string pressure = "a contact presses (q <= 0) with at most 100 kPa, five times the scene's peak of "
                                  "20 kPa; no measurement of the larval elbow bounds it closer";
+    const std::string share = "the ulna's contact pressure relative to the radius's: from no ulna contact to four "
+                              "times the radius's; no measurement of the larval elbow bounds it closer";
+    const std::string pull = "a tendon pulls (>= 0) with at most 100 kPa, five times the contacts' peak";
+    const std::string origin = "the muscles of the forearm originate on the epicondyles, anywhere around the "
+                               "distal humerus";
+    const std::string epicondyles = "the epicondyles lie on the distal shaft: below the cap's centre (z = 0) and "
+                                    "within two cap radii of it (final um)";
+    const std::string origin_width = "a muscle origin: at least 0.05 rad wide, at most 1.5 rad (86 deg) either side";
+    const std::string origin_height = "a muscle origin: 10 to 250 um (one cap radius) either side of its centre";
   } // namespace
+
+  const char *LoadParameter::unit() const
+  {
+    switch (kind)
+      {
+        case Kind::angle: return "deg";
+        case Kind::angular_radius: return "rad";
+        case Kind::ratio: return "1";
+        case Kind::height:
+        case Kind::size: return "um";
+        case Kind::pressure:
+        case Kind::traction: break;
+      }
+    return "kPa";
+  }
 
   const std::vector<LoadParameter> &load_parameters()
   {
@@ -49,7 +73,19 @@ namespace jointcal
       {"ulna_azimuth", "", LoadParameter::Kind::angle, 0, 180, ulna_side, nullptr,
        [](HumerusLoading &l) -> ContactPatch & { return l.ulna_patch; }},
       {"q_max", "q max [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_max_kPa; }},
-      {"q_min", "q min [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_min_kPa; }}};
+      {"q_min", "q min [kPa]", LoadParameter::Kind::pressure, -100, 0, pressure, [](HumerusLoading &l) -> double & { return l.q_min_kPa; }},
+      {"ulna_intensity_ratio", "ulna intensity ratio", LoadParameter::Kind::ratio, 0, 4, share,
+       [](HumerusLoading &l) -> double & { return l.ulna_intensity_ratio; }},
+      {"tendon_traction", "tendon peak traction [kPa]", LoadParameter::Kind::traction, 0, 100, pull,
+       [](HumerusLoading &l) -> double & { return l.tendon.peak_kPa; }},
+      {"tendon_azimuth", "tendon azimuth [deg]", LoadParameter::Kind::angle, 0, 360, origin,
+       [](HumerusLoading &l) -> double & { return l.tendon.azimuth_deg; }},
+      {"tendon_height", "tendon height [um]", LoadParameter::Kind::height, -500, 0, epicondyles,
+       [](HumerusLoading &l) -> double & { return l.tendon.height_um; }},
+      {"tendon_patch_radius", "tendon angular radius [rad]", LoadParameter::Kind::angular_radius, 0.05, 1.5,
+       origin_width, [](HumerusLoading &l) -> double & { return l.tendon.angular_radius; }},
+      {"tendon_patch_height", "tendon half height [um]", LoadParameter::Kind::size, 10, 250, origin_height,
+       [](HumerusLoading &l) -> double & { return l.tendon.half_height_um; }}};
     return parameters;
   }
 
@@ -131,6 +167,10 @@ namespace jointcal
           rule = "must be compressive (<= 0 kPa)";
         else if (p.kind == LoadParameter::Kind::angular_radius && !(v > 0 && v <= M_PI / 2))
           rule = "must lie in (0, pi/2]";
+        else if ((p.kind == LoadParameter::Kind::ratio || p.kind == LoadParameter::Kind::traction) && v < 0)
+          rule = "must not be negative";
+        else if (p.kind == LoadParameter::Kind::size && !(v > 0))
+          rule = "must be positive";
         if (!rule.empty())
           {
             std::ostringstream s;

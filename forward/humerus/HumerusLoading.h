@@ -23,18 +23,33 @@ namespace jointcal
     double angular_radius;                     // ρ [rad]
   };
 
+  // A tendon's pull on the distal shaft (a traction patch): T = τ(t) g(X) e_z, pulling distally
+  // (towards the forearm, where the muscles that originate on the epicondyles insert), with
+  // τ(t) = τ_peak (1 − cos 2πNt/T)/2 (none at extension, τ_peak at peak flexion) and the profile
+  // g = cos(π d/2) for d = √((Δθ/ρ)² + (Δz/h)²) < 1 about the patch centre (θ, z).
+  struct TractionPatch
+  {
+    double peak_kPa;       // τ_peak >= 0 (0: no pull)
+    double azimuth_deg;    // θ of the centre, FE frame
+    double height_um;      // z of the centre (reference, final µm)
+    double angular_radius; // ρ [rad]: the half width in azimuth
+    double half_height_um; // h [µm]
+  };
+
   struct HumerusLoading
   {
     double q_max_kPa = -10, q_min_kPa = -20; // q(t) between them; q_min at peak flexion
     ContactPatch radius_patch{60, 100, 195, 190, 0.4};
     ContactPatch ulna_patch{45, 55, 95, 120, 0.1};
+    double ulna_intensity_ratio = 1;          // the ulna patch presses with this times q(t), the radius patch with q(t)
+    TractionPatch tendon{0, 270, -100, 0.5, 100}; // none by default
 
     // The section `Loading` with `defaults` as its defaults.
     static void declare(dealii::ParameterHandler &prm, const HumerusLoading &defaults);
     static void declare(dealii::ParameterHandler &prm) { declare(prm, HumerusLoading()); }
     void parse(dealii::ParameterHandler &prm);
     // A loading the scene can apply: q <= 0 (a contact presses), finite angles, angular radii in
-    // (0, π/2]; InputError naming the parameter.
+    // (0, π/2], a ratio and a tendon's pull >= 0, a half height > 0; InputError naming the parameter.
     void validate() const;
   };
 
@@ -49,7 +64,11 @@ namespace jointcal
     {
       angle,          // [deg]
       angular_radius, // [rad], in (0, π/2]
-      pressure        // [kPa], <= 0
+      pressure,       // [kPa], <= 0
+      ratio,          // [-], >= 0
+      traction,       // [kPa], >= 0
+      height,         // [µm], a z coordinate
+      size            // [µm], > 0
     };
     std::string name, entry;
     Kind kind;
@@ -59,7 +78,7 @@ namespace jointcal
     ContactPatch &(*path)(HumerusLoading &) = nullptr; // the patch a path parameter moves
 
     bool in_file() const { return value != nullptr; }
-    const char *unit() const { return kind == Kind::angle ? "deg" : kind == Kind::angular_radius ? "rad" : "kPa"; }
+    const char *unit() const;
     double of(const HumerusLoading &l) const;
     void set(HumerusLoading &l, double v) const;
     // The values anatomy allows at loading l: [lower, upper]; for a path parameter, the mid

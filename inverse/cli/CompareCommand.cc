@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <tuple>
 #include <memory>
 #include <numeric>
@@ -117,11 +118,25 @@ namespace jointcal
       const std::vector<Hypothesis> hypotheses = read_hypotheses(s.hypotheses);
       const GrowthTargets targets = growth_fit_targets(s.fit);
       std::vector<GrowthFitRequest> requests;
+      std::map<std::string, std::string> shared; // configuration → the journal of its rate-only hypotheses
       for (const Hypothesis &h : hypotheses) // every request checked before the first cycle
         {
           FitGrowthSettings f = s.fit;
           f.free = h.free, f.config.clear();
-          GrowthFitRequest q = growth_fit_request(f, hypothesis_file(s.output, h.name, ".journal"));
+          if (!h.km_range.empty())
+            f.km_range = h.km_range;
+          // Hypotheses of one configuration that free no load parameter share their cycles: one
+          // journal, which the later ones read back.
+          const bool rates_only = std::all_of(h.free.begin(), h.free.end(), [](const std::string &p) {
+            return p == "k_b" || p == "k_m" || p == "alpha";
+          });
+          std::string journal = hypothesis_file(s.output, h.name, ".journal");
+          if (rates_only)
+            {
+              const auto [it, first] = shared.emplace(h.configuration, journal);
+              journal = it->second, f.resume = f.resume || !first;
+            }
+          GrowthFitRequest q = growth_fit_request(f, journal);
           if (!s.fit.config.empty())
             q.configs.push_back(s.fit.config);
           if (!h.configuration.empty())
@@ -132,8 +147,9 @@ namespace jointcal
         }
       const GrowthFitOptions &o = requests.front().fit;
       if (!s.fit.quiet)
-        std::printf("compare: %zu hypotheses from %s. Budget per hypothesis: 3 response cycles (read back when its "
-                    "journal has them), 2 more per loading of a load search, and at most %u + %u search, %u map and "
+        std::printf("compare: %zu hypotheses from %s. Budget: 3 response cycles per configuration (shared by its "
+                    "hypotheses that free no load parameter; read back when a journal has them), 2 more per loading "
+                    "of a load search; per hypothesis at most %u + %u search, %u map and "
                     "about %u profile evaluations of about 0.1-1 s each at level a\n",
                     hypotheses.size(), s.hypotheses.c_str(), o.global_evaluations, o.local_evaluations,
                     o.map_points * o.map_points, 4 * o.profile_points * 3 * 25);
@@ -176,7 +192,9 @@ namespace jointcal
             {
               const std::string file = hypothesis_file(s.output, h.name, ".h5");
               write_growth_fit_result(file, run.in, run.fit, run.maps, loads, &run.load_options);
-              outputs.push_back(file), outputs.push_back(requests[i].journal);
+              outputs.push_back(file);
+              if (std::find(outputs.begin(), outputs.end(), requests[i].journal) == outputs.end())
+                outputs.push_back(requests[i].journal);
             }
           HypothesisScore score;
           score.name = h.name, score.free = h.free, score.chi2 = run.fit.evaluations[run.fit.best].chi2;

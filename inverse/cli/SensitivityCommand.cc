@@ -55,8 +55,8 @@ namespace jointcal
                          s.level + "'");
       HumerusConfiguration c = read_humerus_configuration(s.config);
       if (!c.growth.mechanical())
-        throw InputError("Growth/law: the humerus scene needs a mechanical stimulus ('pressure' or 'seepage "
-                         "divergence'), not '" + word(growth_laws(), c.growth.law) + "'");
+        throw InputError("Growth/law: the humerus scene needs a mechanical stimulus (pressure, seepage "
+                         "divergence, stretch or tension), not '" + word(growth_laws(), c.growth.law) + "'");
       c.solver.time_step = s.humerus.time_step_s;
       s.humerus.loading = c.loading;
       for (const double rate : {s.reference_kb, s.reference_km})

@@ -73,7 +73,7 @@ namespace jointcal
                            "at a clock time, not at the same point on every rank)");
       }
     if (!c.growth.mechanical())
-      throw InputError("Growth/law: the fit needs a mechanical stimulus ('pressure' or 'seepage divergence'), not '" +
+      throw InputError("Growth/law: the fit needs a mechanical stimulus (pressure, seepage divergence, stretch or tension), not '" +
                        word(growth_laws(), c.growth.law) + "'");
     GrowthFitInputs &in = run.in;
     if (!s.permeability_from.empty())

@@ -1,5 +1,6 @@
 #include "inverse/humerus/HypothesisFile.h"
 
+#include "forward/ParameterFile.h"
 #include "forward/io/InputError.h"
 
 #include <algorithm>
@@ -27,7 +28,7 @@ namespace jointcal
           column.push_back(c);
         if (column.empty())
           continue;
-        if (column.size() != 3)
+        if (column.size() < 3)
           throw InputError(at + "expected NAME CONFIGURATION FREE (3 columns), found " + std::to_string(column.size()));
         Hypothesis h;
         h.name = column[0];
@@ -50,6 +51,22 @@ namespace jointcal
         for (std::string name; std::getline(names, name, ',');)
           if (!name.empty())
             h.free.push_back(name);
+        for (std::size_t c = 3; c < column.size(); ++c)
+          {
+            const std::string key = "km-range=";
+            if (column[c].rfind(key, 0) != 0)
+              throw InputError(at + "unknown setting '" + column[c] + "' (known: km-range=LOWER,UPPER)");
+            std::istringstream range(column[c].substr(key.size()));
+            for (std::string v; std::getline(range, v, ',');)
+              {
+                double x = 0;
+                if (!parse_number(v, x))
+                  throw InputError(at + "km-range: '" + v + "' is not a number");
+                h.km_range.push_back(x);
+              }
+            if (h.km_range.size() != 2 || !(h.km_range[0] > 0) || !(h.km_range[1] > h.km_range[0]))
+              throw InputError(at + "km-range: give two positive rates, lower < upper");
+          }
         list.push_back(h);
       }
     if (list.empty())

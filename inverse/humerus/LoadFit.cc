@@ -82,8 +82,13 @@ namespace jointcal
         {
           case LoadParameter::Kind::angle: return 0.5;           // deg
           case LoadParameter::Kind::angular_radius: return 0.005; // rad
-          default: return 0.1;                                   // kPa
+          case LoadParameter::Kind::ratio: return 0.01;          // -
+          case LoadParameter::Kind::height:
+          case LoadParameter::Kind::size: return 1;               // µm
+          case LoadParameter::Kind::pressure:
+          case LoadParameter::Kind::traction: break;
         }
+      return 0.1; // kPa
     }
 
     // Every loading the fit asks for, scored by the least χ² over the rates at it. A loading seen
