@@ -144,7 +144,10 @@ def loading_figure(f, measured):
 
 
 def profile_interval(e, name):
-    lower, upper = 10 ** e[f"log10_{name}_lower95"], 10 ** e[f"log10_{name}_upper95"]
+    if name == "alpha":  # a linear parameter
+        lower, upper = e["alpha_lower95"], e["alpha_upper95"]
+    else:
+        lower, upper = 10 ** e[f"log10_{name}_lower95"], 10 ** e[f"log10_{name}_upper95"]
     below = "≤ " if e[f"{name}_open_below"] else ""
     above = " (open above: the profile stays below the threshold to the bound)" if e[f"{name}_open_above"] else ""
     return f"[{below}{number(lower)}, {number(upper)}]{above}"
@@ -156,6 +159,9 @@ def tables(f):
                  ["k_m", number(e["km_per_kPa_s"]), "1/(kPa s)", profile_interval(e, "km") if "km" in f["profiles"] else "–"],
                  ["S k_m/(1 + S k_b t_active)", number(e["combination_per_kPa_s"]), "1/(kPa s)",
                   profile_interval(e, "combination") if "combination" in f["profiles"] else "–"]]
+    if e.get("alpha_free", 0):  # the GSK101 group's share of the mechanosensitivity
+        estimates.append(["alpha = k_m(GSK101)/k_m", number(e["alpha"]), "1",
+                          profile_interval(e, "alpha") if "alpha" in f["profiles"] else "–"])
     fit = [["chi2", number(e["chi2"])], ["degrees of freedom", str(e["degrees_of_freedom"])],
            ["p-value", number(e["p_value"], 3)], ["objective", text(f["inputs"].attrs["objective"])],
            ["fidelity", text(f["inputs"].attrs["fidelity"])],

@@ -12,11 +12,14 @@ fit=(--time-step 0.25 --global-evaluations 20 --local-evaluations 20 --profile-p
      --targets "$data/morphometrics/humeri_morphometrics.csv" --correlated)
 printf '# two nested hypotheses\npaper - k_b,k_m\nalpha - k_b,k_m,alpha\n' > "$out/h.txt"
 
-"$jointcal" compare --hypotheses "$out/h.txt" "${fit[@]}" --output "$out/c.h5" --summary "$out/c.json" > "$out/c.txt"
+"$jointcal" compare --hypotheses "$out/h.txt" "${fit[@]}" --output "$out/c.h5" --summary "$out/c.json" \
+  --figure "$out/c.png" > "$out/c.txt"
+[ -s "$out/c.png" ]
 grep -q "hypotheses ranked by AICc (8 observations; chi2 covariance of the metrics)" "$out/c.txt"
 grep -q "nested: paper within alpha (+1)" "$out/c.txt"
 [ -f "$out/c.paper.h5" ] && [ -f "$out/c.alpha.h5" ] && [ -f "$out/c.paper.journal" ] && [ ! -f "$out/c.alpha.journal" ]
-"$jointcal" compare --hypotheses "$out/h.txt" "${fit[@]}" --output "$out/c.h5" --summary "$out/r.json" --resume > "$out/r.txt"
+"$jointcal" compare --hypotheses "$out/h.txt" "${fit[@]}" --output "$out/c.h5" --summary "$out/r.json" \
+  --figure "" --resume > "$out/r.txt"
 [ "$(grep -c "from the journal;" "$out/r.txt")" = 6 ] || { echo "resumed run solved cycles:"; cat "$out/r.txt"; exit 1; }
 /usr/bin/python3 - "$out/c.json" "$out/r.json" <<'PY'
 import json, math, sys

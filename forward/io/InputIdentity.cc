@@ -72,6 +72,12 @@ namespace jointcal
             {"q_min_kPa", p.loading.q_min_kPa},
             {"radius_patch", patch(p.loading.radius_patch)},
             {"ulna_patch", patch(p.loading.ulna_patch)},
+            {"ulna_intensity_ratio", p.loading.ulna_intensity_ratio},
+            {"tendon", {{"peak_kPa", p.loading.tendon.peak_kPa},
+                        {"azimuth_deg", p.loading.tendon.azimuth_deg},
+                        {"height_um", p.loading.tendon.height_um},
+                        {"angular_radius_rad", p.loading.tendon.angular_radius},
+                        {"half_height_um", p.loading.tendon.half_height_um}}},
             {"supports", word(humerus_supports(), p.supports)},
             {"support_offset_um", p.support_offset_um},
             {"moved_vertices", vertices}};

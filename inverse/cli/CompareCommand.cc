@@ -32,7 +32,7 @@ namespace jointcal
     {
       FitGrowthSettings fit;          // the options every hypothesis's fit shares
       std::string hypotheses;
-      std::string output = "compare.h5", summary;
+      std::string output = "compare.h5", summary, figure = "compare.png";
     };
 
     std::string names(const std::vector<std::string> &list)
@@ -41,6 +41,13 @@ namespace jointcal
       for (const auto &n : list)
         text += (text.empty() ? "" : ",") + n;
       return text;
+    }
+
+    // Whether the hypothesis frees no load parameter (only the rates and α).
+    bool rates_only(const Hypothesis &h)
+    {
+      return std::all_of(h.free.begin(), h.free.end(),
+                         [](const std::string &p) { return p == "k_b" || p == "k_m" || p == "alpha"; });
     }
 
     // Whether every free parameter of `inner` is one of `outer`'s.
@@ -114,24 +121,29 @@ namespace jointcal
 
     int run_compare(CompareSettings s)
     {
-      require_writable({{"--output", s.output}, {"--summary", s.summary}});
+      require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
       const std::vector<Hypothesis> hypotheses = read_hypotheses(s.hypotheses);
       const GrowthTargets targets = growth_fit_targets(s.fit);
-      std::vector<GrowthFitRequest> requests;
+      // Fewest free parameters first: a hypothesis's search then starts also from the optimum of
+      // each fitted one it nests (the same configuration, fewer free parameters), so its χ² is at
+      // most theirs, as it must be.
+      std::vector<std::size_t> order(hypotheses.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return hypotheses[a].free.size() < hypotheses[b].free.size(); });
+      std::vector<GrowthFitRequest> requests(hypotheses.size());
       std::map<std::string, std::string> shared; // configuration → the journal of its rate-only hypotheses
-      for (const Hypothesis &h : hypotheses) // every request checked before the first cycle
+      for (const std::size_t i : order) // every request checked before the first cycle, in the order they run
         {
+          const Hypothesis &h = hypotheses[i];
           FitGrowthSettings f = s.fit;
           f.free = h.free, f.config.clear();
           if (!h.km_range.empty())
             f.km_range = h.km_range;
           // Hypotheses of one configuration that free no load parameter share their cycles: one
           // journal, which the later ones read back.
-          const bool rates_only = std::all_of(h.free.begin(), h.free.end(), [](const std::string &p) {
-            return p == "k_b" || p == "k_m" || p == "alpha";
-          });
           std::string journal = hypothesis_file(s.output, h.name, ".journal");
-          if (rates_only)
+          if (rates_only(h))
             {
               const auto [it, first] = shared.emplace(h.configuration, journal);
               journal = it->second, f.resume = f.resume || !first;
@@ -143,7 +155,7 @@ namespace jointcal
             q.configs.push_back(h.configuration);
           require_writable({{"--output (" + h.name + ")", hypothesis_file(s.output, h.name, ".h5")},
                             {"--output (" + h.name + " journal)", q.journal}});
-          requests.push_back(q);
+          requests[i] = q;
         }
       const GrowthFitOptions &o = requests.front().fit;
       if (!s.fit.quiet)
@@ -159,13 +171,6 @@ namespace jointcal
                     {"chi2_weights", targets.correlated ? "covariance of the metrics" : "diagonal"},
                     {"hypotheses", json::object()}};
       std::vector<std::string> outputs;
-      // Fewest free parameters first: a hypothesis's search then starts also from the optimum of
-      // each fitted one it nests (the same configuration, fewer free parameters), so its χ² is at
-      // most theirs, as it must be.
-      std::vector<std::size_t> order(hypotheses.size());
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t a, std::size_t b) { return hypotheses[a].free.size() < hypotheses[b].free.size(); });
       std::vector<std::optional<GrowthEvaluation>> optimum(hypotheses.size());
       std::vector<HypothesisScore> scores(hypotheses.size());
       for (std::size_t n = 0; n < order.size(); ++n)
@@ -199,9 +204,18 @@ namespace jointcal
           HypothesisScore score;
           score.name = h.name, score.free = h.free, score.chi2 = run.fit.evaluations[run.fit.best].chi2;
           score.observations = unsigned(run.fit.terms.size());
-          score.configuration = run.in.resolved.dump(); // the same model up to its free parameters
-          if (run.configuration.growth.treated_mechanosensitivity == 0)
+          score.configuration = h.configuration; // on the same base: the same model up to its free parameters
+          // A parameter whose configured value (its value under a nested null) is an end of its range.
+          const double configured_alpha = run.configuration.growth.treated_mechanosensitivity;
+          if (configured_alpha == 0 || configured_alpha == 1)
             score.on_bound.push_back("alpha");
+          for (const FreeLoadParameter &p : run.load_options.free)
+            {
+              const auto [lower, upper] = p.parameter->range(run.configuration.loading);
+              const double v = p.parameter->of(run.configuration.loading);
+              if (v == lower || v == upper)
+                score.on_bound.push_back(p.parameter->name);
+            }
           scores[i] = score;
           table["hypotheses"][h.name] = {
             {"configuration", h.configuration.empty() ? "(base)" : h.configuration},
@@ -248,6 +262,7 @@ namespace jointcal
         }
       write_result_tree(s.output, table);
       outputs.insert(outputs.begin(), s.output);
+      draw_report_figure("hypothesis_comparison.py", s.output, s.figure, outputs);
       if (!s.summary.empty())
         write_json_summary(s.summary, table, outputs);
       print_outputs(outputs);
@@ -268,6 +283,8 @@ namespace jointcal
     cmd->add_option("--output", s->output, "HDF5 result (default compare.h5; each hypothesis's fit is "
                                            "OUTPUT-STEM.NAME.h5, its journal OUTPUT-STEM.NAME.journal)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
+    cmd->add_option("--figure", s->figure, "figure: the predicted maps of the best three beside the measured ones "
+                                           "(PNG; empty: none)");
     cmd->callback([s, &status]() { status = run_compare(*s); });
   }
 } // namespace jointcal

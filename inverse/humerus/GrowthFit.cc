@@ -588,6 +588,8 @@ namespace jointcal
       global_stage(search, x);
     if (o.local_evaluations > 0 && search.timer.wall_time() < o.max_seconds)
       local_stage(search, x);
+    if (r.evaluations.empty()) // the time limit ended the search before its first evaluation
+      evaluate(x, "global");
     if (o.map_points > 0)
       chi2_map(search);
     if (o.profile_points > 0)

@@ -238,11 +238,12 @@ namespace jointcal
             continue;
           const bool of_alpha = std::string(name) == "alpha";
           std::vector<double> x, y, other, alpha;
+          const double nan = std::numeric_limits<double>::quiet_NaN(); // where every evaluation at a point failed
           for (const auto &q : *profile)
             {
-              x.push_back(q.value), y.push_back(q.chi2), other.push_back(q.others[0]);
-              if (q.others.size() > 1)
-                alpha.push_back(q.others[1]);
+              x.push_back(q.value), y.push_back(q.chi2), other.push_back(q.others.empty() ? nan : q.others[0]);
+              if (r.free_alpha)
+                alpha.push_back(q.others.size() > 1 ? q.others[1] : nan);
             }
           auto q = p.create_group(name);
           q.write_dataset(of_alpha ? "value" : "log10_value", x), q.write_dataset("chi2", y);

@@ -82,7 +82,12 @@ namespace jointcal
         in.permeability_source = s.permeability_from;
       }
     else
-      in.permeability_source = s.configs.empty() ? "embedded default" : s.configs.back();
+      {
+        std::string files;
+        for (const auto &config : s.configs)
+          files += (files.empty() ? "" : " + ") + config;
+        in.permeability_source = files.empty() ? "embedded default" : files;
+      }
     c.material.validate();
     const double reference_kb = s.reference_kb.value_or(c.growth.biological_rate);
     const double reference_km = s.reference_km.value_or(c.growth.mechanical_rate);
