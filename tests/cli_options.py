@@ -13,7 +13,7 @@ import subprocess
 import sys
 
 jointcal, workdir = sys.argv[1], sys.argv[2]
-commands = ["demo", "forward verify", "forward indentation", "forward humerus", "fit-permeability", "fit-growth",
+commands = ["demo", "forward verify", "forward indentation", "forward humerus", "fit-permeability", "fit-growth", "compare",
             "sensitivity", "morphometrics", "stats", "tradeoff indentation", "tradeoff humerus", "report"]
 failures = []
 
