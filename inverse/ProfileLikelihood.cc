@@ -73,7 +73,10 @@ namespace jointcal
     const auto v = [&](double x) { return value ? value(x) : x; };
     std::ostringstream s;
     s.precision(3);
-    if (i.open_below && i.open_above)
+    if (i.empty())
+      s << name << ": no profile point came within the 95 % threshold of the least chi2 (the profile's inner "
+        << "searches did not reach the minimum; more evaluations would)";
+    else if (i.open_below && i.open_above)
       s << name << " is not identified: chi2 stays within 3.84 of its minimum over the whole range searched ("
         << v(i.lower()) << " to " << v(i.upper()) << " " << unit << ")";
     else if (i.open_below)

@@ -33,7 +33,8 @@ namespace jointcal
   };
 
   // What the set says of parameter `name` [unit]: "is identified: 95 % profile interval [a, b] unit",
-  // "has only an upper (lower) bound", or "is not identified"; value maps x to the parameter (e.g.
+  // "has only an upper (lower) bound", "is not identified", or, for an empty set, that no profile
+  // point came within the threshold; value maps x to the parameter (e.g.
   // 10^x of a log10 profile; empty: x itself) and `width` names the interval's width in x (e.g.
   // "decades"; empty: none).
   std::string describe_profile_set(const std::string &name, const std::string &unit, const ProfileLikelihood &set,

@@ -276,6 +276,37 @@ TEST_F(GrowthFitTest, ComparisonRanksTheHypothesisBehindSyntheticTargetsFirst)
   EXPECT_LT(ranking.nested[0].likelihood_ratio_p, 1e-3);
 }
 
+TEST_F(GrowthFitTest, TheMetricsDoNotTellASteeperStimulusFromThePapers)
+{
+  // Targets made with γ = 2 (k_m Ξ_ref ⟨p/Ξ_ref⟩², Ξ_ref = 10 kPa): the γ = 2 hypothesis meets them
+  // and finds k_m; but the paper's γ = 1 meets them too (measured χ² 1e-4: on this geometry the four
+  // metrics of two groups cannot tell the exponents apart), and the comparison says so: AICc within
+  // 2 of each other, neither weight below 0.25.
+  GrowthParameters steep = growth;
+  steep.mechanical_exponent = 2, steep.stimulus_reference = 10;
+  std::vector<CycleSummary> cycles;
+  const GrowthModel gamma2(response_cycles(scene, MaterialParameters{}, steep, solver, 2e-5, 1e-5, nullptr, false, cycles),
+                           GrowthModelSettings{}, scene, MaterialParameters{}, steep, solver);
+  const double km = 3e-5;
+  const GrowthTargets targets = targets_of(gamma2, 2e-5, km);
+  GrowthFitOptions o = quick_options();
+  o.profile_points = 0;
+  const GrowthFitResult paper = fit_growth(*model, targets, o, nullptr), steeper = fit_growth(gamma2, targets, o, nullptr);
+  const GrowthEvaluation &b = steeper.evaluations[steeper.best];
+  EXPECT_LT(b.chi2, 0.5);
+  EXPECT_NEAR(b.log10_km, std::log10(km), 0.05);
+  const auto score = [](const std::string &name, const GrowthFitResult &r) {
+    HypothesisScore s;
+    s.name = name, s.chi2 = r.evaluations[r.best].chi2, s.free = {"k_b", "k_m"}, s.configuration = name;
+    s.observations = unsigned(r.terms.size());
+    return s;
+  };
+  const HypothesisRanking ranking = rank_hypotheses({score("paper", paper), score("gamma-2", steeper)});
+  EXPECT_LT(std::abs(ranking.delta[0] - ranking.delta[1]), 2.0);
+  EXPECT_GT(std::min(ranking.weight[0], ranking.weight[1]), 0.25);
+  EXPECT_TRUE(ranking.nested.empty()); // different configurations: no nested test
+}
+
 TEST_F(GrowthFitTest, PredictedMetricsAreContinuousInTheRates)
 {
   // The observation operator (the map interpolated from the surface, the soft choice of regions)

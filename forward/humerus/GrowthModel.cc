@@ -83,10 +83,14 @@ namespace jointcal
   {
     GroupPrediction g;
     g.control = shape(kb, km);
-    const std::pair<double, double> treated{kb, alpha * km}; // (k_b, α k_m)
-    auto it = gsk101_.find(treated);
+    if (alpha * km != 0) // (k_b, α k_m): a shape of its own
+      {
+        g.gsk101 = shape(kb, alpha * km);
+        return g;
+      }
+    auto it = gsk101_.find(kb); // (k_b, 0): one per k_b, whatever k_m
     if (it == gsk101_.end())
-      it = gsk101_.emplace(treated, shape(treated.first, treated.second)).first;
+      it = gsk101_.emplace(kb, shape(kb, 0.0)).first;
     g.gsk101 = it->second;
     return g;
   }

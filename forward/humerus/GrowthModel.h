@@ -102,6 +102,6 @@ namespace jointcal
     MaterialParameters material_;
     GrowthParameters growth_;
     SolverParameters solver_;
-    mutable std::map<std::pair<double, double>, ShapePrediction> gsk101_; // by (k_b, α k_m): α = 0 shares one per k_b
+    mutable std::map<double, ShapePrediction> gsk101_; // the GSK101 shapes of α k_m = 0, by k_b (each ~0.25 MB)
   };
 } // namespace jointcal

@@ -596,21 +596,37 @@ namespace jointcal
       {
         ProfileSearch kb(search, kb_line(search)), km(search, km_line(search));
         ProfileSearch c(search, combination_line(search, model));
-        r.profile_kb = kb.profile(even_grid(search.lower[0], search.upper[0], o.profile_points));
-        r.profile_km = km.profile(even_grid(search.lower[1], search.upper[1], o.profile_points));
+        std::optional<ProfileSearch> alpha;
+        if (o.free_alpha)
+          alpha.emplace(search, alpha_line(search));
         // The combination over the range the box spans: from (k_b max, k_m min) to (k_b min, k_m max).
         const double c_low = growth_combination(model, power_of_ten(search.upper[0]), power_of_ten(search.lower[1]));
         const double c_high = growth_combination(model, power_of_ten(search.lower[0]), power_of_ten(search.upper[1]));
-        r.profile_combination = c.profile(even_grid(std::log10(c_low), std::log10(c_high), o.profile_points));
-        std::optional<ProfileSearch> alpha;
-        if (o.free_alpha)
-          alpha.emplace(search, alpha_line(search)), r.profile_alpha = alpha->profile(even_grid(0, 1, o.profile_points));
-        const double chi2_min = r.evaluations[search.best()].chi2;
-        kb.refine_set_ends(r.profile_kb, chi2_min);
-        km.refine_set_ends(r.profile_km, chi2_min);
-        c.refine_set_ends(r.profile_combination, chi2_min);
-        if (alpha)
-          alpha->refine_set_ends(r.profile_alpha, chi2_min);
+        // A profile's inner searches, or the bisection of a set's ends, may find a lower χ² than the
+        // search did (e.g. in three dimensions, where BOBYQA can stop in a side valley): the
+        // profiles are then searched again about the new optimum (at most three passes in all), so
+        // that every profile reaches the least χ² (to 0.01).
+        for (unsigned int pass = 0; pass < 3; ++pass)
+          {
+            const double before = r.evaluations[search.best()].chi2;
+            r.profile_kb = kb.profile(even_grid(search.lower[0], search.upper[0], o.profile_points));
+            r.profile_km = km.profile(even_grid(search.lower[1], search.upper[1], o.profile_points));
+            r.profile_combination = c.profile(even_grid(std::log10(c_low), std::log10(c_high), o.profile_points));
+            if (alpha)
+              r.profile_alpha = alpha->profile(even_grid(0, 1, o.profile_points));
+            const double chi2_min = r.evaluations[search.best()].chi2;
+            kb.refine_set_ends(r.profile_kb, chi2_min);
+            km.refine_set_ends(r.profile_km, chi2_min);
+            c.refine_set_ends(r.profile_combination, chi2_min);
+            if (alpha)
+              alpha->refine_set_ends(r.profile_alpha, chi2_min);
+            const double after = r.evaluations[search.best()].chi2;
+            if (!(after < before - 0.01)) // a drop that moves the 95 % threshold by less than 0.01 changes no set
+              break;
+            if (o.progress)
+              std::printf("the profiles found chi2 = %.5g below the %.5g they started from%s\n", after, before,
+                          pass < 2 ? ": profiles again from there" : "");
+          }
       }
     r.best = search.best();
     summarise(r, model, targets, o);

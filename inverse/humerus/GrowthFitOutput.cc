@@ -308,10 +308,11 @@ namespace jointcal
                          {"control_measured", in.targets.control[k].mean},
                          {"gsk101_predicted", b.gsk101[k]},
                          {"gsk101_measured", in.targets.gsk101[k].mean}});
+    // null without a profile, or when no profile point came within 3.84 of the least χ² (an empty set)
     const auto interval = [](const ProfileLikelihood &i, bool have) {
-      return have ? json{{"lower", std::pow(10.0, i.lower())}, {"upper", std::pow(10.0, i.upper())},
-                         {"open_below", i.open_below}, {"open_above", i.open_above}}
-                  : json();
+      return have && !i.empty() ? json{{"lower", std::pow(10.0, i.lower())}, {"upper", std::pow(10.0, i.upper())},
+                                       {"open_below", i.open_below}, {"open_above", i.open_above}}
+                                : json();
     };
     // Where each feature lies: predicted at the estimate and, with the mean maps, measured.
     const json predicted = feature_azimuths(r.best_prediction.control.map.h, r.best_prediction.gsk101.map.h);
@@ -320,7 +321,7 @@ namespace jointcal
                               {"interval95", interval(r.kb, !r.profile_kb.empty())}},
                              {{"name", "k_m"}, {"value", std::pow(10.0, b.log10_km)}, {"unit", "1/(kPa s)"},
                               {"interval95", interval(r.km, !r.profile_km.empty())}}});
-    const json alpha_interval = r.profile_alpha.empty() ? json()
+    const json alpha_interval = r.profile_alpha.empty() || r.alpha.empty() ? json()
                                                         : json{{"lower", r.alpha.lower()}, {"upper", r.alpha.upper()},
                                                                {"open_below", r.alpha.open_below},
                                                                {"open_above", r.alpha.open_above}};
