@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # jointcal: calibration and inverse analysis for joint-morphogenesis models.
 cmake_minimum_required(VERSION 3.13)
 

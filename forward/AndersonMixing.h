@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Anderson acceleration (type II) of the modified-Newton iteration x ← x + f, f = −M⁻¹R(x), with
 // M the stale factorised Jacobian: the step mixes the last few steps so that their residual

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A biological rate shape b(X) read from samples, e.g. a measured chondrocyte density: a CSV with a
 // header row naming the columns x_um, y_um, z_um (the sample's reference position in the mesh's FE

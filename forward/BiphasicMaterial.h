@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Constitutive laws of the growing biphasic tissue (paper eqs. 7–10, MODEL.md "Constitutive laws").
+// Constitutive laws of the growing biphasic tissue (paper eqs. 7–10, docs/model.md, Constitutive laws).
 // Everything is written in 3-D tensors so that the same laws serve 3-D and axisymmetric scenes.
 
 #include <deal.II/base/symmetric_tensor.h>
@@ -130,7 +132,7 @@ namespace jointcal
       return s;
     }
 
-    // Hydraulic permeability k(Je) = (K0/μ_f) ((Je − n0)/(1 − n0))^κ (eq. 10, with Je, MODEL.md).
+    // Hydraulic permeability k(Je) = (K0/μ_f) ((Je − n0)/(1 − n0))^κ (eq. 10, with Je, docs/model.md (M8)).
     double permeability(double Je) const
     {
       const double n0 = m_.initial_solid_fraction;

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "forward/BiphasicSolver.h"
 
 #include "forward/AndersonMixing.h"
@@ -731,7 +733,7 @@ namespace jointcal
                 if (growth_.grows())
                   h.theta += dt_ * growth_.rate(state); // Δϑ = Δt (k_b b(χ) + k_m Ξ_ref⟨Ξ/Ξ_ref⟩^γ), from the next step on
               }
-            h.Je_old_minus_one = kin.Je_minus_one; // with the ϑ of this step (MODEL.md: Je,n = J_n/ϑ_n³)
+            h.Je_old_minus_one = kin.Je_minus_one; // with the ϑ of this step (docs/model.md (M12): Je,n = J_n/ϑ_n³)
             h.Je = kin.Je;
             h.pressure = p;
           }

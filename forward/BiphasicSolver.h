@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Monolithic u–p solver of the finite-strain biphasic tissue with volumetric growth:
 // Q2–Q1 Taylor–Hood, backward Euler, Newton with a compaction-point line search,

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A solution's state at the quadrature points of one cell: the kinematics of F = I + ∇u = F_e ϑI
 // (with the hoop stretch of an axisymmetric scene) at each point's ϑ, the pore pressure and its

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Building blocks for the Dirichlet conditions of a scene.
 
@@ -14,7 +16,7 @@ namespace jointcal
   template <int dim>
   void drain(const dealii::DoFHandler<dim> &dof, dealii::types::boundary_id boundary,
              dealii::AffineConstraints<double> &c);
-  // The in-plane rigid motions of one boundary part removed on average (MODEL.md scene 1):
+  // The in-plane rigid motions of one boundary part removed on average (docs/model.md (M24)):
   // ∫ u_x dA = ∫ u_y dA = 0 and ∫ (x u_y − y u_x) dA = 0 over the part, with the face quadrature
   // weights, as three dense constraint lines. Statically determinate: the part's net lateral load
   // is carried as a uniform traction, not by single vertices. 3-D only.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Sparse LU with UMFPACK (SuiteSparse), for a matrix whose sparsity pattern never changes: the
 // symbolic analysis is done once, each factorisation is numeric only, and solves skip UMFPACK's

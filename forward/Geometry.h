@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The two geometries the solver supports, as seen by the 3-D constitutive laws:
 // dim = 3, Cartesian; dim = 2, axisymmetric in (r, z) with the hoop direction as the third axis.

@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Growth laws ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ (paper eqs. 2–4 for b ≡ 1 and γ = 1; MODEL.md,
-// "The wider family"): a biological rate shaped along the proximo-distal axis and one stimulus Ξ,
+// Growth laws ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ (paper eqs. 2–4 for b ≡ 1 and γ = 1; docs/model.md,
+// (M14)–(M16)): a biological rate shaped along the proximo-distal axis and one stimulus Ξ,
 // a small function of the converged quadrature-point state, through the Macaulay bracket: pore
 // pressure, seepage divergence, compressive stretch (eq. 11) or tension.
 

@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Growth law ϑ̇ = k_b + k_m⟨Ξ⟩ (paper eqs. 2–4) and the growth-volume convention (MODEL.md).
+// Growth law ϑ̇ = k_b + k_m⟨Ξ⟩ (paper eqs. 2–4, docs/model.md (M15)) and the growth-volume convention
+// (docs/model.md (M4)).
 
 #include "forward/BiologicalField.h"
 #include "forward/Words.h"
@@ -48,7 +51,7 @@ namespace jointcal
     // false: the paper's convention without the ϑ³ weights.
     bool consistent_volume = true;
 
-    // The wider family (MODEL.md): ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ. γ = 1 is the paper's law,
+    // The wider family (docs/model.md (M14)): ϑ̇ = k_b b(χ) + k_m Ξ_ref ⟨Ξ/Ξ_ref⟩^γ. γ = 1 is the paper's law,
     // whatever Ξ_ref; k_m keeps its units for every γ.
     double mechanical_exponent = 1;  // γ > 0
     double stimulus_reference = 1;   // Ξ_ref > 0 [kPa for Ξ = p; 1/s for Ξ = div w; - for stretch, tension]

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Kinematics of one material point, F = I + ∇u = F_e F_g with F_g = ϑI (paper eq. 1).
 // Strains in the tissue are often 1e-6 … 1e-3 while λ/μ = 50: the deviations J − 1, Je − 1 and

@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Material constants of the biphasic tissue (MODEL.md, Table C.1). Units: µm, s, kPa.
+// Material constants of the biphasic tissue (Table C.1; docs/model.md, Parameters and units). Units: µm, s, kPa.
 
 #include <deal.II/base/parameter_handler.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Declaration, parsing and range checks of the forward-model parameters (units in every name).
 #include "forward/GrowthParameters.h"
 #include "forward/MaterialParameters.h"

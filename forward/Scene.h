@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A scene: geometry, supports, drainage, loads, growth window and the times a run must land on.
 // dim = 3: Cartesian; dim = 2: axisymmetric in (r, z) (forward/Geometry.h).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The words by which an enum's values are written in options, parameter files, journals and
 // results ("closed-form", "fe"): a list of (word, value) pairs, read once at the edge.

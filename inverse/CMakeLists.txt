@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 add_library(jointcal_inverse
   FitStatistics.cc
   ProfileLikelihood.cc
@@ -84,7 +86,9 @@ set_target_properties(jointcal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 jointcal_target(jointcal)
 target_link_libraries(jointcal jointcal_inverse NLopt::nlopt_cxx CLI11::CLI11)
 
-# An installed jointcal finds its report scripts and configurations in PREFIX/share/jointcal (Resources.h).
+# An installed jointcal finds its report scripts, configurations and reference data in PREFIX/share/jointcal
+# (Resources.h).
 install(TARGETS jointcal RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports/ DESTINATION share/jointcal/reports FILES_MATCHING PATTERN "*.py")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/jointcal/configs)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/jointcal/data)

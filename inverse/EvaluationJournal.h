@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // An append-only journal of forward evaluations: one JSON object per line, flushed to disk after
 // every record, so an interrupted run loses at most the evaluation in progress and a resumed run

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Uncertainty of a least-squares estimate from the Jacobian of its residuals: covariance scaled by
 // the residual variance, 95 % intervals, correlations, and the rank deficiency when the data do not

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The finished evaluations of a journaled computation, by key: read back from its journal when a
 // run resumes, and added to (and journaled) as evaluations finish, so that no evaluation is done

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // What the fits' NLopt searches share: one stage run to its end, where round-off ends the stage
 // instead of the fit, and the reason it ended said in words; an even grid over a range. The

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The confidence set of one parameter from the profile of an objective along it (the objective
 // minimised over the other parameters): where the profile stays within a rise of its minimum, by

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The files the program reads besides its inputs: the report scripts (reports/) and the bundled
 // configurations (configs/). Installed, they are in PREFIX/share/jointcal next to PREFIX/bin; in a

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // One description of a result drives both of its files: the result is a JSON tree, written as the
 // JSON summary and, by a fixed mapping, as the HDF5 result (data/README.md):

@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The files a command writes besides its printout, the same way for every command: a figure drawn
-// by a reports/ script from the result file, the JSON summary (DESIGN.md), and the closing
+// by a reports/ script from the result file, the JSON summary (docs/design.md, Files), and the closing
 // "wrote A, B, C" line.
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """What the figure scripts share: every script's figures(RESULT) returns a list of (caption,
 matplotlib figure); its command line `SCRIPT RESULT.h5 FIGURE.png` writes them as one PNG (several
 stacked top to bottom) and the HTML report embeds each as PNG bytes."""

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal forward humerus`: the pore pressure and displacement at the tracked
 points over the cycle, the end-of-cycle displacement on the surface and the growth stretch
 (the figure), and the cost and extremes of the cycle (tables).

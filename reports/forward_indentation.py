@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal forward indentation --result F.h5`: the curve as written (force and
 depth against time, force against depth; the figure) and its samples' extremes (table).
 Usage: forward_indentation.py RESULT.h5 OUT.png"""

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal forward verify NAME --output DIR` (DIR/NAME.h5): the scene's scalars
 and the pore pressure at every output time (the figure), the checks against the exact solution and
 the output times (tables).  Usage: forward_verification.py RESULT.h5 OUT.png"""

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal fit-growth`: the figure (the chi2 map over (k_b, k_m) with every
 evaluation, the profiles of chi2 along each parameter, predicted against measured metrics, the
 predicted surface maps at the estimate beside the measured mean maps when the fit was given them),
@@ -90,7 +92,7 @@ def figures(f):
 def patch_path(values, names, side):
     """The path of a patch's centre in map coordinates: the great circle from its start to its end
     (FE frame: polar angle from +z, azimuth from +x), turned into the aligned frame (azimuth - 180 deg)
-    and unwrapped as MORPHOMETRICS.md step 6, the head taken as the map's hemisphere."""
+    and unwrapped as docs/morphometrics.md step 6, the head taken as the map's hemisphere."""
     v = dict(zip(names, values))
     ends = []
     for end in ("start", "end"):
@@ -179,6 +181,25 @@ def tables(f):
             Table("chi2-terms", "Terms of chi2", ["term", "predicted", "measured", "SE", "chi2"], terms),
             Table("cycles", "Response cycles", ["cycle", "k_b [1/s]", "k_m [1/(kPa s)]", "time [s]",
                                                 "Newton iterations", "from the journal"], cycles)]
+
+
+def headline(f):
+    """The fit's quality, and what a poor fit means where there is one: the χ² floor, which no
+    parameter of the fit removes."""
+    e = f["estimates"].attrs
+    chi2, nu, p = float(e["chi2"]), int(e["degrees_of_freedom"]), float(e["p_value"])
+    out = [f"chi2 = {number(chi2)} on {nu} degrees of freedom: chi2/nu = {number(chi2 / max(nu, 1), 3)}, "
+           f"p = {number(p, 3)}"]
+    if p < 0.05:
+        floor = [line for line in lines(e.get("findings", "")) if line.startswith("chi2 floor")]
+        out.append("A poor fit: at no parameter value do the predicted metrics meet the measured means within their "
+                   "standard errors, so the data reject the model, not only these rates"
+                   + (f" ({floor[0]})." if floor else "."))
+        if floor and not e.get("alpha_free", 0):
+            out.append("With alpha fixed at 0 the GSK101 group grows by k_b alone, which swells the humerus nearly "
+                       "uniformly and makes no lateral epicondyle; freeing alpha (compare) tests whether the treated "
+                       "group keeps part of its mechanosensitivity.")
+    return out
 
 
 def warnings(f):

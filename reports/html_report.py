@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The self-contained HTML page of a jointcal result file, drawn from the file alone: a header
 (result type, date, command line, version), the estimates, the warnings, the figures (embedded
 PNG), the inputs with their hashes and everything else in the file. The result type comes from
@@ -12,6 +14,7 @@ import html
 import os
 import sys
 import warnings
+from typing import NamedTuple
 
 import h5py
 
@@ -36,7 +39,9 @@ h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;padding-botto
 table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;min-width:28em}caption{text-align:left;font-weight:bold;padding:.3em 0}
 td,th{border:1px solid #ccc;padding:.25em .5em;vertical-align:top;white-space:pre-wrap;text-align:left}
 th{background:#f2f2f2}img{max-width:100%;border:1px solid #eee}figure{margin:1em 0}
-figcaption{font-size:.9em;color:#555}.warnings li{color:#8a4b00}code{background:#f4f4f4;padding:.1em .3em}"""
+figcaption{font-size:.9em;color:#555}.warnings li{color:#8a4b00}code{background:#f4f4f4;padding:.1em .3em}
+.headline{font-weight:bold}.warning-count{color:#8a4b00}.thumbnails img{margin:0 .5em .5em 0;vertical-align:top}
+section.result{border-top:2px solid #ccc;margin-top:1.5em}"""
 
 
 class ReportError(Exception):
@@ -81,42 +86,67 @@ def table_html(t):
             + (f"<thead><tr>{head}</tr></thead>" if head else "") + f"<tbody>{body}</tbody></table>")
 
 
-def figure_html(caption, figure):
-    data = base64.b64encode(figure_file.png(figure)).decode("ascii")
-    return (f'<figure><img alt="{html.escape(caption)}" src="data:image/png;base64,{data}">'
-            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+def image_html(caption, data, width=None):
+    size = f' width="{width}"' if width else ""
+    return f'<img alt="{html.escape(caption)}"{size} src="data:image/png;base64,{base64.b64encode(data).decode("ascii")}">'
 
 
-def type_sections(f, module):
-    """The estimates and figures of a known result type, and its warnings; an older or partial file
-    that the type's page cannot read gets a warning saying so instead."""
-    if module is None:
-        return "<p>jointcal has no page for this file's type; everything in it follows.</p>", "", [], False
-    try:
-        estimates = "".join(table_html(t) for t in module.tables(f))
-        figures = "".join(figure_html(c, fig) for c, fig in module.figures(f))
-        return f"<h2>Estimates</h2>{estimates}", f"<h2>Figures</h2>{figures}", module.warnings(f), True
-    except Exception as error:
-        return "", "", [f"the {module.RESULT_TYPE} page could not be drawn from this file "
-                        f"({type(error).__name__}: {error}); everything in it follows"], False
+class Drawn(NamedTuple):
+    """What a result's page shows, drawn once for its page and the index."""
+    record: dict
+    tables: list      # the type's tables (Table)
+    figures: list     # (caption, PNG bytes)
+    warnings: list
+    headline: list    # sentences: what the result says, and what a poor fit means where there is one
+    drawn: bool       # False: no page for the type, or it could not be drawn
+    inputs: list
+    everything: list
 
 
-def page(path):
-    """The page of the result at path (ReportError for a file it cannot open)."""
+def draw(path):
+    """The parts of the page of the result at path (ReportError for a file it cannot open). An older
+    or partial file that its type's page cannot read gets a warning saying so instead."""
     with open_result(path) as f:
-        record = run_record(path, f)
-        estimates, figures, warnings, drawn = type_sections(f, result_type(f))
-        items = "".join(f"<li>{html.escape(w)}</li>" for w in warnings) or "<li>none</li>"
-        inputs = "".join(table_html(t) for t in result_tree.tables(f["inputs"], "inputs")) if "inputs" in f else ""
-        everything = "".join(table_html(t) for t in result_tree.tables(f))
-    header = table_html(result_tree.Table("run-record", "Run", ["", ""], [[k, v] for k, v in record.items()]))
-    title = f"jointcal report: {record['result type']} — {record['result file']}"
+        record, module = run_record(path, f), result_type(f)
+        inputs = result_tree.tables(f["inputs"], "inputs") if "inputs" in f else []
+        everything = result_tree.tables(f)
+        if module is None:
+            return Drawn(record, [], [], [], [], False, inputs, everything)
+        try:
+            tables = module.tables(f)
+            figures = [(c, figure_file.png(fig)) for c, fig in module.figures(f)]
+            headline = module.headline(f) if hasattr(module, "headline") else []
+            return Drawn(record, tables, figures, module.warnings(f), headline, True, inputs, everything)
+        except Exception as error:
+            return Drawn(record, [], [], [f"the {module.RESULT_TYPE} page could not be drawn from this file "
+                                          f"({type(error).__name__}: {error}); everything in it follows"], [], False,
+                         inputs, everything)
+
+
+def page_html(d):
+    header = table_html(result_tree.Table("run-record", "Run", ["", ""], [[k, v] for k, v in d.record.items()]))
+    title = f"jointcal report: {d.record['result type']} — {d.record['result file']}"
+    if d.drawn:
+        estimates = "<h2>Estimates</h2>" + "".join(f"<p class=\"headline\">{html.escape(h)}</p>" for h in d.headline) \
+            + "".join(table_html(t) for t in d.tables)
+        figures = "<h2>Figures</h2>" + "".join(f"<figure>{image_html(c, png)}<figcaption>{html.escape(c)}</figcaption>"
+                                               f"</figure>" for c, png in d.figures)
+    else:
+        estimates, figures = ("" if d.warnings else "<p>jointcal has no page for this file's type; everything in it "
+                              "follows.</p>"), ""
+    items = "".join(f"<li>{html.escape(w)}</li>" for w in d.warnings) or "<li>none</li>"
+    inputs = "".join(table_html(t) for t in d.inputs)
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
             f"<style>{STYLE}</style></head><body><h1>{html.escape(title)}</h1>{header}{estimates}"
             f'<h2>Warnings</h2><ul class="warnings" id="warnings">{items}</ul>{figures}'
             + (f"<h2>Inputs</h2>{inputs}" if inputs else "")
-            + f"<details{'' if drawn else ' open'}><summary>Everything in the file</summary>{everything}</details>"
-            + "</body></html>\n")
+            + f"<details{'' if d.drawn else ' open'}><summary>Everything in the file</summary>"
+            + "".join(table_html(t) for t in d.everything) + "</details></body></html>\n")
+
+
+def page(path):
+    """The page of the result at path (ReportError for a file it cannot open)."""
+    return page_html(draw(path))
 
 
 def write_page(result, out):
@@ -129,28 +159,46 @@ def page_path(result):
     return os.path.splitext(result)[0] + ".html"
 
 
+# The tables of a page that the index repeats: the estimates and the fit's quality.
+KEY_TABLES = ("estimates", "fit-quality", "ranking", "nested")
+
+
+def key_results_html(d, link):
+    """A result's entry in the index: what it says, its key tables (ids prefixed by the result's
+    name), its number of warnings and a thumbnail of each figure, linking to its page."""
+    stem = os.path.splitext(d.record["result file"])[0]
+    tables = "".join(table_html(t._replace(id=f"{stem}-{t.id}")) for t in d.tables if t.id in KEY_TABLES)
+    headline = "".join(f"<p class=\"headline\">{html.escape(h)}</p>" for h in d.headline)
+    warned = len(d.warnings)
+    warnings_line = (f'<p class="warning-count"><a href="{html.escape(link)}#warnings">{warned} warning'
+                     f'{"" if warned == 1 else "s"}</a></p>') if warned else '<p class="warning-count">no warnings</p>'
+    thumbnails = "".join(f'<a href="{html.escape(link)}">{image_html(c, png, 240)}</a>' for c, png in d.figures)
+    return (f'<section class="result"><h2><a href="{html.escape(link)}">{html.escape(d.record["result type"])}</a>: '
+            f'{html.escape(d.record["result file"])}</h2>{headline}{tables}{warnings_line}'
+            f'<div class="thumbnails">{thumbnails}</div><p><code>{html.escape(d.record["command line"])}</code></p>'
+            f"</section>")
+
+
 def write_index(index, results):
-    """Each result's page beside it and the index linking them; a result that cannot be read is
-    listed with its message. Returns the messages."""
-    rows, messages = [], []
+    """Each result's page beside it and the index: each result's key results, linking to its page;
+    a result that cannot be read is listed with its message. Returns the messages."""
+    sections, messages = [], []
     for result in results:
         try:
-            write_page(result, page_path(result))
-            with open_result(result) as f:
-                record = run_record(result, f)
+            d = draw(result)
+            with open(page_path(result), "w", encoding="utf-8") as stream:
+                stream.write(page_html(d))
             link = os.path.relpath(page_path(result), os.path.dirname(os.path.abspath(index)) or ".")
-            cells = [f'<a href="{html.escape(link)}">{html.escape(record["result type"])}</a>',
-                     html.escape(record["result file"]), html.escape(record["date"]),
-                     f"<code>{html.escape(record['command line'])}</code>"]
+            sections.append(key_results_html(d, link))
         except ReportError as error:
             messages.append(str(error))
-            cells = ["(no report)", html.escape(os.path.basename(result)), "", html.escape(str(error))]
-        rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
-    table = ('<table id="reports"><caption>Reports</caption><thead><tr><th>result</th><th>file</th><th>date</th>'
-             f"<th>command line</th></tr></thead><tbody>{''.join(rows)}</tbody></table>")
+            sections.append(f'<section class="result"><h2>(no report): {html.escape(os.path.basename(result))}</h2>'
+                            f"<p>{html.escape(str(error))}</p></section>")
     with open(index, "w", encoding="utf-8") as stream:
         stream.write(f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>jointcal reports</title>'
-                     f"<style>{STYLE}</style></head><body><h1>jointcal reports</h1>{table}</body></html>\n")
+                     f"<style>{STYLE}</style></head><body><h1>jointcal reports</h1>"
+                     f"<p>The key results of each result file; its page has the rest.</p>{''.join(sections)}"
+                     f"</body></html>\n")
     return messages
 
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal compare`: the hypotheses ranked (chi2, degrees of freedom, p, AICc, its
 difference from the best, the Akaike weight, BIC, the map RMS of both groups, the predicted GSK101
 lateral area and the free parameters), the nested tests, the gap between the measured mean maps'
@@ -84,6 +86,19 @@ def figures(f):
             draw_map(fig.add_subplot(rows, 2, 2 * len(best) + j + 1), measured[group], f"measured mean {group}")
     fig.colorbar(im, ax=fig.axes, label="h", shrink=0.5)
     return [("The predicted maps of the best three hypotheses, and the measured mean maps", fig)]
+
+
+def headline(f):
+    """The best hypothesis, its weight and quality, and whether even it fails the data."""
+    best = ranking(f)[0]
+    a = f["hypotheses"][best].attrs
+    chi2, nu, p = float(a["chi2"]), int(a["dof"]), float(a["p_value"])
+    out = [f"{best} ranks first by {text(f.attrs['criterion'])} (Akaike weight {number(a['weight'], 3)}): "
+           f"chi2 = {number(chi2)} on {nu} degrees of freedom, chi2/nu = {number(chi2 / max(nu, 1), 3)}, p = {number(p, 3)}"]
+    if p < 0.05:
+        out.append(f"Even {best} leaves residuals beyond the measured means' errors: the ranking says which hypothesis "
+                   "the data prefer, not that it fits.")
+    return out
 
 
 def warnings(f):

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of a permeability fit (`jointcal fit-permeability`) from its HDF5 result: the
 figure (each curve as recorded with its segments and contact point, fitted vs measured curves with
 residuals, the profile of the objective over log10 K0 with its 95 % threshold), the estimates and
@@ -79,6 +81,19 @@ def figures(f):
         draw_profile(axes[2], f["profile"])
     fig.tight_layout()
     return [("Fitted and measured curves, residuals and the profile over log10 K0", fig)]
+
+
+def headline(f):
+    """The permeability with its interval and the residual's size."""
+    e = f["estimates"]
+    out = []
+    for name, g in e.items():
+        if hasattr(g, "attrs") and "value" in g.attrs and name == "K0":
+            a = g.attrs
+            out.append(f"K0 = {number(a['value'])} {text(a['unit'])}, 95 % interval "
+                       + (interval(a["lower95"], a["upper95"]) if bool(a.get("determined", 1)) else "not determined"))
+    out.append(f"RMS residual {number(100 * e.attrs['rms_residual'], 3)} % of the peak force")
+    return out
 
 
 def tables(f):

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The parts of a report page that each result type supplies besides its figures: tables of
 estimates (Table), warnings, and the way values are read from HDF5 and written as text."""
 import math

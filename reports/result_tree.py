@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """Any HDF5 tree as report tables: one per group, its attributes as name/value rows and its datasets
 beside them (small ones with their values, large ones by shape and range). The report's inputs
 section, and the whole page of a result type it does not know."""

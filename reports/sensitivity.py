@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal sensitivity` (layout in data/README.md): the figures its method gives,
 each drawn only when the result holds it (tornado of the local elasticities, the Fisher
 correlations, OAT curves, the Morris mu*-sigma plane with 95 % intervals, Sobol S1 and ST with 95 %

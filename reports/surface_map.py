@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal morphometrics`: the 2-D surface map with its +-0.2 contours and the
 selected features (the figure), the features and every region beyond +-0.2 (tables).
 Usage: surface_map.py RESULT.h5 OUT.png"""

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal tradeoff humerus`: the shape metrics of one (k_b, k_m) at every growth
 level beside its cost (the figure), and the levels' metrics and differences from the most faithful
 (table).  Usage: tradeoff_humerus.py RESULT.h5 OUT.png"""

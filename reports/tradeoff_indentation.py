@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """The report of `jointcal tradeoff indentation`: the curve at every level, the error of each
 against the reference over time, and error against cost (the figure), and the levels' cost and
 accuracy (table).  Usage: tradeoff_indentation.py RESULT.h5 OUT.png"""

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 include(GoogleTest)
 add_executable(jointcal_tests
   test_material.cc
@@ -23,8 +25,8 @@ jointcal_target(jointcal_tests)
 target_link_libraries(jointcal_tests jointcal_inverse GTest::gtest)
 
 # Labels (`ctest -L NAME`): verification (exact solutions and known values), regression (fits,
-# shared-data results and resumed runs: minutes), unit (everything else: under a minute at -j2),
-# cli, extremes and fuzz.
+# results on the reference data and resumed runs: minutes), unit (everything else: about a minute at
+# -j2), cli, extremes and fuzz; quick (unit, the fuzz regressions and the docs check: for everyday work).
 set(JOINTCAL_VERIFICATION_TESTS
   Verification.Terzaghi Verification.RampHoldConfinedCompression Verification.FreeUniformGrowthIsStressFree
   Verification.ConfinedUniformGrowthIsHydrostatic Verification.AxisymmetricUnconfinedCompression
@@ -38,7 +40,10 @@ set(JOINTCAL_REGRESSION_TESTS
   GrowthFitTest.FailingForwardModelIsReportedWithItsMessage EvaluationJournal.AResumedFeFitRepeatsNoSolve
   Humerus.AveragedSupportsSpreadTheLateralReaction Sensitivity.HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective
   IndentationTradeoff.* IndentationFe.ForwardDifferenceStepSuitsTheModelsNoise
-  PermeabilityFit.ProfilesWithMuAndLambdaFreeAreSmooth PermeabilityFit.PeakNormalisedCurvesDetermineOnlyNuAndD)
+  PermeabilityFit.ProfilesWithMuAndLambdaFreeAreSmooth PermeabilityFit.PeakNormalisedCurvesDetermineOnlyNuAndD
+  GrowthFitTest.LoadFitRecoversAMovedRadiusPatch GrowthFitTest.ComparisonRanksTheHypothesisBehindSyntheticTargetsFirst
+  GrowthFitTest.TheMetricsDoNotTellASteeperStimulusFromThePapers GrowthFitTest.TreatedGroupKeepsItsShareOfTheMechanosensitivity
+  GrowthFitTest.PredictedMetricsAreContinuousInTheRates)
 list(JOIN JOINTCAL_VERIFICATION_TESTS ":" verification_filter)
 list(JOIN JOINTCAL_REGRESSION_TESTS ":" regression_filter)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${verification_filter}"
@@ -46,7 +51,7 @@ gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${verific
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${regression_filter}"
                      PROPERTIES LABELS regression)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${verification_filter}:${regression_filter}"
-                     PROPERTIES LABELS unit)
+                     PROPERTIES LABELS "unit;quick")
 
 # The extremes matrix (`ctest -L extremes`): one ctest test per case, each bounded in time.
 add_executable(jointcal_extremes test_extremes.cc test_main.cc)
@@ -55,24 +60,26 @@ target_link_libraries(jointcal_extremes jointcal_forward GTest::gtest)
 gtest_discover_tests(jointcal_extremes DISCOVERY_TIMEOUT 120 PROPERTIES LABELS extremes TIMEOUT 150)
 
 add_subdirectory(bench)
-# The shared reference data (meshes, measured morphometrics, maps), read in place, never copied.
-set(JOINTCAL_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "the shared reference data directory")
+# The reference data the tests read (meshes, measured morphometrics, maps): the repository's data/.
+set(JOINTCAL_DATA "${PROJECT_SOURCE_DIR}/data")
 foreach(target jointcal_tests jointcal_extremes)
   target_compile_definitions(${target} PRIVATE JOINTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             JOINTCAL_SHARED_DATA="${JOINTCAL_SHARED_DATA}")
+                             JOINTCAL_DATA="${JOINTCAL_DATA}")
 endforeach()
 
 # Command-line end-to-end runs.
 add_test(NAME cli.fit_permeability
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_permeability.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.stats_morphometrics
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stats_morphometrics.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
-add_test(NAME cli.fit_growth
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_growth.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stats_morphometrics.sh $<TARGET_FILE:jointcal> ${JOINTCAL_DATA})
+foreach(part rates loads)
+  add_test(NAME cli.fit_growth.${part}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit_growth.sh $<TARGET_FILE:jointcal> ${JOINTCAL_DATA} ${part})
+endforeach()
 add_test(NAME cli.compare
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.sh $<TARGET_FILE:jointcal> ${JOINTCAL_SHARED_DATA})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.sh $<TARGET_FILE:jointcal> ${JOINTCAL_DATA})
 add_test(NAME cli.report
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR} ${JOINTCAL_DATA})
 set_tests_properties(cli.report PROPERTIES TIMEOUT 600)
 add_test(NAME cli.options
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_options.py $<TARGET_FILE:jointcal> ${CMAKE_CURRENT_BINARY_DIR})
@@ -83,13 +90,23 @@ add_test(NAME cli.kill_resume
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT 900)
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(cli.fit_permeability cli.stats_morphometrics cli.fit_growth cli.compare cli.report cli.options cli.sensitivity
+set_tests_properties(cli.fit_permeability cli.stats_morphometrics cli.fit_growth.rates cli.fit_growth.loads cli.compare cli.report cli.options cli.sensitivity
                      cli.kill_resume cli.install PROPERTIES LABELS cli)
 add_subdirectory(fuzz)
 
-# Results regression: the JSON summaries of the demo and of fits on the shared data against
+# The examples: the Slurm batch job under mpirun.
+add_test(NAME examples.slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples_slurm.sh $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR})
+set_tests_properties(examples.slurm PROPERTIES LABELS cli TIMEOUT 600)
+
+# The per-option reference docs/commands.md against each command's --help.
+add_test(NAME docs.commands
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/command_reference.py $<TARGET_FILE:jointcal> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.commands PROPERTIES LABELS "unit;quick")
+
+# Results regression: the JSON summaries of the demo and of fits on the reference data against
 # tests/regression/ (tests/regression_summaries.py --update rewrites them after an intended change).
 add_test(NAME regression.summaries
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression_summaries.py $<TARGET_FILE:jointcal>
-                 ${CMAKE_CURRENT_BINARY_DIR}/regression ${PROJECT_SOURCE_DIR} ${JOINTCAL_SHARED_DATA})
+                 ${CMAKE_CURRENT_BINARY_DIR}/regression ${PROJECT_SOURCE_DIR})
 set_tests_properties(regression.summaries PROPERTIES LABELS regression TIMEOUT 1500)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The exact solution of unloaded uniform growth on the humerus: with statically determinate
 // supports it is stress-free, a dilation about the bottom face's centroid (averaged supports) or

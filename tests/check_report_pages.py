@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """Loads report pages in headless Chromium and checks them: every image is embedded (a data URI)
 and decodes (naturalWidth > 0, recorded into the DOM by an injected script and read back with
 --dump-dom), the expected tables are present, and a screenshot is not one colour. Exit status 1

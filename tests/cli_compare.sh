@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: `jointcal compare` on the idealised humerus with short cycles (Δt = 0.25 s) and small
 # budgets: two nested hypotheses (the paper's, and alpha free) share one journal of cycles, the
 # summary holds the ranked table and the nested test with the boundary mixture and its parametric

@@ -1,14 +1,19 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: `jointcal fit-growth` on the idealised humerus with short cycles (Δt = 0.25 s) and
 # small budgets: its summary, a resumed run that solves nothing again, the same fit with its cycles
 # on 3 MPI ranks; a fit with the radius patch's path free, resumed and on 2 ranks; and the one-line
-# messages for bad options.
+# messages for bad options. PART (rates | loads) runs one half: two ctest tests that run side by side.
 set -euo pipefail
 jointcal=$1
 data=$2
+part=$3
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 fit=(--time-step 0.25 --global-evaluations 12 --local-evaluations 8 --map-points 3 --profile-points 3 --figure "")
+
+if [ "$part" = rates ]; then
 
 "$jointcal" fit-growth "${fit[@]}" --targets "$data/morphometrics/humeri_morphometrics.csv" \
   --output "$out/g.h5" --summary "$out/g.json" > "$out/g.txt"
@@ -37,6 +42,9 @@ g, m = (json.load(open(f)) for f in sys.argv[1:])
 assert m["chi2"] == g["chi2"] and m["estimates"] == g["estimates"] and m["terms"] == g["terms"], (m["chi2"], g["chi2"])
 PY
 
+fi
+
+if [ "$part" = loads ]; then
 # The radius patch's path free: a small load search, its summary, and a resumed run that solves no cycle.
 load=(--free k_b,k_m,radius_azimuth --load-evaluations 3,2 --load-profile-points 3
       --mean-maps "$data/maps/heatmap_means.h5" --map-noise 0.05 --map-from 3)
@@ -69,6 +77,9 @@ g, m = (json.load(open(f)) for f in sys.argv[1:])
 assert m["chi2"] == g["chi2"] and m["free_parameters"] == g["free_parameters"], (m["chi2"], g["chi2"])
 assert m["loading"]["loadings"] == g["loading"]["loadings"]
 PY
+fi
+
+[ "$part" = rates ] || { echo "cli fit-growth $part: ok"; exit 0; }
 
 expect_error() { # expected message, then the command's options
   local message=$1; shift
@@ -96,4 +107,4 @@ expect_error "load parameter 'radius_azimuth' = 105 is outside its range [185, 3
 if "$jointcal" fit-growth --output /nonexistent/x.h5 > /dev/null 2> "$out/err.txt"; then echo "accepted an unwritable output"; exit 1; fi
 [ "$(head -1 "$out/err.txt")" = "jointcal: --output /nonexistent/x.h5: cannot write in /nonexistent (No such file or directory)" ] ||
   { echo "unwritable output:"; cat "$out/err.txt"; exit 1; }
-echo "cli fit-growth: ok"
+echo "cli fit-growth rates: ok"

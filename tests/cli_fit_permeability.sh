@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: generate a gel-like curve, fit it from the command line, check the JSON summary
 # (K0 recovered inside its interval) and the exit status and message of bad input.
 set -euo pipefail

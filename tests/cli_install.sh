@@ -1,6 +1,8 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # The installed tool works from anywhere: `cmake --install` into a temporary prefix, then, from an
-# empty directory, the installed jointcal finds its report scripts and configurations under
+# empty directory, the installed jointcal finds its report scripts, configurations and reference data under
 # PREFIX/share/jointcal (not in the source tree), draws a fit's figure and writes its HTML report.
 set -euo pipefail
 build=$1
@@ -9,7 +11,8 @@ trap 'rm -rf "$dir"' EXIT
 cmake --install "$build" --prefix "$dir/prefix" > /dev/null
 jointcal=$dir/prefix/bin/jointcal
 share=$dir/prefix/share/jointcal
-test -f "$share/configs/gel.prm" && test -f "$share/reports/html_report.py"
+test -f "$share/configs/gel.prm" && test -f "$share/reports/html_report.py" &&
+  test -f "$share/data/humerus/humerus_mesh_17dpa_coarse.inp" && test -f "$share/data/README.md"
 mkdir "$dir/elsewhere" && cd "$dir/elsewhere"
 "$jointcal" --version | grep -qx "reports and configurations: $share (installed)"
 "$jointcal" forward indentation --csv gel.csv --K0 1e-3 --mu 100 --lambda 100 --rate-hz 2 --seed 9 > /dev/null

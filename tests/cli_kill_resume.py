@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """Fits killed with SIGKILL resume to the bit-identical estimate, repeating no finished evaluation.
 
 For `fit-growth` (idealised humerus, short cycles) and an FE `fit-permeability` (a short gel curve,

@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""Every numeric option of every command refuses NaN and infinities by name, before any work.
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
+"""Every numeric option of every command refuses NaN (and each kind of range check the infinities)
+by name, before any work.
 
 The options are read from each command's --help (CLI11 marks their types FLOAT, INT, UINT), so an
 option added later is covered without being listed here. Then the range rules of some options
@@ -35,7 +38,9 @@ def refused(args, first_line):
 # "  --kb FLOAT:>=0   ..." or "  --kb-range FLOAT:>0 x 2   ..."
 numeric = re.compile(r"^\s+(?:-\w,)?(--[\w-]+) (FLOAT|INT|UINT)(?::(\S+))?(?: x (\d+))?")
 rules = {">0": "a positive finite number", ">=0": "a non-negative finite number", "finite": "a finite number"}
-cases = []
+# Every option gets NaN; the infinities go to the first option of each rule (and command kind),
+# since one check object serves every option of a rule: each start of the program costs 0.5-1 s.
+cases, infinities_tried = [], set()
 for command in commands:
     p = subprocess.run([jointcal] + command.split() + ["--help"], capture_output=True, text=True)
     assert p.returncode == 0, f"{command} --help: status {p.returncode}"
@@ -47,7 +52,10 @@ for command in commands:
         if kind == "FLOAT" and tag is None:
             failures.append(f"{command} {option}: a FLOAT option without a range check")
             continue
-        for bad in ["nan", "inf", "-inf"]:
+        rule_key = (kind, tag, command.split()[0])
+        bads = ["nan"] if rule_key in infinities_tried else ["nan", "inf", "-inf"]
+        infinities_tried.add(rule_key)
+        for bad in bads:
             args = command.split() + [option, ",".join([bad] * count)]
             if tag is not None:
                 rule = rules.get(tag, "a number in " + tag)

@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: small results of every type (forward verify, forward indentation, forward humerus,
 # fit-permeability, fit-growth, tradeoff indentation and humerus, morphometrics, synthetic
 # sensitivity results of each method and two real ones, a file of no known type), `jointcal
@@ -86,7 +88,11 @@ cp "$out/fit.h5" "$out/curve.h5" "$out/index/"
 /usr/bin/python3 "$source/reports/html_report.py" --index "$out/index/index.html" "$out/index/fit.h5" "$out/index/curve.h5"
 grep -q '<a href="fit.html">fit-permeability</a>' "$out/index/index.html"
 grep -q '<a href="curve.html">forward indentation</a>' "$out/index/index.html"
-pages+=("$out/index/index.html:0:reports" "$out/index/fit.html:1:estimates" "$out/index/curve.html:1:curve")
+# Each result's key results: the estimates with their intervals, the residual, the warnings' count, a thumbnail per figure.
+grep -q '<p class="headline">K0 = .* um^2, 95 % interval \[' "$out/index/index.html"
+grep -q '<p class="headline">RMS residual .* % of the peak force</p>' "$out/index/index.html"
+grep -Eq '<p class="warning-count">(no warnings|<a href="fit.html#warnings">[0-9]+ warnings?</a>)</p>' "$out/index/index.html"
+pages+=("$out/index/index.html:2:fit-estimates,fit-fit-quality" "$out/index/fit.html:1:estimates" "$out/index/curve.html:1:curve")
 /usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "${pages[@]}"
 
 # The checker fails a page with an image that does not decode, a missing table, and a blank page.

@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: `jointcal sensitivity` under mpirun with 1, 2 and 3 ranks gives the same summary,
 # bit for bit; a run stopped by its time limit on 3 ranks resumes on 2 without repeating an
 # evaluation and ends with the same summary; bad input gets one line naming it.
@@ -52,6 +54,6 @@ check "jointcal: option --level: the indentation scene has levels closed-form an
   "$jointcal" sensitivity indentation --level exact --output "$dir/x.h5"
 # (mpirun adds its own lines after the program's)
 out=$( ($mpi -np 2 "$jointcal" stats "$dir/r.csv" 2>&1 || true) | head -1)
-[ "$out" = "jointcal stats: runs on one rank; under mpirun only \`sensitivity\`, \`fit-growth\` and \`tradeoff\` spread their evaluations" ] ||
+[ "$out" = "jointcal stats: runs on one rank; under mpirun only \`sensitivity\`, \`fit-growth\`, \`compare\` and \`tradeoff\` spread their evaluations" ] ||
   { echo "got: $out"; exit 1; }
 echo "sensitivity CLI: ranks 1, 2, 3 and a resume across ranks agree; bad input named"

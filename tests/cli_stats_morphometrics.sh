@@ -1,5 +1,7 @@
 #!/bin/bash
-# End-to-end: `jointcal stats` and `jointcal morphometrics` on the shared data, their summaries,
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
+# End-to-end: `jointcal stats` and `jointcal morphometrics` on the reference data (data/), their summaries,
 # and the one-line messages for bad input.
 set -euo pipefail
 jointcal=$1

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Results regression: the JSON summaries of the demo and of fits on the shared data against the
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
+"""Results regression: the JSON summaries of the demo and of fits on the reference data (data/) against the
 references in tests/regression/ (ctest `regression.summaries`).
 
-Usage: regression_summaries.py JOINTCAL WORK SOURCE SHARED [--update] [--only NAME,...]
+Usage: regression_summaries.py JOINTCAL WORK SOURCE [--update] [--only NAME,...]
 
 Numbers agree when |a - b| <= rtol max(|a|, |b|) + 1e-6, with rtol stated per field from what
 determines it:
@@ -14,14 +16,15 @@ determines it:
 - The growth fit (`fit-growth`): its estimates' values ln(10) 1e-3 = 2.3e-3 (its searches stop at
   1e-3 decades in log10 k_b and k_m); the ends of its 95 % intervals ln(10) 1e-2 = 2.3e-2 (each end
   is bisected between profile points down to 1e-2 decades, then interpolated).
-- A fit that reports a free parameter as not identified (its 95 % interval open at both ends) has no
-  unique estimate: its search may end anywhere along the valley the data leave undetermined (k_b of
-  the growth fit). Then no estimate's value is compared but the combination the data do determine
+- A fit that reports a free parameter as not identified (its 95 % interval open at both ends) or
+  bounded on one side only (open at one end: its profile is flat from its minimum to that bound) has
+  no unique estimate: its search may end anywhere along the valley the data leave undetermined (k_b
+  of the growth fit). The same holds for each hypothesis of `compare`, a growth fit each. Then no estimate's value is compared but the combination the data do determine
   (`estimates.combination`), nor anything evaluated at the estimate (`terms`, `metrics`,
   `predicted`, `map_rms_difference`): between two paths to the same χ² (within 1e-6 of it) they
   differed by 5e-4 in a metric and 5e-3 in a χ² term. χ² itself, the degrees of freedom, the floor
   and the intervals, properties of the profiles rather than of one point, are compared.
-A p-value is not compared (a function of χ² and the degrees of freedom, which are: at χ² = 368 a
+A p-value (`p_value`, `*_p`) is not compared (a function of χ² and the degrees of freedom, which are: at χ² = 368 a
 change of 1e-5 in χ² moves p by 2e-3). Sentences (`findings`) are compared with their numbers
 masked: their numbers are the structured fields', compared there with their own tolerances. Times,
 dates, versions, command lines, cost plans, the solver's and the optimiser's counters (iterations,
@@ -39,9 +42,10 @@ RTOL, ATOL = 1e-4, 1e-6
 # rtol of the fields of a command's summary that the default does not suit (see above): by the
 # field's key, wherever it lies in the summary.
 FIT_RTOL, INTERVAL_RTOL = math.log(10) * 1e-3, math.log(10) * 1e-2
-FIELD_RTOL = {"fit-growth": {"value": FIT_RTOL, "interval95": INTERVAL_RTOL}}
+GROWTH_FIT_RTOL = {"value": FIT_RTOL, "interval95": INTERVAL_RTOL, "lower95": INTERVAL_RTOL, "upper95": INTERVAL_RTOL}
+FIELD_RTOL = {"fit-growth": GROWTH_FIT_RTOL, "compare": GROWTH_FIT_RTOL}
 # What a fit with an unidentified parameter evaluates at its (not unique) estimate.
-AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference")
+AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference", "map_rms", "gsk101_lateral_area")
 NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 # Keys whose values describe the run, not its result.
 IGNORED = {"seconds", "date", "version", "command_line", "journal", "resumed", "outputs", "identity", "resolved_parameters", "plan",
@@ -50,8 +54,9 @@ SENTENCES = {"findings"}
 COUNTERS = ("iterations", "factorisations", "cutbacks", "halvings", "krylov", "evaluations")
 
 
-def cases(work, source, shared):
-    mesh = f"{shared}/humerus/humerus_mesh_17dpa_coarse.inp"
+def cases(work, source):
+    data = f"{source}/data"
+    mesh = f"{data}/humerus/humerus_mesh_17dpa_coarse.inp"
     return {
         "demo": (["demo", "--output", f"{work}/demo"], f"{work}/demo"),
         "fit-permeability-export": (
@@ -60,16 +65,16 @@ def cases(work, source, shared):
              "--figure", f"{work}/fp.png"],
             f"{work}/fit-permeability.json"),
         "fit-growth-shared": (
-            ["fit-growth", "--mesh", mesh, "--targets", f"{shared}/morphometrics/humeri_morphometrics.csv",
-             "--mean-maps", f"{shared}/maps/heatmap_means.h5", "--time-step", "0.05", "--global-evaluations", "40",
+            ["fit-growth", "--mesh", mesh, "--targets", f"{data}/morphometrics/humeri_morphometrics.csv",
+             "--mean-maps", f"{data}/maps/heatmap_means.h5", "--time-step", "0.05", "--global-evaluations", "40",
              "--local-evaluations", "40", "--map-points", "5", "--profile-points", "5", "--output", f"{work}/fg.h5",
              "--summary", f"{work}/fit-growth.json", "--figure", f"{work}/fg.png"],
             f"{work}/fit-growth.json"),
         "stats-shared": (
-            ["stats", f"{shared}/morphometrics/humeri_morphometrics.csv", "--summary", f"{work}/stats.json"],
+            ["stats", f"{data}/morphometrics/humeri_morphometrics.csv", "--summary", f"{work}/stats.json"],
             f"{work}/stats.json"),
         "morphometrics-shared": (
-            ["morphometrics", f"{shared}/maps/mean_surfaces.h5", "--dataset", "/humerus_DMSO/Location", "--output",
+            ["morphometrics", f"{data}/maps/mean_surfaces.h5", "--dataset", "/humerus_DMSO/Location", "--output",
              f"{work}/m.h5", "--summary", f"{work}/morphometrics.json", "--figure", f"{work}/m.png"],
             f"{work}/morphometrics.json"),
     }
@@ -97,22 +102,39 @@ def deep(value, strip):
 
 
 def not_identified(estimate):
-    """An estimate whose 95 % interval is open at both ends."""
-    interval = estimate.get("interval95") if isinstance(estimate, dict) else None
-    return isinstance(interval, dict) and interval.get("open_below") is True and interval.get("open_above") is True
+    """An estimate whose 95 % interval is open at an end (fit-growth: interval95.open_*; compare:
+    open_* beside lower95 and upper95)."""
+    if not isinstance(estimate, dict):
+        return False
+    interval = estimate.get("interval95") if isinstance(estimate.get("interval95"), dict) else estimate
+    return interval.get("open_below") is True or interval.get("open_above") is True
+
+
+def without_values(parameters):
+    """Free parameters (a list, or a dict by name) without their values."""
+    strip = lambda p: {f: x for f, x in p.items() if f != "value"} if isinstance(p, dict) else p
+    if isinstance(parameters, list):
+        return [strip(p) for p in parameters]
+    return {k: strip(p) for k, p in parameters.items()}
 
 
 def determined(summary):
-    """The summary without what a fit with an unidentified parameter does not determine (see above)."""
-    if not isinstance(summary, dict) or not isinstance(summary.get("estimates"), dict):
+    """The summary without what a fit with an unidentified parameter does not determine (see above);
+    for a comparison, each hypothesis's fit so."""
+    if not isinstance(summary, dict):
         return summary
-    if not any(not_identified(e) for e in summary["estimates"].values()):
+    if isinstance(summary.get("hypotheses"), dict):
+        summary = dict(summary, hypotheses={k: determined(h) for k, h in summary["hypotheses"].items()})
+    estimates, free = summary.get("estimates"), summary.get("free_parameters")
+    parameters = list(estimates.values()) if isinstance(estimates, dict) else []
+    parameters += free if isinstance(free, list) else list(free.values()) if isinstance(free, dict) else []
+    if not any(not_identified(p) for p in parameters):
         return summary
     out = {k: v for k, v in summary.items() if k not in AT_THE_ESTIMATE}
-    out["estimates"] = {k: ({f: x for f, x in e.items() if f != "value"} if k != "combination" else e)
-                        for k, e in summary["estimates"].items()}
-    if isinstance(summary.get("free_parameters"), list):
-        out["free_parameters"] = [{f: x for f, x in p.items() if f != "value"} for p in summary["free_parameters"]]
+    if isinstance(estimates, dict):
+        out["estimates"] = {k: (without_values({k: e})[k] if k != "combination" else e) for k, e in estimates.items()}
+    if isinstance(free, (list, dict)):
+        out["free_parameters"] = without_values(free)
     return out
 
 
@@ -124,7 +146,7 @@ def differences(a, b, where, strip, rtol=RTOL, tolerances=None):
     if isinstance(a, dict) and isinstance(b, dict):
         out = []
         for k in sorted(set(a) | set(b)):
-            if k in IGNORED or k.endswith("_seconds") or any(c in k for c in COUNTERS):
+            if k in IGNORED or k.endswith("_seconds") or k.endswith("_p") or any(c in k for c in COUNTERS):
                 continue
             if k not in a or k not in b:
                 out.append(f"{where}.{k}: only in the {'reference' if k in a else 'new run'}")
@@ -153,16 +175,16 @@ def main():
     if "--only" in sys.argv:
         only = sys.argv[sys.argv.index("--only") + 1].split(",")
         args.remove(sys.argv[sys.argv.index("--only") + 1])
-    if len(args) != 4:
+    if len(args) != 3:
         sys.exit(__doc__)
-    jointcal, work, source, shared = (os.path.abspath(a) for a in args)
+    jointcal, work, source = (os.path.abspath(a) for a in args)
     references = os.path.join(source, "tests", "regression")
     os.makedirs(work, exist_ok=True)
     # Paths differ between machines: compare them with the roots replaced.
-    strip = lambda v: v.replace(work, "$WORK").replace(source, "$SOURCE").replace(shared, "$SHARED") \
+    strip = lambda v: v.replace(work, "$WORK").replace(source, "$SOURCE") \
         if isinstance(v, str) else v
     failed = []
-    for name, (argv, output) in cases(work, source, shared).items():
+    for name, (argv, output) in cases(work, source).items():
         if only and name not in only:
             continue
         run = subprocess.run([jointcal] + argv, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """Synthetic `jointcal sensitivity` results in the layout of data/README.md, one per method, for the
 report's tests: DIR/sensitivity-local.h5 (the indentation scene, with a functional output and the
 Fisher information), -oat.h5 (indentation), -morris.h5 and -sobol.h5 (Ishigami, its exact indices

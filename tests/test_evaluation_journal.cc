@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The evaluation journal: records survive an interruption (a torn last line is dropped), a journal
 // of other inputs is refused, and an FE permeability fit resumed from its journal repeats no solve
 // and ends where the uninterrupted fit ended.

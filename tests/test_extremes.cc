@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The extremes matrix: every scene and level at and beyond the edges of its meaningful range.
 // Each case either converges, its outputs finite and its accuracy checked against a reference
 // where one exists (the closed form's drained and undrained limits, the exact dilation of uniform
 // growth), or stops with a one-line message naming the cause. Never NaN, never a crash; ctest
 // bounds each case's time (tests/CMakeLists.txt). The expected outcome of every case is pinned,
-// so a change of outcome fails. Run the executable alone for the table (README).
+// so a change of outcome fails. Run the executable alone for the table (docs/testing.md).
 #include "forward/ParameterFile.h"
 #include "forward/humerus/GrownEquilibrium.h"
 #include "forward/humerus/HumerusCycle.h"
@@ -161,7 +163,7 @@ namespace
   HumerusCycleParameters real_coarse(unsigned int steps = 5)
   {
     HumerusCycleParameters p = idealised(steps);
-    p.mesh = JOINTCAL_SHARED_DATA "/humerus/humerus_mesh_17dpa_coarse.inp";
+    p.mesh = JOINTCAL_DATA "/humerus/humerus_mesh_17dpa_coarse.inp";
     return p;
   }
   GrowthParameters pressure_growth(double km = 1e-5)

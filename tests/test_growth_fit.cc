@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The growth fit: its targets (the embedded summary is the statistics of the measured limbs), its
 // two χ² objectives, the level-(a) response of short cycles of the idealised humerus (biological
 // growth is nearly a uniform dilation, so the GSK101 shape metrics hardly depend on k_b), the fit's
@@ -20,7 +22,7 @@ using namespace jointcal;
 
 namespace
 {
-  const std::string measured = JOINTCAL_SHARED_DATA "/morphometrics/humeri_morphometrics.csv";
+  const std::string measured = JOINTCAL_DATA "/morphometrics/humeri_morphometrics.csv";
 
   std::string write_file(const std::string &name, const std::string &text)
   {
@@ -95,7 +97,7 @@ TEST(GrowthTargets, EmbeddedSummaryIsTheStatisticsOfTheMeasuredLimbs)
     }
   const GrowthTargets t = embedded_growth_targets(SampleUnit::limb);
   EXPECT_EQ(t.gsk101[0].n, 12u);
-  EXPECT_NEAR(t.gsk101[0].mean, 1.019, 5e-4); // MODEL.md: GSK101 lateral area 1.02 ± 0.07 (SE)
+  EXPECT_NEAR(t.gsk101[0].mean, 1.019, 5e-4); // docs/model.md, after (M32): GSK101 lateral area 1.02 ± 0.07 (SE)
   EXPECT_NEAR(t.gsk101[0].se, 0.0728, 5e-5);
 }
 
@@ -169,8 +171,8 @@ TEST(GrowthObjective, AbsoluteAndTreatmentEffectTerms)
   EXPECT_NEAR(effect[0].se, std::sqrt(0.05), 1e-15);
 }
 
-// MODEL.md scene 1 (i): biological growth with these supports is close to a uniform dilation, which
-// leaves every size-normalised metric unchanged.
+// docs/model.md, first structural fact after (M32): biological growth with these supports is close
+// to a uniform dilation, which leaves every size-normalised metric unchanged.
 TEST_F(GrowthFitTest, BiologicalResponseIsNearlyAUniformDilation)
 {
   const GrowthResponse &r = model->response();
@@ -200,7 +202,8 @@ TEST_F(GrowthFitTest, FitRecoversTheRatesBehindSyntheticTargets)
   const GrowthFitResult r = fit_growth(*model, targets, quick_options(), nullptr);
   const GrowthEvaluation &b = r.evaluations[r.best];
   EXPECT_LT(b.chi2, 0.5);
-  // k_m is determined; k_b weakly (MODEL.md (iii)): its 95 % profile interval holds the truth.
+  // k_m is determined; k_b weakly (docs/model.md, third structural fact after (M32)): its 95 % profile
+  // interval holds the truth.
   EXPECT_NEAR(b.log10_km, std::log10(km), 0.03);
   EXPECT_LE(r.kb.lower(), std::log10(kb) + 1e-9);
   EXPECT_GE(r.kb.upper(), std::log10(kb) - 1e-9);
@@ -416,7 +419,7 @@ TEST_F(GrowthFitTest, ResumedFitRepeatsNoEvaluationAndEndsIdentically)
 TEST_F(GrowthFitTest, FailingForwardModelIsReportedWithItsMessage)
 {
   HumerusCycleParameters real = scene;
-  real.mesh = JOINTCAL_SHARED_DATA "/humerus/humerus_mesh_17dpa_coarse.inp";
+  real.mesh = JOINTCAL_DATA "/humerus/humerus_mesh_17dpa_coarse.inp";
   GrowthModelSettings level_b;
   level_b.fidelity = GrowthFidelity::equilibrium;
   const GrowthModel mismatched(model->response(), level_b, real, MaterialParameters{}, growth, solver);

@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The humerus scene on the paper's coarse 17-dpa mesh: the Abaqus reader (and its message for the
-// malformed published fine mesh), the boundary parts and supports of MODEL.md, and, as an exact
+// malformed published fine mesh), the boundary parts and supports of docs/model.md (M24), and, as an exact
 // solution, unloaded biological growth: with statically determinate supports it is stress-free, a
 // uniform dilation about the bottom face's centroid (averaged supports) or about the fixed bottom
 // vertex plus the small rigid rotation the anti-rotation vertex allows (pinned supports). Under
@@ -21,7 +23,7 @@ using namespace jointcal;
 
 namespace
 {
-  const std::string humerus = JOINTCAL_SHARED_DATA "/humerus/";
+  const std::string humerus = JOINTCAL_DATA "/humerus/";
 
   HumerusCycleParameters coarse_mesh()
   {
@@ -51,7 +53,7 @@ TEST(Humerus, ReadsTheCoarseMeshAndFindsItsParts)
   EXPECT_NEAR(centre.distance(dealii::Point<3>(0, 0, -1000)), 0.0, 1e-9); // (0, 0, −400) × 2.5
   EXPECT_GT(anti_rotation[1], 0.0);
   EXPECT_GE(std::hypot(anti_rotation[0], anti_rotation[1]), 50.0);
-  EXPECT_NE(anti_rotation[0], 0.0); // MODEL.md: no bottom vertex lies exactly on x = 0 off the axis
+  EXPECT_NE(anti_rotation[0], 0.0); // docs/model.md (M24): no bottom vertex lies exactly on x = 0 off the axis
 }
 
 TEST(Humerus, MalformedPublishedFineMeshStopsAtItsLine)
@@ -186,7 +188,7 @@ TEST(Humerus, BiologicalFieldSampledFromTheProfileGrowsAsTheProfile)
 // The cycle's load on both supports, at a coarse time step (Δt = 0.05 s, 21 steps). Pinned, the
 // patches' net lateral load goes through the bottom vertex on the axis: the stimulus ∫⟨p⟩dt at the
 // quadrature points of the cells around it is singular, several times the largest cell mean of
-// the mesh (MODEL.md: 29 against 5.4 kPa·s at Δt = 0.01 s). Averaged, the reaction is a uniform
+// the mesh (docs/model.md (M24): 29 against 5.4 kPa·s at Δt = 0.01 s). Averaged, the reaction is a uniform
 // traction on the bottom face, and no bottom-cell point exceeds that largest cell mean by much.
 // Measured: 1.37 (averaged; 4.76 against 3.47 kPa·s) and 5.4 (pinned; 28.0 against 5.21 kPa·s);
 // the bounds 1.5 and 3 lie between the two with a margin of a tenth and of a half.

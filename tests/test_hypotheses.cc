@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The comparison of growth hypotheses: its scores are the textbook formulas (values computed by
 // hand and with scipy.stats), its nested tests find the pairs and use the boundary mixture where
 // the null sits on a bound, the bootstrap's replicates are drawn with the targets' covariance, and a

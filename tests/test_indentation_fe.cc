@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The axisymmetric finite-element indentation model: agreement with the closed-form linear
 // poroelastic curve in the small-indentation limit, and the forward-difference step of the FE fit
 // against central differences.

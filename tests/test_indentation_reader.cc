@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Reading indentation curves as instruments write them (the project CSV, delimited text naming its
 // units, the TriboScan text export), the segments of a curve (approach, ramp, hold, unloading cut),
 // the contact point found from the force, and a one-line "file:line: what" message for every kind

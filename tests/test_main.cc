@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // GoogleTest entry point with deal.II's MPI/thread set-up (deal.II is an MPI build).
 #include <deal.II/base/mpi.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Constitutive laws and growth laws at single material points.
 #include "forward/BiphasicMaterial.h"
 #include "forward/BiphasicSolver.h"

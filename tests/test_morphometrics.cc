@@ -1,4 +1,6 @@
-// The shape-metric pipeline (MORPHOMETRICS.md checks): Gaussian bumps of known area and volume,
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
+// The shape-metric pipeline (docs/morphometrics.md, Checks): Gaussian bumps of known area and volume,
 // on the map and through the whole surface → map → metrics pipeline, also across the cap base and
 // the seam; filling of empty rows and columns; regions at the proximal edge never chosen; a pure
 // bullet; invariance under scaling and translation along z; the published mean surfaces giving back
@@ -30,7 +32,7 @@ namespace
       const double dx = std::remainder(X - azimuth, 2 * M_PI), dy = Y - height;
       return amplitude * std::exp(-(dx * dx + dy * dy) / (2 * sigma * sigma));
     }
-    // MORPHOMETRICS.md: the region above 0.2 (below −0.2 for A < 0).
+    // docs/morphometrics.md, Checks: the region above 0.2 (below −0.2 for A < 0).
     double area() const { return 2 * M_PI * sigma * sigma * std::log(std::abs(amplitude) / 0.2); }
     double volume() const
     {
@@ -189,11 +191,11 @@ namespace
 
   std::vector<Point<3>> mean_surface(const std::string &group)
   {
-    return read_point_cloud(JOINTCAL_SHARED_DATA "/maps/mean_surfaces.h5", "/humerus_" + group + "/Location");
+    return read_point_cloud(JOINTCAL_DATA "/maps/mean_surfaces.h5", "/humerus_" + group + "/Location");
   }
   SurfaceMap published_map(const std::string &group)
   {
-    return read_surface_map(JOINTCAL_SHARED_DATA "/maps/heatmap_means.h5", "/" + group + "_HeatmapMean");
+    return read_surface_map(JOINTCAL_DATA "/maps/heatmap_means.h5", "/" + group + "_HeatmapMean");
   }
 
   // The candidates of a side's sign whose centroid lies on it (step 9's ranges).
@@ -504,12 +506,12 @@ TEST(Morphometrics, RefittedMeanSurfacesShowTheirEpicondylesWhole)
 
 TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoLateralEpicondyle)
 {
-  // MODEL.md: the 17-dpa mesh has no lateral epicondyle. Its published surface (FE frame, turned
+  // docs/model.md, after (M32): the 17-dpa mesh has no lateral epicondyle. Its published surface (FE frame, turned
   // 180° about z) shows a medial one near −90° of 0.680 R² (0.690 with the cap top at the point
   // nearest the axis instead of the smooth fit) and, on the radius side, only slivers: 0.010 R² at
   // the cap top and 0.030 R² at 141°, no candidates (against 1.02 ± 0.07 R² in the GSK101 group at
   // 33 dpa).
-  std::vector<Point<3>> points = read_vtk_surface(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
+  std::vector<Point<3>> points = read_vtk_surface(JOINTCAL_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
   EXPECT_EQ(points.size(), 896u * 121u); // 11 × 11 per quadrilateral
   rotate_half_turn_about_z(points);
   const EpicondyleMetrics m = epicondyle_metrics(surface_map(points, {}));
@@ -527,7 +529,7 @@ TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoLateralEpicondyle
 
   // Its quadrilaterals interpolated onto the map (as `morphometrics` maps a VTK surface and the fit
   // its FE shapes) give the same features within 2 % of the binned lattice's.
-  QuadSurface surface = read_vtk_quadrilaterals(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
+  QuadSurface surface = read_vtk_quadrilaterals(JOINTCAL_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", 0.0);
   rotate_half_turn_about_z(surface.vertices);
   const EpicondyleMetrics interpolated = epicondyle_metrics(interpolated_surface_map(surface.vertices, surface.quads, 11, {}));
   std::printf("17-dpa medial epicondyle: binned %.4f R2, interpolated %.4f R2\n", medial.area,
@@ -538,8 +540,8 @@ TEST(Morphometrics, PublishedSeventeenDaySurfaceHasAMedialButNoLateralEpicondyle
 
 TEST(Morphometrics, BadMapOrPointCloudDatasetsAreOneLineMessagesNamingFileAndDataset)
 {
-  const std::string maps = JOINTCAL_SHARED_DATA "/maps/heatmap_means.h5",
-                    surfaces = JOINTCAL_SHARED_DATA "/maps/mean_surfaces.h5";
+  const std::string maps = JOINTCAL_DATA "/maps/heatmap_means.h5",
+                    surfaces = JOINTCAL_DATA "/maps/mean_surfaces.h5";
   auto message = [](const std::function<void()> &read) {
     try
       {
@@ -567,8 +569,8 @@ TEST(Morphometrics, BadMapOrPointCloudDatasetsAreOneLineMessagesNamingFileAndDat
      surfaces + ": no readable dataset '/humerus_DMSO' (a map of 209 x 152 bins)"},
     {[&] { read_point_cloud(maps, "/DMSO_HeatmapMean"); },
      maps + ": dataset '/DMSO_HeatmapMean' is 209 x 152, a point cloud is (points) x 3"},
-    {[&] { read_surface_map(JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", "/x"); },
-     JOINTCAL_SHARED_DATA "/humerus/humerus_surface_17dpa_coarse.vtk: no readable dataset '/x' (a map of 209 x 152 bins)"},
+    {[&] { read_surface_map(JOINTCAL_DATA "/humerus/humerus_surface_17dpa_coarse.vtk", "/x"); },
+     JOINTCAL_DATA "/humerus/humerus_surface_17dpa_coarse.vtk: no readable dataset '/x' (a map of 209 x 152 bins)"},
   };
   for (const auto &c : cases)
     EXPECT_EQ(message(c.read), c.expected);

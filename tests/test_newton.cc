@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Modified Newton (factorisation reuse) must converge to the same solution as full Newton, with
 // fewer factorisations, on a problem where the Jacobian really changes (finite-strain consolidation).
 #include "forward/AndersonMixing.h"

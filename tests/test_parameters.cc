@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Bad parameters are rejected with one line naming the parameter, file and line.
 #include "forward/GrowthParameters.h"
 #include "forward/MaterialParameters.h"
@@ -176,7 +178,7 @@ TEST(Parameters, ShippedPaperConfigurationParses)
   EXPECT_EQ(g.law, GrowthLawKind::pressure);
   HumerusLoading l;
   l.parse(prm);
-  const HumerusLoading scene; // MODEL.md scene 1
+  const HumerusLoading scene; // docs/model.md (M25)–(M28)
   for (const auto &p : load_parameters())
     EXPECT_EQ(p.of(l), p.of(scene)) << p.name;
 }

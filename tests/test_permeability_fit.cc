@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The Ceres permeability fit with the closed-form model on curves made at known parameters:
 // recovery inside the interval, honest coverage of the interval over noise draws, the weak
 // identification of K0 at the paper's parameters, the rank deficiency of peak-normalised curves,
@@ -84,7 +86,7 @@ TEST(PermeabilityFit, SaysHowWeaklyThePaperParametersIdentifyK0)
 {
   const MaterialParameters paper;
   const PermeabilityFitResult r = fit_permeability({closed_form_curve(paper, 3)}, start_from(paper, 3e-3), {});
-  EXPECT_LT(r.curves[0].hold_relaxation, 0.002); // MODEL.md: under 0.1 % (plus noise)
+  EXPECT_LT(r.curves[0].hold_relaxation, 0.002); // docs/model.md, Parameters and units: under 0.1 % (plus noise)
   const ParameterEstimate &k = estimate(r, "K0");
   EXPECT_NE(k.interval, "covariance");
   EXPECT_GT(std::log10(k.upper / k.lower), 3.0);

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The sensitivity methods against exact indices (Ishigami, Sobol' g), a known Morris ranking, the
 // closed-form indentation's drained and undrained limits, and the growth fit's own objective;
 // the parameter-range file's messages; the pool's journal; the result tree's HDF5 mapping.

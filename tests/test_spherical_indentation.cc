@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The closed-form ramp-hold indentation force: its quadrature, and its drained, undrained and
-// step-loading limits (MODEL.md scene 2).
+// step-loading limits (docs/model.md (M33)–(M35), Scene: indentation stress relaxation).
 #include "forward/indentation/SphericalIndentation.h"
 
 #include <array>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Group statistics of the measured morphometrics: the paper's Figure 3a p-values (one-way ANOVA,
 // each limb a sample), the per-animal analysis, Shapiro–Wilk and Kruskal–Wallis against an
 // independent implementation (scipy.stats 1.10.1: shapiro, kruskal, f_oneway on the same data), and
@@ -13,7 +15,7 @@ using namespace jointcal;
 
 namespace
 {
-  const std::string measured = JOINTCAL_SHARED_DATA "/morphometrics/humeri_morphometrics.csv";
+  const std::string measured = JOINTCAL_DATA "/morphometrics/humeri_morphometrics.csv";
 
   std::string message_of(const std::string &text)
   {

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The hand-derived Jacobian against central finite differences of the residual, at a state with
 // finite strain, pore pressure, pressure gradients and growth (ϑ ≠ 1), for both volume conventions,
 // in 3-D and in the axisymmetric (r, z) formulation with its hoop terms.

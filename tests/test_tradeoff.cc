@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The indentation speed/accuracy study on a small indentation (0.5 µm, a/R = 0.14, 20 s hold) on
 // a small sample: levels order by cost, the finer FE level is the closer one, and the closed form
 // agrees in this small-strain limit.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Every verification scene against its exact solution, at the tolerance its discretisation meets.
 #include "forward/verification/Verification.h"
 
@@ -35,8 +37,9 @@ TEST(Verification, MandelShowsThePressureOvershoot)
   EXPECT_NEAR(1.0 - r.check("overshoot present: 1 - peak/p0 (must be < 0)").error, 1.099, 0.012);
 }
 
-// Observed orders on coarse levels (MODEL.md: Q1 pressure O(h²) in L², backward Euler O(Δt)): the
-// error of two levels, one halving apart, with the other discretisation fine enough not to mask it.
+// Observed orders on coarse levels (docs/model.md, Exact solutions and convergence orders: Q1 pressure
+// O(h²) in L², backward Euler O(Δt)): the error of two levels, one halving apart, with the other
+// discretisation fine enough not to mask it.
 namespace
 {
   double observed_order(const std::string &scene, const std::string &quantity, VerificationOptions coarse,

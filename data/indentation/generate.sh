@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # Regenerates the bundled indentation curves with the project's axisymmetric FE model at known
 # parameters, on a finer mesh (1 µm contact elements, penalty 100) and a smaller first time step
 # (0.25 s) than the fit's defaults (2 µm, 30, 0.5 s), so that generator and fit differ.

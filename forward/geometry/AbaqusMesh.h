@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Reader of Abaqus .inp hexahedral meshes (*NODE and *ELEMENT, TYPE=C3D8 sections; other
 // keywords skipped), strict about the lines it reads: a malformed node or element line stops

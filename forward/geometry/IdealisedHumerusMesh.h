@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // An idealised humerus: a cylindrical shaft of radius R along z from z = −L to 0, capped by a
 // rounded head above z = 0 (µm). 20 hexahedra per cross-section, `layers` layers along z of which

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "forward/humerus/GrownEquilibrium.h"
 
 #include "forward/ParameterFile.h"
@@ -31,7 +33,7 @@ namespace jointcal
       HumerusCycleScene cycle_;
     };
 
-    constexpr double drained_step_s = 1e7; // ≫ the drainage time L²/c ≈ 530 s (MODEL.md)
+    constexpr double drained_step_s = 1e7; // ≫ the drainage time L²/c ≈ 535 s (docs/model.md (M9))
     constexpr double smallest_fraction = 1.0 / 64; // a shape beyond this is reported, not chased further
   } // namespace
 

@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Fidelity level (b) of the humerus growth (DESIGN.md): the shape after S cycles as one nonlinear
+// Fidelity level (b) of the humerus growth (docs/design.md, Fidelity levels): the shape after S cycles as one nonlinear
 // equilibrium. The growth stretch ϑ = 1 + S·Δϑ(X), with Δϑ the per-cycle increment of one cycle
 // (GrowthResponse), is imposed without load in the drained steady state (no pore pressure is left
 // after S cycles of far more than the drainage time); the incompatibility of a non-uniform ϑ leaves

@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Fidelity level (c) of the humerus growth (DESIGN.md): the horizon of S cycles in E epochs. Each
+// Fidelity level (c) of the humerus growth (docs/design.md, Fidelity levels): the horizon of S cycles in E epochs. Each
 // epoch runs the cycle at (k_b, k_m) and at (0, 0) on the current shape and moves the mesh by
 // (S/E)·(u(k_b, k_m) − u(0, 0)) at every vertex, so the stimulus of the next epoch is that of the
 // grown shape (the residual stress of the grown shape is not carried over, as in level (a)).

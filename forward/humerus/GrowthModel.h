@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The forward model of the growth fit: (k_b, k_m) → the predicted shapes of both groups after a
 // horizon of S cycles (control ← (k_b, k_m), GSK101 ← (k_b, α k_m), α the treated group's
 // mechanosensitivity of the growth parameters, 0 in the paper) at a fidelity level → their
 // epicondyle metrics through the same surface → map → metrics pipeline as the measured limbs
-// (MORPHOMETRICS.md, FE frame turned 180° about z).
+// (docs/morphometrics.md, Frame: FE frame turned 180° about z).
 
 #include "forward/humerus/GrowthResponse.h"
 #include "forward/humerus/GrowthEpochs.h"
@@ -23,7 +25,7 @@
 
 namespace jointcal
 {
-  // The growth levels (DESIGN.md): (a) the response cycles extrapolated linearly, (b) one grown
+  // The growth levels (docs/design.md, Fidelity levels): (a) the response cycles extrapolated linearly, (b) one grown
   // equilibrium, (c) epochs of cycles on the grown shape.
   enum class GrowthFidelity
   {
@@ -44,7 +46,7 @@ namespace jointcal
     GrowthFidelity fidelity = GrowthFidelity::extrapolated;
     double horizon_cycles = 3600;          // S: the paper's "one hour" of 1-s cycles
     unsigned int epochs = 4;               // E of level (c)
-    unsigned int lattice = 11;             // samples per quadrilateral edge (MORPHOMETRICS.md step 1)
+    unsigned int lattice = 11;             // samples per quadrilateral edge (docs/morphometrics.md step 1)
     SurfaceMapOptions map = fit_map();     // trim 0.02 of the z-extent, as for the published FE surfaces
 
     static SurfaceMapOptions fit_map()

@@ -1,10 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Fidelity level (a) of the humerus growth (DESIGN.md): the paper's linear extrapolation of one
+// Fidelity level (a) of the humerus growth (docs/design.md, Fidelity levels): the paper's linear extrapolation of one
 // cycle's growth displacement. Three cycles at reference rates, (0, 0), (k_b, 0) and (0, k_m), give
 // the end-of-cycle growth displacement per unit k_b and per unit k_m; u(k_b, k_m) − u(0, 0) is their
-// superposition (measured additive to 2e-5 and linear in k_m to 2 % per 1e-5 1/(kPa·s), README),
-// and the shape after a horizon of S cycles is X + S·(k_b·U_b + k_m·U_m). The consolidation
-// displacement u(0, 0) does not depend on growth and is not extrapolated (MODEL.md scene 1).
+// superposition (measured additive to 2e-5 and linear in k_m to 2 % per 1e-5 1/(kPa·s),
+// BENCHMARKS.md "What one response cycle stands for"), and the shape after a horizon of S cycles is X + S·(k_b·U_b + k_m·U_m). The consolidation
+// displacement u(0, 0) does not depend on growth and is not extrapolated (docs/model.md (M30)).
 
 #include "forward/humerus/HumerusCycle.h"
 
@@ -42,7 +44,7 @@ namespace jointcal
   // S·(k_b·U_b + k_m·U_m) at every dof: the level-(a) displacement, the predictor of level (b).
   std::vector<double> extrapolated_dofs(const GrowthResponse &response, double kb, double km, double horizon_cycles);
 
-  // Per-cycle growth increment Δϑ(X) = k_b·t_active·b(χ) + k_m·∫Ξ_ref⟨Ξ/Ξ_ref⟩^γ dt per quadrature point (DESIGN.md).
+  // Per-cycle growth increment Δϑ(X) = k_b·t_active·b(χ) + k_m·∫Ξ_ref⟨Ξ/Ξ_ref⟩^γ dt per quadrature point (docs/design.md, Fidelity levels).
   std::vector<double> growth_increment(const GrowthResponse &response, double kb, double km);
 
   // The growth-active time of one cycle of the scene [s] (its steps land on its output times).

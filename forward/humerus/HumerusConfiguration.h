@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The material, growth and solver parameters of a humerus run: the embedded defaults, and a
 // parameter file on top of them.

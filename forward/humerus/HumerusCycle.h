@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // One poroelastic flexion–extension cycle of the humerus (HumerusCycleScene): the end-of-cycle
 // surface displacement, the growth field ϑ and the stimulus integral ∫⟨p⟩dt per quadrature

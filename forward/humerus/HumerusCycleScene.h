@@ -1,10 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// MODEL.md scene 1: the humerus under one flexion–extension cycle. Two contact patches (radius
+// docs/model.md, Scene: humerus flexion–extension cycle. Two contact patches (radius
 // side and ulna side) sweep along great circles of the head and press with an intensity that
 // doubles at peak flexion; statically determinate supports at the flat proximal cut let the
 // shaft grow outwards freely; drained shaft and head over an undrained bottom (or a variant).
 //
-// Supports (MODEL.md scene 1): u_z = 0 on the bottom face and, by default, the in-plane rigid
+// Supports (docs/model.md (M24)): u_z = 0 on the bottom face and, by default, the in-plane rigid
 // motions removed on average over it (`averaged`: the patches' net lateral load is a uniform
 // traction on the face). `pinned` is the earlier rule: u_x = u_y = 0 at the bottom vertex on the
 // axis and u_x = 0 at one more, which puts that load through one vertex (a singular pore pressure

@@ -1,11 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The joint loading of the humerus scene (MODEL.md scene 1): two contact patches that sweep along
+// The joint loading of the humerus scene (docs/model.md (M25)–(M28)): two contact patches that sweep along
 // great circles of the head, pressing with an intensity between q_max and q_min. Every value can be
 // set in a .prm file (section `Loading`); each has the range that anatomy allows, with its reason,
 // which bounds it as a free parameter of a fit (a forward run may go beyond it, e.g. to test the
 // solver at extreme loads).
 // Angles are in the mesh's FE frame: polar angle φ from +z (distal), azimuth θ from +x. The radius
-// side (lateral: +y of the aligned frame of MORPHOMETRICS.md, which is the FE frame turned 180°
+// side (lateral: +y of the aligned frame of docs/morphometrics.md (Frame), which is the FE frame turned 180°
 // about z) lies at θ = 180°…360°, the ulna side (medial) at θ = 0°…180°.
 
 #include <deal.II/base/parameter_handler.h>

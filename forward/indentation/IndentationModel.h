@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The finite-element indentation curve: the axisymmetric finite-strain biphasic model of
 // IndentationScene run through a ramp and hold, its force sampled at output times and

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Axisymmetric indentation of a cylindrical sample (radius W, thickness H, surface at z = 0) by a
 // rigid sphere of radius R moved down to depth d(t) (ramp, then hold): frictionless, impermeable
@@ -12,7 +14,7 @@ namespace jointcal
 {
   struct IndentationGeometry
   {
-    double sample_radius_um = 800, sample_thickness_um = 800; // ≈ 70 final contact radii (README: domain study)
+    double sample_radius_um = 800, sample_thickness_um = 800; // ≈ 70 final contact radii (BENCHMARKS.md: sample size)
     double contact_element_um = 2.0; // element size over the contact zone (1.5 × the final contact radius)
     double grading = 1.25;           // growth of the element size away from it
   };

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "forward/indentation/SphericalIndentation.h"
 
 #include <deal.II/base/quadrature_lib.h>

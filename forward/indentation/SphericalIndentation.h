@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Closed-form linear poroelastic force of a rigid sphere indenting a half-space (MODEL.md scene 2,
+// Closed-form linear poroelastic force of a rigid sphere indenting a half-space (docs/model.md (M33)–(M35),
 // Hu, Zhao, Vlassak & Suo 2010) under a displacement ramp and hold. Templated on the number type
 // so that Ceres can differentiate it automatically.
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Output files are complete or absent: each is written under a temporary name in its own
 // directory and renamed into place when done (rename is atomic within a file system), so a run

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The cell-level pieces every CSV reader of the project shares: splitting a line into trimmed
 // cells and reading a finite number with a "FILE:LINE: column 'C': ..." message when it is not one.

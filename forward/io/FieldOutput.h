@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // ParaView output of a converged state: displacement and pore pressure at the nodes; growth stretch
 // ϑ, elastic Jacobian Je, stimulus integral ∫⟨Ξ⟩dt and seepage velocity w = −k ∇ₓp as cell averages

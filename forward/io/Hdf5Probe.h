@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Probes of an HDF5 file: whether an object exists, and a double attribute read only after checking
 // that the file, the object and the attribute exist (deal.II's HDF5 classes check those only in

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Every input that changes a result, as named JSON values: the identity a journal is written
 // with and checked against on --resume. A journal of other inputs is refused with the first

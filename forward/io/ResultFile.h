@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The HDF5 result file of a forward run: the run record (RunRecord), the inputs, then one group per output time written as
 // soon as that time is reached. The file grows as FILENAME.partial (closed after each output, so

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // What every result file says about the run that wrote it, at its root: result_type (the command,
 // e.g. "fit-permeability", "forward verify"), command_line (this process's exact command line),

@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// MORPHOMETRICS.md step 9: the epicondyles and concavities of a surface map, chosen by side among
+// docs/morphometrics.md step 9: the epicondyles and concavities of a surface map, chosen by side among
 // the regions of steps 8 and 10 (MapRegions.h), by weights continuous in the map, so that a
 // feature's area and volume are continuous in the shape (a fit's objective has no jumps).
 //

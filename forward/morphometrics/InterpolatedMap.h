@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// MORPHOMETRICS.md steps 1–7 for a surface with connectivity (the FE model's shapes, a VTK surface): h on the map's
+// docs/morphometrics.md steps 1–7 for a surface with connectivity (the FE model's shapes, a VTK surface): h on the map's
 // fixed grid interpolated from the surface, not the points binned. Each quadrilateral's n × n
 // bilinear lattice (step 1) is split into triangles; each triangle, unwrapped onto the map (step
 // 6), gives every grid node it covers the linear interpolant of its vertices' h. Where sheets of

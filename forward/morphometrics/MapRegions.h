@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// MORPHOMETRICS.md steps 8 and 10: the regions of a surface map above +0.2 (epicondyles) or below
+// docs/morphometrics.md steps 8 and 10: the regions of a surface map above +0.2 (epicondyles) or below
 // −0.2 (concavities), with their area and volume in map units (R², R³).
 //
 // The map is interpolated linearly on triangles (each square of four neighbouring bins split

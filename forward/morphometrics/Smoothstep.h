@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The ramp of the shape metrics' continuous weights (SurfaceMap's frame, EpicondyleMetrics' step 9).
 

@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// MORPHOMETRICS.md steps 2–7: a humerus surface (points in the aligned frame: z proximo-distal with
+// docs/morphometrics.md steps 2–7: a humerus surface (points in the aligned frame: z proximo-distal with
 // the distal end at max z, lateral at +y) → trimmed, cylinder-fitted, capped by a hemisphere →
 // the signed normalised distance h unwrapped onto the 2-D surface map.
 //
-// Map convention (that of ../shared/data/maps/heatmap_means.h5): square bins of width
+// Map convention (that of data/maps/heatmap_means.h5): square bins of width
 // s = 2π/209; column i sits at azimuth θ_i = −π + (i + 1)s (i = 0 … 208, periodic), row j at the
 // proximo-distal coordinate Y_j = j s (j = 0 … 151; Y ≤ 3 on the shaft, 3 + elevation on the cap).
 // A point goes to the bin whose coordinates are nearest (bins centred on them).
@@ -25,7 +27,7 @@ namespace jointcal
   };
 
   // The frame of the map itself, in which Y = z on the shaft: axis z through the origin, radius 1,
-  // the cap centred at z = H. The mean surfaces of ../shared/data/maps/mean_surfaces.h5 were built
+  // the cap centred at z = H. The mean surfaces of data/maps/mean_surfaces.h5 were built
   // in it from the published maps; step 4 would put their cap centre elsewhere (z = 2.970 and
   // 2.985: h at the pole is not 0), so a given frame takes the cap centre from H, not from step 4.
   inline BulletFrame map_frame(double shaft_height) { return {1.0, 0.0, 0.0, shaft_height}; }

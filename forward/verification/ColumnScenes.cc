@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "forward/verification/ColumnScenes.h"
 
 #include "forward/Constraints.h"

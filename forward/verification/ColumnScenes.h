@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// One-dimensional consolidation problems on a laterally confined column (MODEL.md): height L along z,
+// One-dimensional consolidation problems on a laterally confined column (docs/model.md,
+// Exact solutions and convergence orders): height L along z,
 // the loaded face z = 0 drained and moving, the face z = L fixed and impermeable, lateral faces
 // confined (zero normal displacement) and impermeable.
 

@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Closed-form solutions of linear poroelasticity used to verify the solver (MODEL.md,
-// "Verification problems with exact solutions"). Lengths µm, time s, stress kPa.
+// Closed-form solutions of linear poroelasticity used to verify the solver (docs/model.md,
+// Exact solutions and convergence orders, (M36)–(M39)). Lengths µm, time s, stress kPa.
 
 #include <vector>
 

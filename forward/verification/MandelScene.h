@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Mandel's problem in plane strain, one quarter by symmetry: 0 ≤ x ≤ a (x = a drained and free),
 // 0 ≤ z ≤ b, one element thick in y with u_y = 0 on both faces. A rigid impermeable platen on

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Unconfined compression of a disc (Armstrong, Lai & Mow 1984), axisymmetric: radius a, height h
 // between frictionless impermeable platens, the top platen moved down by ε h over t_ramp and held.

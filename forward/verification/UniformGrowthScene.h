@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// Uniform growth of a cube of side 1 µm (MODEL.md, growth checks). Free: symmetry rollers on three
+// Uniform growth of a cube of side 1 µm (docs/model.md (M41)–(M42)). Free: symmetry rollers on three
 // faces, everything else free and drained, so F = ϑI exactly. Confined: zero normal displacement
 // on all faces, drained on top, so F = I, Je = ϑ⁻³ and the stress is hydrostatic. Growth is
 // active after the first step for growth_steps steps; growth-free steps follow, over which

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The verification scenes with exact solutions: each run returns its errors, each with the
 // tolerance that its default discretisation must meet (used by tests, the CLI and the benchmark).

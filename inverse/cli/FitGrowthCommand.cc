@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "inverse/cli/FitGrowthCommand.h"
 
 #include "forward/ParameterFile.h"
@@ -85,7 +87,7 @@ namespace jointcal
   {
     CLI::App *cmd = &command;
     FitGrowthSettings *s = &settings;
-    cmd->add_option("--targets", s->targets, "per-limb morphometrics CSV (e.g. ../shared/data/morphometrics/"
+    cmd->add_option("--targets", s->targets, "per-limb morphometrics CSV (e.g. data/morphometrics/"
                                              "humeri_morphometrics.csv) or a group summary CSV (default: the embedded "
                                              "configs/growth-targets.csv)")->check(CLI::ExistingFile);
     add_choice(*cmd, "--se-unit", s->se_unit, sample_units(), "sampling unit of the standard errors: limb (default) | animal");
@@ -138,8 +140,8 @@ namespace jointcal
                                                  "group means of the epicondyle metrics");
     add_growth_fit_options(*cmd, *s);
     cmd->add_option("--free", s->free, "free parameters: k_b,k_m (the default), then alpha (k_m(GSK101)/k_m in "
-                                       "[0, 1]) and any load parameters, e.g. k_b,k_m,alpha,radius_azimuth (README: "
-                                       "section Loading)")->delimiter(',');
+                                       "[0, 1]) and any load parameters, e.g. k_b,k_m,alpha,radius_azimuth "
+                                       "(docs/guide.md: Parameter files, Loading)")->delimiter(',');
     cmd->add_option("--output", s->output, "HDF5 result (default growth-fit.h5; the journal is OUTPUT.journal)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure: chi2 map, profiles, metrics, maps (PNG; empty: none)");

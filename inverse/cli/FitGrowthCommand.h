@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // `jointcal fit-growth`: the NLopt fit of (k_b, k_m[, α] and load parameters) to the control and GSK101 group means of the
 // epicondyle metrics (GrowthFit), with its report, HDF5 result, JSON summary and figure.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "inverse/cli/ForwardHumerusCommand.h"
 #include "forward/humerus/HumerusConfiguration.h"
 #include "inverse/cli/HumerusSceneOptions.h"
@@ -145,7 +147,8 @@ namespace jointcal
   void add_forward_humerus_command(CLI::App &forward, int &status)
   {
     auto s = std::make_shared<ForwardHumerusSettings>();
-    auto *cmd = forward.add_subcommand("humerus", "one flexion-extension growth cycle of the humerus (MODEL.md scene 1)");
+    auto *cmd = forward.add_subcommand("humerus", "one flexion-extension growth cycle of the humerus (docs/model.md, "
+                                                  "Scene: humerus flexion-extension cycle)");
     add_humerus_scene_options(*cmd, s->scene);
     cmd->add_option("--config", s->config, "parameter file (.prm): material, growth, time stepping, Newton")
       ->check(CLI::ExistingFile);

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // `jointcal forward indentation`: one ramp-hold indentation curve at given parameters, sampled
 // like an instrument (approach, unloading, noise, baseline drift, depth offset) and written as the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "inverse/cli/HumerusSceneOptions.h"
 #include "inverse/cli/OptionChecks.h"
 
@@ -6,7 +8,7 @@ namespace jointcal
   void add_humerus_scene_options(CLI::App &cmd, HumerusCycleParameters &scene)
   {
     cmd.add_option("--mesh", scene.mesh, "Abaqus .inp mesh in um (default: the idealised humerus), e.g. "
-                                         "../shared/data/humerus/humerus_mesh_17dpa_coarse.inp")
+                                         "data/humerus/humerus_mesh_17dpa_coarse.inp")
       ->check(CLI::ExistingFile);
     cmd.add_option("--grid-scale", scene.grid_scale, "mesh coordinates x this (default 2.5)")->check(checks::positive());
     add_choice(cmd, "--drainage", scene.drainage, humerus_drainages(),

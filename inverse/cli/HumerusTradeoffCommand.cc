@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The `tradeoff humerus` command: the study of inverse/tradeoff/HumerusTradeoff at a fit's estimate
 // or given rates, with its result file, summary and figure.
 #include "inverse/cli/HumerusTradeoffCommand.h"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "inverse/cli/MorphometricsCommand.h"
 
 #include "forward/ParameterFile.h"
@@ -240,7 +242,7 @@ namespace jointcal
   {
     auto s = std::make_shared<MorphometricsSettings>();
     auto *cmd = app.add_subcommand("morphometrics", "2-D surface map and epicondyle metrics of a humerus surface "
-                                                    "(MORPHOMETRICS.md)");
+                                                    "(docs/morphometrics.md)");
     cmd->add_option("SURFACE", s->surface, "legacy-VTK quadrilateral surface (e.g. the output of forward humerus "
                                            "--surface-vtk), or an HDF5 file with --dataset or --map")
       ->required()->check(CLI::ExistingFile);

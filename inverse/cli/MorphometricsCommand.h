@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // `jointcal morphometrics SURFACE`: the 2-D surface map and the epicondyle metrics of a surface
-// (MORPHOMETRICS.md), or the metrics of an existing map (`--map`), with the map in HDF5, a figure
+// (docs/morphometrics.md), or the metrics of an existing map (`--map`), with the map in HDF5, a figure
 // and a JSON summary.
 
 #include "forward/Words.h"
@@ -14,7 +16,7 @@
 
 namespace jointcal
 {
-  // The frame a surface is given in (MORPHOMETRICS.md step 1).
+  // The frame a surface is given in (docs/morphometrics.md, Frame).
   enum class SurfaceFrame
   {
     aligned, // z distal up, lateral +y

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Checks of numeric command-line options, applied where an option is declared: every number must
 // be finite and in its range, or the command is refused with a message naming the option

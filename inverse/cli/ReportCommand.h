@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // `jointcal report RESULT.h5 [-o F.html]`: the self-contained HTML page of any result file, drawn
 // from the file alone by reports/html_report.py; and the index page of several results with each

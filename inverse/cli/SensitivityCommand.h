@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // `jointcal sensitivity SCENE`: local elasticities with the Fisher information, one-at-a-time
 // sweeps, Morris screening or Sobol' indices of a scene's observables over parameter ranges.

@@ -1,7 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The sensitivity part of `jointcal demo`: Sobol' indices of the closed-form indentation over its
-// default ranges, and the local elasticities with the Fisher information of the humerus growth at
-// level (a) on the idealised humerus; each with its result, summary and HTML report.
+// default ranges, with its result, summary and HTML report.
 
 #include <string>
 #include <vector>

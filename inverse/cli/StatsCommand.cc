@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "inverse/cli/StatsCommand.h"
 
 #include "forward/ParameterFile.h"
@@ -121,7 +123,7 @@ namespace jointcal
     auto *cmd = app.add_subcommand("stats", "group statistics of measured morphometrics: mean, SD, SE, Shapiro-Wilk, "
                                             "one-way ANOVA, Kruskal-Wallis, per limb and per animal");
     cmd->add_option("CSV", s->csv, "per-limb table: group, animal, side, metric columns "
-                                   "(../shared/data/morphometrics/humeri_morphometrics.csv)")
+                                   "(data/morphometrics/humeri_morphometrics.csv)")
       ->required()->check(CLI::ExistingFile);
     add_choice(*cmd, "--unit", s->units, reported_units(), "limb | animal | both (default both)");
     cmd->add_option("--summary", s->summary, "JSON summary file");

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "inverse/cli/TradeoffCommand.h"
 
 #include "forward/ParameterFile.h"

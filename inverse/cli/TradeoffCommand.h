@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // `jointcal tradeoff SCENE`: the speed/accuracy study of a scene's fidelity levels, as a table, an
 // HDF5 result, a JSON summary and a figure.

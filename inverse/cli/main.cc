@@ -1,4 +1,6 @@
-// The jointcal command line: one executable, one subcommand per task (DESIGN.md).
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
+// The jointcal command line: one executable, one subcommand per task (docs/design.md, Command line).
 #include "forward/ParameterFile.h"
 #include "forward/verification/Verification.h"
 #include "inverse/cli/HumerusDemo.h"
@@ -70,16 +72,18 @@ namespace
   void add_demo_command(CLI::App &app, int &status)
   {
     auto directory = std::make_shared<std::string>("jointcal-demo");
-    auto *demo = app.add_subcommand("demo", "the main job on the embedded defaults: every verification scene "
-                                            "against its exact solution, an indentation curve fitted by Ceres, a "
-                                            "humerus growth cycle and shape metrics");
+    auto *demo = app.add_subcommand("demo", "the main job on the bundled data: every verification scene against "
+                                            "its exact solution, an instrument export fitted by Ceres, the growth "
+                                            "fit on the real coarse humerus against the measured means, a "
+                                            "comparison of two growth hypotheses, a sensitivity analysis, and "
+                                            "their reports");
     demo->add_option("--output", *directory, "directory of the demo's files (default jointcal-demo)");
     demo->callback([directory, &status]() {
       const std::string &d = *directory;
       status = run_verifications(verification_names(), VerificationOptions());
       status = std::max(status, run_indentation_demo(d));
-      status = std::max(status, run_humerus_demo(d));
-      std::vector<std::string> results = {d + "/gel-export.h5", d + "/permeability-fit.h5", d + "/growth-fit.h5"};
+      std::vector<std::string> results = {d + "/gel-export.h5", d + "/permeability-fit.h5"};
+      status = std::max(status, run_humerus_demo(d, results));
       status = std::max(status, run_sensitivity_demo(d, results));
       if (write_report_index(d + "/index.html", results) != 0)
         status = std::max(status, 1);
@@ -145,7 +149,8 @@ int main(int argc, char **argv)
         {
           if (mpi_rank() == 0)
             std::cerr << "jointcal " << (argc < 2 ? "" : argv[1])
-                      << ": runs on one rank; under mpirun only `sensitivity`, `fit-growth` and `tradeoff` spread their evaluations\n";
+                      << ": runs on one rank; under mpirun only `sensitivity`, `fit-growth`, `compare` and `tradeoff` spread "
+                         "their evaluations\n";
           return 2;
         }
       if (mpi_rank() != 0)

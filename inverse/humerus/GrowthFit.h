@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The NLopt fit of the growth rates (k_b, k_m) in log space (DESIGN.md), and optionally of the
+// The NLopt fit of the growth rates (k_b, k_m) in log space (docs/design.md, Command line), and optionally of the
 // treated group's mechanosensitivity α ∈ [0, 1] (k_m(GSK101) = α k_m): a global stage (DIRECT-L)
 // over the bounds, then BOBYQA from its best point; then the χ² map over (k_b, k_m) (at the best α)
-// and the profile of χ² along each parameter, which show what the data determine (MODEL.md scene 1: the floor of
-// the absolute objective, the weakly identified k_b, the combination S·k_m/(1 + S·k_b·t_active)).
+// and the profile of χ² along each parameter, which show what the data determine (docs/model.md (M31)–(M32): the
+// floor of the absolute objective, the weakly identified k_b, the combination S·k_m/(1 + S·k_b·t_active)).
 // Every evaluation goes through the journal, so a resumed fit repeats none.
 
 #include "inverse/EvaluationJournal.h"
@@ -92,7 +94,7 @@ namespace jointcal
   // GrowthFitOptions::starts takes them.
   std::vector<double> search_point(const GrowthEvaluation &e, bool free_alpha);
 
-  // S·k_m/(1 + S·k_b·t_active): the control shape depends mainly on this (MODEL.md scene 1).
+  // S·k_m/(1 + S·k_b·t_active): the control shape depends mainly on this (docs/model.md (M32)).
   double growth_combination(const GrowthModel &model, double kb, double km);
 
   // key: fields added to every evaluation's journal key besides (log10 k_b, log10 k_m), e.g. the

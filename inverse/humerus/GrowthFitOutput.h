@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The growth fit's outputs: the printed report, the HDF5 result (inputs, cycles, every
 // evaluation, estimates with the χ² breakdown, the χ² map, the profiles, the predicted maps and,

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // One growth fit from its request to its result: the configuration resolved (the embedded
 // defaults, then each parameter file on top of the previous, then a fitted permeability), its

@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The growth fit's χ² (DESIGN.md, MODEL.md scene 1), over the four epicondyle metrics:
+// The growth fit's χ² (docs/design.md, Fidelity levels; docs/model.md (M31)), over the four epicondyle metrics:
 //   absolute:          Σ over both groups of ((predicted − mean)/SE)²            (8 terms)
 //   treatment effect:  Σ of ((Δpredicted − Δmean)/√(SE_c² + SE_g²))², Δ = control − GSK101 (4 terms)
 // The second removes the baseline mismatch of the 17-dpa mesh (it has no lateral epicondyle).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // What the growth fit aims at: the means and standard errors of the four epicondyle metrics of the
 // control and GSK101 groups, from a per-limb morphometrics table (summarised as `jointcal stats`

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The comparison of growth hypotheses fitted to the same observations (`jointcal compare`): each
 // scored by its least χ² (known variances, so −2 ln L = χ² + const), penalised for its free

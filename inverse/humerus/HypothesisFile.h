@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A list of growth hypotheses for `jointcal compare`, one per line, in three columns separated by
 // blanks, then optional settings:

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The fit of the joint loading besides the growth rates: `fit-growth --free k_b,k_m,NAME,...` with
 // load parameters (forward/humerus/HumerusLoading.h) among the names. A loading is scored by the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The outputs of a fit with free load parameters (LoadFit.h), beside the growth fit's own at the
 // fitted loading: the printed comparison of the configured and the fitted loading, the HDF5 group

@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The measured group-mean surface maps (../shared/data/maps/heatmap_means.h5: DMSO_HeatmapMean and
+// The measured group-mean surface maps (data/maps/heatmap_means.h5: DMSO_HeatmapMean and
 // GSK_HeatmapMean, 209 × 152) and the misfit of predicted maps to them: the RMS of predicted −
-// measured over the bins both have, optionally only distal of a height Y (MORPHOMETRICS.md step 6:
+// measured over the bins both have, optionally only distal of a height Y (docs/morphometrics.md step 6:
 // Y = 3 R is the cap base).
 
 #include <utility>

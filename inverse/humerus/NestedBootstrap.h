@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The parametric bootstrap of a nested test whose added parameter sits on its bound under the null
 // (α = 0: the paper's GSK101 group has no mechanosensitivity), where the mixture ½χ²₀ + ½χ²₁ of

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The three poroelastic cycles behind the growth response (forward/humerus/GrowthResponse.h):
 // no growth, biological growth only (k_b) and mechanical growth only (k_m), at reference rates.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Ceres residual of one sample of a curve with the closed-form spherical-indentation model, with
 // its analytic Jacobian: parameters log10 K0 [µm²], log10 μ [kPa], log10 λ [kPa] and the curve's

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The contact point of a sphere-indentation curve, found from the force (the depth signal's own
 // zero is where the instrument put it, often far from contact):

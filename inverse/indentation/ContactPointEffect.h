@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // How far a permeability fit's estimates move with a curve's detected contact point and baseline:
 // their 95 % uncertainties and correlation (the Hertzian onset fit, ContactPoint.h) carried through

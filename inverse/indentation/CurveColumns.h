@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The columns of an indentation curve named in a header row: which quantity a header cell names
 // (time, depth or force, with the instruments' synonyms) and the factor from its unit to the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Per-curve metadata from a JSON sidecar (data/README.md): top-level keys apply to every curve,
 // entries of "curves": {"NAME": {...}} to one. Keys: indenter_radius_um, sample_thickness_um,

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // One residual of an indentation curve, model − data at a data time, in units of the measured
 // peak force. Peak-normalised (default): s·m(t)/m(t_peak) − d/d_peak, with a per-curve factor s

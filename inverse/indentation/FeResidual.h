@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Ceres residual of one sample of a curve with the axisymmetric finite-element model. The FE
 // solve of a curve at a parameter vector is cached, so that no vector is solved twice (all the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A measured indentation force-relaxation curve in internal units (s, µm, nN), its metadata, and
 // its preparation for the fit: the segments of the depth signal (approach, loading ramp, hold,

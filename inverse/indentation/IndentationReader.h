@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Reading indentation curves from text (data/README.md), converted to s, µm and nN:
 // - the project CSV: a header row time_<unit>, depth_<unit>, force_<unit> and an optional `curve`

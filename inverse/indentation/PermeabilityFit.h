@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The Ceres fit of the permeability K0 (and on request μ, λ) to indentation force-relaxation
 // curves, with its uncertainty: covariance intervals, the profile of the objective over log10 K0,

@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // What a permeability fit leaves behind: the printed report, the HDF5 result (inputs, iterations,
-// estimates, curves, profile) and the JSON summary (DESIGN.md).
+// estimates, curves, profile) and the JSON summary (docs/design.md, Files).
 
 #include "forward/io/RunRecord.h"
 #include "inverse/indentation/PermeabilityFit.h"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The least-squares problem of the permeability fit: one Ceres residual block per fitted sample
 // (so that a robust loss acts on each residual), over log10 K0, log10 μ, log10 λ and one peak

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Sampled indentation curves made from a model at known parameters, as an instrument records them:
 // an approach (the depth may start below zero), the ramp, the hold and an unloading, with Gaussian

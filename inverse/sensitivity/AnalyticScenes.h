@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Analytic test functions with exact variance-based indices, to verify the estimators:
 //   Ishigami:  y = sin x1 + a sin² x2 + b x3⁴ sin x1,  x_i ~ U(−π, π)  (a = 7, b = 0.1)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The humerus scene of the sensitivity analysis: the growth model of the fit (GrowthModel.h) at
 // level (a) extrapolated or (b) equilibrium. Parameters: the rates k_b, k_m and the horizon S,

@@ -1,8 +1,10 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The indentation scene of the sensitivity analysis: a spherical indenter pushed to a depth over a
 // ramp and held (the bundled instrument export's test: R = 239 µm, 4.4 µm in 20 s, 60 s hold, the
 // gel of configs/gel.prm with K0 = 1e-2 µm²), at the closed-form level (linear poroelastic
-// half-space, MODEL.md scene 2) or the finite-element level (the axisymmetric finite-strain
+// half-space, docs/model.md (M33)–(M35)) or the finite-element level (the axisymmetric finite-strain
 // biphasic model, IndentationModel.h).
 // Observables: the peak force [nN]; the fraction relaxed by the end of the hold, 1 − F_end/F_peak;
 // the time from the peak to half of that relaxation, F(t½) = (F_peak + F_end)/2 [s]; and the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // What every sensitivity method reports: an index with its 95 % interval, per parameter, for each
 // observable the analysis reports. A reported observable is a set of model output columns: one for

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Morris elementary-effects screening (Morris 1991; μ* of Campolongo et al. 2007): R trajectories
 // on a grid of L levels of the unit cube, each moving one parameter at a time by ±Δ, Δ = L/(2(L − 1)),

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // One-at-a-time sweeps: each parameter in turn at K evenly spaced points of its range (on its
 // scale), the others at their nominal values; K p evaluations. Reported per parameter: the swing,

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The ranges a sensitivity analysis explores: for each varied parameter its nominal value, its
 // lower and upper bounds and whether it is sampled on a linear or a logarithmic scale, with a

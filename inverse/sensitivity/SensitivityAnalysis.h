@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A sensitivity analysis end to end: the method's design over the parameter ranges, its
 // evaluations through the pool (journaled, spread over MPI ranks), and its indices, written into

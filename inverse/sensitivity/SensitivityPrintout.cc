@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // The printout of a sensitivity result tree (SensitivityAnalysis.h): per observable a table of the
 // method's indices with their 95 % intervals, the ranking, the Fisher summary and the warnings.
 #include "inverse/sensitivity/SensitivityAnalysis.h"

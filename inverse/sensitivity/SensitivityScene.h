@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A model as the sensitivity analysis sees it: named parameters (each with a default, so that a
 // range file varies only some of them), named scalar observables with units, optionally one

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Variance-based indices from a Saltelli design (Saltelli et al. 2010): two N × p matrices A and B
 // from a 2p-dimensional Sobol' low-discrepancy sequence, and for each parameter i the matrix AB_i

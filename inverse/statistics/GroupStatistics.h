@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Per metric of a morphometrics table: each group's mean, SD, SE and Shapiro–Wilk normality, and
 // the tests of a group difference (one-way ANOVA, Kruskal–Wallis).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Classical tests of group differences and of normality, for the measured morphometrics:
 // Shapiro–Wilk (Royston's 1995 approximation, n = 3 … 5000), one-way ANOVA and Kruskal–Wallis

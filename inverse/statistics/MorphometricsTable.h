@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The per-limb morphometrics table (../shared/data/morphometrics/humeri_morphometrics.csv layout):
+// The per-limb morphometrics table (data/morphometrics/humeri_morphometrics.csv layout):
 // columns group, animal, side, then numeric metric columns; other text columns (mat_key) are
 // carried along unread. Animal ids are unique within a group only.
 

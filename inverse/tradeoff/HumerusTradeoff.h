@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The speed/accuracy study of the humerus growth levels (DESIGN.md): at one (k_b, k_m) — a fit's
+// The speed/accuracy study of the humerus growth levels (docs/design.md, Fidelity levels): at one (k_b, k_m) — a fit's
 // estimate or given rates — the shape metrics of both groups at level (a) extrapolated, (b) grown
 // equilibrium and (c) growth epochs, each level's cost, and its differences from the most
 // faithful level computed, absolute and in units of the measured standard errors.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The speed/accuracy study of the indentation scene: one ramp-hold curve computed at every
 // fidelity level (the closed form and FE discretisations from coarse to a reference finer than

@@ -1,4 +1,6 @@
-# Benchmarks: built with the project, run by hand (see the README), never by ctest.
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
+# Benchmarks: built with the project, run by hand (docs/testing.md, Benchmarks; BENCHMARKS.md), never by ctest.
 add_executable(jointcal_bench_newton bench_newton.cc)
 jointcal_target(jointcal_bench_newton)
 target_link_libraries(jointcal_bench_newton jointcal_forward)

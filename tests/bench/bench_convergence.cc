@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): observed convergence orders of the Terzaghi and ramp-hold verification
 // scenes under mesh refinement (at a small time step) and time-step refinement (on a fine mesh).
-// Expected (MODEL.md): Q1 pressure O(h²) in L², backward Euler O(Δt).
+// Expected (docs/model.md, Exact solutions and convergence orders): Q1 pressure O(h²) in L², backward Euler O(Δt).
 // Usage: jointcal_bench_convergence [terzaghi|mow]   (default: both)
 #include "forward/verification/Verification.h"
 

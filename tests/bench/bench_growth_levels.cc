@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): the humerus growth levels on a mesh (default: the idealised humerus).
 //   1. the three response cycles of levels (a) and (b) (one cycle each: time, Newton, factorisations);
 //   2. one grown-equilibrium solve (level b) at (k_b, k_m): increments, Newton, time;

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): UMFPACK (forward/DirectSolver, as the solver uses it) against MUMPS
 // through deal.II's PETSc wrappers, on the Jacobian of the humerus cycle at peak load: the first
 // factorisation (with the symbolic analysis), a numeric refactorisation, and one solve, with the

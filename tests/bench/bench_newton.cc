@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): cost of a Newton iteration on a humerus-sized problem (Q2–Q1 on 512
 // hexahedra) split into assembly, factorisation and solve, and a 101-step flexion–extension-like
 // cycle with full Newton against modified Newton (factorisation reuse).
@@ -19,7 +21,7 @@ using namespace dealii;
 
 namespace
 {
-  // The idealised humerus under one sweeping contact patch (radius side of MODEL.md scene 1):
+  // The idealised humerus under one sweeping contact patch (radius side of docs/model.md (M25)–(M28)):
   // bottom fixed and undrained, shaft and head drained; Δt = 0.01 s, 100 loading steps + 1 unloading.
   class CycleScene : public Scene<3>
   {

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): time per permeability fit and the fitted K0, per model and data set.
 // First table: curves made with the closed-form model at 48 quadrature points (the fit uses 24),
 // 10 Hz, 0.2 % force noise, R = 25 µm, 100 nm/s to 5 µm, 180 s hold.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): the two maps of one surface with connectivity, measured in one run: the
 // lattice points binned (SurfaceMap, as the FE shapes were mapped before) against the lattice
 // triangles interpolated onto the map's grid (InterpolatedMap), each followed by the shape metrics;

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 """Difference of two `forward humerus` results (benchmark helper, not a test).
 
 Usage: compare_cycles.py OLD.h5 NEW.h5

@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # Function lengths of the project's sources (benchmark helper, not a test): the longest functions,
 # and how many exceed 60 and 100 lines. Usage: tests/bench/function_lengths.sh [SOURCE_DIR] [N]
 cd "${1:-.}" || exit 2

@@ -1,4 +1,6 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 the jointcal developers
 # The speed-up of a humerus sensitivity run over MPI ranks (BENCHMARKS.md): an OAT sweep of K0 and
 # mu (3 points each: 5 loadings, 15 response cycles of the idealised humerus at dt = 0.05 s),
 # level (a), on 1 and on 2 ranks (one thread per rank, as every distributing command runs).

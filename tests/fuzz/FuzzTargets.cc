@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #include "tests/fuzz/FuzzTargets.h"
 
 #include "forward/ParameterFile.h"
@@ -293,15 +295,16 @@ namespace jointcal
     }
   } // namespace
 
-  std::vector<FuzzTarget> fuzz_targets(const std::string &source_dir, const std::string &shared_data)
+  std::vector<FuzzTarget> fuzz_targets(const std::string &source_dir)
   {
+    const std::string data = source_dir + "/data";
     const std::string seeds = source_dir + "/tests/fuzz/seeds";
-    const std::string morphometrics = shared_data + "/morphometrics/humeri_morphometrics.csv";
+    const std::string morphometrics = data + "/morphometrics/humeri_morphometrics.csv";
     const std::string growth_targets = source_dir + "/configs/growth-targets.csv";
     const std::vector<std::string> known = scene_parameters(source_dir);
     std::vector<FuzzTarget> targets;
     targets.push_back({"indentation", ".txt",
-                       seed_files({files_in(source_dir + "/data/indentation", {".csv", ".txt"}),
+                       seed_files({files_in(data + "/indentation", {".csv", ".txt"}),
                                    files_in(seeds, {".csv", ".txt"})}),
                        read_curves});
     targets.push_back({"csv", ".csv",
@@ -313,10 +316,10 @@ namespace jointcal
     targets.push_back({"parameter-ranges", ".csv", seed_files({files_in(source_dir + "/configs", {".csv"})}),
                        [known](const std::string &file) { return read_ranges(file, known); }});
     targets.push_back({"abaqus", ".inp",
-                       seed_files({files_in(shared_data + "/humerus", {".inp"}), files_in(seeds, {".inp"})}),
+                       seed_files({files_in(data + "/humerus", {".inp"}), files_in(seeds, {".inp"})}),
                        read_mesh});
     targets.push_back({"vtk", ".vtk",
-                       seed_files({files_in(shared_data + "/humerus", {".vtk"}), files_in(seeds, {".vtk"})}),
+                       seed_files({files_in(data + "/humerus", {".vtk"}), files_in(seeds, {".vtk"})}),
                        read_surface});
     targets.push_back({"prm", ".prm",
                        seed_files({files_in(source_dir + "/configs", {".prm"}), files_in(seeds, {".prm"})}),

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The readers the fuzzer drives, one target each: its seeds (real files read in place, truncated to
 // a few hundred kB so that each input runs fast, or generated) and how one input file is read.
@@ -22,6 +24,6 @@ namespace jointcal
   // What is wrong with an InputError's message about file: empty if it is one line naming the file.
   std::string message_problem(const std::string &message, const std::string &file);
 
-  // source_dir: the repository; shared_data: ../shared/data.
-  std::vector<FuzzTarget> fuzz_targets(const std::string &source_dir, const std::string &shared_data);
+  // source_dir: the repository (its data/, configs/ and tests/fuzz/seeds seed the targets).
+  std::vector<FuzzTarget> fuzz_targets(const std::string &source_dir);
 } // namespace jointcal

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // The mutations of the readers' fuzzer: byte-level (bit flips, inserted, deleted and duplicated
 // bytes, NUL and non-UTF-8 bytes, truncation), structural (chunks spliced from another seed, lines

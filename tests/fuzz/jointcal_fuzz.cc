@@ -1,5 +1,7 @@
-// The readers' mutation fuzzer (README "Sanitizers and fuzzing"):
-//   jointcal_fuzz TARGET --seconds S --seed K [--regressions DIR]   mutants of the target's seeds
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 the jointcal developers
+// The readers' mutation fuzzer (docs/testing.md "Sanitizers and fuzzing"):
+//   jointcal_fuzz TARGET --seconds S | --inputs N --seed K [--regressions DIR]   mutants of the target's seeds
 //   jointcal_fuzz TARGET --replay FILE|DIR...                        the given inputs, once each
 // Each input is written to a temporary file and read in-process. An InputError with a one-line
 // message naming the file is the expected outcome of bad input; a finding is any other exception,
@@ -229,10 +231,10 @@ namespace
 
   int usage()
   {
-    std::cerr << "usage: jointcal_fuzz TARGET --seconds S --seed K [--regressions DIR]\n"
+    std::cerr << "usage: jointcal_fuzz TARGET --seconds S | --inputs N --seed K [--regressions DIR]\n"
                  "       jointcal_fuzz TARGET --replay FILE|DIR...\n"
                  "targets:";
-    for (const auto &t : fuzz_targets(JOINTCAL_SOURCE_DIR, JOINTCAL_SHARED_DATA))
+    for (const auto &t : fuzz_targets(JOINTCAL_SOURCE_DIR))
       std::cerr << " " << t.name;
     std::cerr << "\n";
     return 2;
@@ -270,7 +272,8 @@ namespace
     return failed == 0 ? 0 : 1;
   }
 
-  int fuzz(Runner &runner, double seconds, std::uint64_t seed, const std::string &regressions)
+  // For `seconds`, or for `inputs` inputs when that is not 0 (the same inputs on any machine).
+  int fuzz(Runner &runner, double seconds, std::size_t inputs, std::uint64_t seed, const std::string &regressions)
   {
     const std::vector<std::string> seeds = runner.target.seeds();
     if (seeds.empty())
@@ -285,7 +288,7 @@ namespace
     const auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     std::size_t n = 0, accepted = 0, rejected = 0;
     double next_report = 30;
-    while (n < seeds.size() || elapsed() < seconds)
+    while (n < seeds.size() || (inputs > 0 ? n < inputs : elapsed() < seconds))
       {
         // The seeds first as they are, then mutants of them.
         const std::string input = n < seeds.size() ? seeds[n] : mutator.mutate(seeds[mutator.below(seeds.size())], seeds);
@@ -320,7 +323,7 @@ int main(int argc, char **argv)
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h")
     return usage();
-  const std::vector<FuzzTarget> targets = fuzz_targets(JOINTCAL_SOURCE_DIR, JOINTCAL_SHARED_DATA);
+  const std::vector<FuzzTarget> targets = fuzz_targets(JOINTCAL_SOURCE_DIR);
   const auto target = std::find_if(targets.begin(), targets.end(), [&](const FuzzTarget &t) { return t.name == args[0]; });
   if (target == targets.end())
     {
@@ -328,6 +331,7 @@ int main(int argc, char **argv)
       return usage();
     }
   double seconds = 10;
+  std::size_t inputs = 0;
   std::uint64_t seed = 1;
   std::string regressions = JOINTCAL_FUZZ_REGRESSIONS;
   std::vector<std::string> replay_files;
@@ -342,6 +346,8 @@ int main(int argc, char **argv)
             replay_files.push_back(args[i]);
           else if (args[i] == "--seconds" && i + 1 < args.size())
             seconds = std::stod(args[++i]);
+          else if (args[i] == "--inputs" && i + 1 < args.size())
+            inputs = std::stoull(args[++i]);
           else if (args[i] == "--seed" && i + 1 < args.size())
             seed = std::stoull(args[++i]);
           else if (args[i] == "--regressions" && i + 1 < args.size())
@@ -363,7 +369,7 @@ int main(int argc, char **argv)
     }
   Runner runner{*target, std::string(tmp) + "/input" + target->extension, "", ""};
   install_handlers();
-  const int status = replaying ? replay(runner, replay_files) : fuzz(runner, seconds, seed, regressions);
+  const int status = replaying ? replay(runner, replay_files) : fuzz(runner, seconds, inputs, seed, regressions);
   std::error_code ignored;
   fs::remove_all(tmp, ignored);
   return status;
