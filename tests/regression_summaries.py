@@ -35,6 +35,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -187,6 +188,10 @@ def main():
     for name, (argv, output) in cases(work, source).items():
         if only and name not in only:
             continue
+        if os.path.isdir(output):  # a previous run's summaries are not this run's
+            shutil.rmtree(output)
+        elif os.path.exists(output):
+            os.remove(output)
         run = subprocess.run([jointcal] + argv, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if run.returncode not in (0, 1):
             failed.append(f"{name}: exit status {run.returncode}\n{run.stdout[-2000:]}")
@@ -195,6 +200,8 @@ def main():
         reference_dir = os.path.join(references, name)
         if update:
             os.makedirs(reference_dir, exist_ok=True)
+            for stale in set(os.listdir(reference_dir)) - {f.replace(os.sep, "__") for f in got}:
+                os.remove(os.path.join(reference_dir, stale))  # a summary the case no longer writes
             for f, s in got.items():
                 target = os.path.join(reference_dir, f.replace(os.sep, "__"))
                 with open(target, "w") as out:
