@@ -15,9 +15,11 @@
 #   0.1 s each) on rank 0 while the others wait, about 2-3 minutes here;
 # - with free load parameters (--free k_b,k_m,radius_azimuth, ...) each loading's two cycles run on
 #   two ranks; more ranks than that do not shorten a load fit today;
-# - the result does not depend on the number of ranks (one thread per rank; the same file to the
-#   last digit, tested with `mpirun -np 2` by ctest `examples.slurm`).
-# The job is resumable: run it again with the same options and it reads back what its journal holds.
+# - the result does not depend on the number of ranks (one thread per rank: the same numbers to the
+#   last digit, tested by ctest `cli.fit_growth.rates`, 3 ranks against 1; ctest `examples.slurm`
+#   runs this script under `mpirun -np 2`).
+# The job is resumable: submitted again from the same directory with the same options, it reads
+# back what its journal (OUTPUT/fit.h5.journal) holds and solves only what is missing.
 #
 #SBATCH --job-name=jointcal-fit-growth
 #SBATCH --ntasks=3
@@ -30,8 +32,11 @@ set -euo pipefail
 # Overridable for a test or another site: the launcher, the program, where its data are, the output.
 launch=${JOINTCAL_LAUNCH:-srun}
 jointcal=${JOINTCAL:-jointcal}
-share=${JOINTCAL_SHARE:-$(dirname "$(dirname "$(command -v "$jointcal")")")/share/jointcal}
-out=${JOINTCAL_OUTPUT:-${SLURM_SUBMIT_DIR:-.}/fit-growth-${SLURM_JOB_ID:-local}}
+if [ -z "${JOINTCAL_SHARE:-}" ]; then
+  where=$(command -v "$jointcal") || { echo "no $jointcal on PATH: set JOINTCAL or PATH" >&2; exit 2; }
+fi
+share=${JOINTCAL_SHARE:-$(dirname "$(dirname "$where")")/share/jointcal}
+out=${JOINTCAL_OUTPUT:-${SLURM_SUBMIT_DIR:-.}/fit-growth}
 mkdir -p "$out"
 
 data=$share/data

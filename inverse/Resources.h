@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
-// The files the program reads besides its inputs: the report scripts (reports/) and the bundled
-// configurations (configs/). Installed, they are in PREFIX/share/jointcal next to PREFIX/bin; in a
+// The files the program reads besides its inputs: the report scripts (reports/), the bundled
+// configurations (configs/) and the reference data (data/: the demo's mesh). Installed, they are in PREFIX/share/jointcal next to PREFIX/bin; in a
 // build tree, in the source tree the program was built from; JOINTCAL_DATA_DIR overrides both.
 
 #include <string>

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import figure_file
-from report_parts import Table, lines, number, text
+from report_parts import Table, chi2_quality, lines, number, text
 from surface_map import draw_map
 
 RESULT_TYPE = "fit-growth"
@@ -188,14 +188,13 @@ def headline(f):
     parameter of the fit removes."""
     e = f["estimates"].attrs
     chi2, nu, p = float(e["chi2"]), int(e["degrees_of_freedom"]), float(e["p_value"])
-    out = [f"chi2 = {number(chi2)} on {nu} degrees of freedom: chi2/nu = {number(chi2 / max(nu, 1), 3)}, "
-           f"p = {number(p, 3)}"]
-    if p < 0.05:
+    out = [chi2_quality(chi2, nu, p)]
+    if nu > 0 and p < 0.05:
         floor = [line for line in lines(e.get("findings", "")) if line.startswith("chi2 floor")]
         out.append("A poor fit: at no parameter value do the predicted metrics meet the measured means within their "
                    "standard errors, so the data reject the model, not only these rates"
                    + (f" ({floor[0]})." if floor else "."))
-        if floor and not e.get("alpha_free", 0):
+        if floor and not e.get("alpha_free", 0) and float(e.get("alpha", 0)) == 0:
             out.append("With alpha fixed at 0 the GSK101 group grows by k_b alone, which swells the humerus nearly "
                        "uniformly and makes no lateral epicondyle; freeing alpha (compare) tests whether the treated "
                        "group keeps part of its mechanosensitivity.")

@@ -115,12 +115,16 @@ def draw(path):
         try:
             tables = module.tables(f)
             figures = [(c, figure_file.png(fig)) for c, fig in module.figures(f)]
-            headline = module.headline(f) if hasattr(module, "headline") else []
-            return Drawn(record, tables, figures, module.warnings(f), headline, True, inputs, everything)
+            warned = module.warnings(f)
         except Exception as error:
             return Drawn(record, [], [], [f"the {module.RESULT_TYPE} page could not be drawn from this file "
                                           f"({type(error).__name__}: {error}); everything in it follows"], [], False,
                          inputs, everything)
+        try:
+            headline = module.headline(f) if hasattr(module, "headline") else []
+        except Exception as error:  # the page stands without it
+            headline, warned = [], warned + [f"the page's headline could not be drawn ({type(error).__name__}: {error})"]
+        return Drawn(record, tables, figures, warned, headline, True, inputs, everything)
 
 
 def page_html(d):

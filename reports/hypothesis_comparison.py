@@ -15,7 +15,7 @@ import numpy as np
 
 import figure_file
 import h5py
-from report_parts import Table, number, strings, text
+from report_parts import Table, chi2_quality, number, strings, text
 from surface_map import draw_map
 
 RESULT_TYPE = "compare"
@@ -94,8 +94,8 @@ def headline(f):
     a = f["hypotheses"][best].attrs
     chi2, nu, p = float(a["chi2"]), int(a["dof"]), float(a["p_value"])
     out = [f"{best} ranks first by {text(f.attrs['criterion'])} (Akaike weight {number(a['weight'], 3)}): "
-           f"chi2 = {number(chi2)} on {nu} degrees of freedom, chi2/nu = {number(chi2 / max(nu, 1), 3)}, p = {number(p, 3)}"]
-    if p < 0.05:
+           + chi2_quality(chi2, nu, p)]
+    if nu > 0 and p < 0.05:
         out.append(f"Even {best} leaves residuals beyond the measured means' errors: the ranking says which hypothesis "
                    "the data prefer, not that it fits.")
     return out

@@ -87,13 +87,16 @@ def headline(f):
     """The permeability with its interval and the residual's size."""
     e = f["estimates"]
     out = []
-    for name, g in e.items():
-        if hasattr(g, "attrs") and "value" in g.attrs and name == "K0":
-            a = g.attrs
-            out.append(f"K0 = {number(a['value'])} {text(a['unit'])}, 95 % interval "
-                       + (interval(a["lower95"], a["upper95"]) if bool(a.get("determined", 1)) else "not determined"))
+    if "K0" in e:
+        a = e["K0"].attrs
+        out.append(f"K0 = {number(a['value'])} {text(a['unit'])}, 95 % interval {estimate_interval(a)}")
     out.append(f"RMS residual {number(100 * e.attrs['rms_residual'], 3)} % of the peak force")
     return out
+
+
+def estimate_interval(a):
+    """An estimate's 95 % interval, or that the data do not determine it."""
+    return interval(a["lower95"], a["upper95"]) if bool(a.get("determined", 1)) else "not determined by these data"
 
 
 def tables(f):
@@ -103,11 +106,10 @@ def tables(f):
         if not hasattr(g, "attrs") or "value" not in g.attrs:
             continue
         a = g.attrs
-        determined = bool(a.get("determined", 1))
         widened = interval(a["lower95_with_model_accuracy"], a["upper95_with_model_accuracy"]) \
             if "lower95_with_model_accuracy" in a else "–"
         rows.append([name.replace("|", "/"), number(a["value"]), text(a["unit"]),
-                     interval(a["lower95"], a["upper95"]) if determined else "not determined by these data",
+                     estimate_interval(a),
                      text(a["interval"]), widened])
     quality = [["converged", "yes" if e.attrs["converged"] else "NO"], ["termination", text(e.attrs["termination"])],
                ["RMS residual [% of the peak]", number(100 * e.attrs["rms_residual"], 3)],

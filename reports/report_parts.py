@@ -47,6 +47,13 @@ def interval(lower, upper):
     return f"[{number(lower)}, {number(upper)}]"
 
 
+def chi2_quality(chi2, nu, p):
+    """χ² with its degrees of freedom, χ²/ν and p, as a page's headline says it."""
+    if nu <= 0:
+        return f"chi2 = {number(chi2)} with no degrees of freedom left: the fit's quality cannot be tested"
+    return f"chi2 = {number(chi2)} on {nu} degrees of freedom: chi2/nu = {number(chi2 / nu, 3)}, p = {number(p, 3)}"
+
+
 def lines(value):
     """The non-empty lines of a newline-separated string attribute (warnings, findings, notes)."""
     return [line for line in text(value).splitlines() if line.strip()]

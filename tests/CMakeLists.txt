@@ -51,7 +51,12 @@ gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${verific
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${regression_filter}"
                      PROPERTIES LABELS regression)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${verification_filter}:${regression_filter}"
-                     PROPERTIES LABELS "unit;quick")
+                     TEST_LIST jointcal_unit_tests PROPERTIES LABELS unit)
+# The unit tests are also `quick`: a list-valued label does not pass through gtest_discover_tests,
+# so it is set on the discovered list after ctest has read it.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/quick_labels.cmake
+     "if(jointcal_unit_tests)\n  set_tests_properties(\${jointcal_unit_tests} PROPERTIES LABELS \"unit;quick\")\nendif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/quick_labels.cmake)
 
 # The extremes matrix (`ctest -L extremes`): one ctest test per case, each bounded in time.
 add_executable(jointcal_extremes test_extremes.cc test_main.cc)

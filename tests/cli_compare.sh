@@ -21,7 +21,10 @@ grep -q "parametric bootstrap: p = " "$out/c.txt"
 [ -s "$out/c.png" ]
 grep -q "hypotheses ranked by AICc (8 observations; chi2 covariance of the metrics)" "$out/c.txt"
 grep -q "nested: paper within alpha (+1)" "$out/c.txt"
-[ -f "$out/c.paper.h5" ] && [ -f "$out/c.alpha.h5" ] && [ -f "$out/c.paper.journal" ] && [ ! -f "$out/c.alpha.journal" ]
+[ -f "$out/c.paper.h5" ]
+[ -f "$out/c.alpha.h5" ]
+[ -f "$out/c.paper.journal" ]
+[ ! -f "$out/c.alpha.journal" ]
 "$jointcal" compare --hypotheses "$out/h.txt" "${fit[@]}" --output "$out/c.h5" --summary "$out/r.json" \
   --figure "" --resume > "$out/r.txt"
 [ "$(grep -c "from the journal;" "$out/r.txt")" = 6 ] || { echo "resumed run solved cycles:"; cat "$out/r.txt"; exit 1; }
@@ -48,6 +51,17 @@ assert min(b["delta_chi2"]) >= 0, b
 assert "bootstrap" not in r["nested"]["paper within alpha"]  # not asked for
 assert r["hypotheses"]["paper"]["chi2"] == h["paper"]["chi2"] and r["ranking"] == c["ranking"]
 PY
+
+# --journal: a fit-growth run's journal read back, so that neither hypothesis solves a cycle; a missing one named.
+"$jointcal" fit-growth "${fit[@]}" --output "$out/g.h5" --figure "" --quiet > /dev/null
+"$jointcal" compare --hypotheses "$out/h.txt" "${fit[@]}" --journal "$out/g.h5.journal" --output "$out/j.h5" \
+  --figure "" > "$out/j.txt"
+[ "$(grep -c "from the journal;" "$out/j.txt")" = 6 ] || { echo "compare --journal solved cycles:"; cat "$out/j.txt"; exit 1; }
+if "$jointcal" compare --hypotheses "$out/h.txt" --journal "$out/none.journal" --output "$out/x.h5" 2> "$out/err.txt"; then
+  echo "accepted a missing journal"; exit 1
+fi
+grep -qxF "jointcal: option --journal: no such file $out/none.journal (fit-growth writes OUTPUT.journal)" "$out/err.txt" ||
+  { echo "missing journal:"; cat "$out/err.txt"; exit 1; }
 
 expect_error() { # expected message, then the list's text
   printf "$2" > "$out/bad.txt"

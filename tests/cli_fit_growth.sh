@@ -9,6 +9,7 @@ set -euo pipefail
 jointcal=$1
 data=$2
 part=$3
+case $part in rates | loads) ;; *) echo "usage: cli_fit_growth.sh JOINTCAL DATA rates|loads"; exit 2 ;; esac
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 fit=(--time-step 0.25 --global-evaluations 12 --local-evaluations 8 --map-points 3 --profile-points 3 --figure "")

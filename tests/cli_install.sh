@@ -11,8 +11,9 @@ trap 'rm -rf "$dir"' EXIT
 cmake --install "$build" --prefix "$dir/prefix" > /dev/null
 jointcal=$dir/prefix/bin/jointcal
 share=$dir/prefix/share/jointcal
-test -f "$share/configs/gel.prm" && test -f "$share/reports/html_report.py" &&
-  test -f "$share/data/humerus/humerus_mesh_17dpa_coarse.inp" && test -f "$share/data/README.md"
+for file in configs/gel.prm reports/html_report.py data/humerus/humerus_mesh_17dpa_coarse.inp data/README.md; do
+  [ -f "$share/$file" ] || { echo "not installed: $share/$file"; exit 1; }
+done
 mkdir "$dir/elsewhere" && cd "$dir/elsewhere"
 "$jointcal" --version | grep -qx "reports and configurations: $share (installed)"
 "$jointcal" forward indentation --csv gel.csv --K0 1e-3 --mu 100 --lambda 100 --rate-hz 2 --seed 9 > /dev/null

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: small results of every type (forward verify, forward indentation, forward humerus,
-# fit-permeability, fit-growth, tradeoff indentation and humerus, morphometrics, synthetic
+# fit-permeability, fit-growth, compare, tradeoff indentation and humerus, morphometrics, synthetic
 # sensitivity results of each method and two real ones, a file of no known type), `jointcal
 # report` of each, and
 # each page loaded in headless Chromium (check_report_pages.py: it loads, every image decodes, the
@@ -23,6 +23,9 @@ quick_humerus=(--time-step 0.25)
   --output "$out/fit.h5" > /dev/null
 "$jointcal" fit-growth "${quick_humerus[@]}" --global-evaluations 6 --local-evaluations 4 --map-points 3 \
   --profile-points 3 --quiet --figure "" --output "$out/growth.h5" > /dev/null
+printf 'paper - k_b,k_m\nalpha - k_b,k_m,alpha\n' > "$out/hypotheses.txt"
+"$jointcal" compare --hypotheses "$out/hypotheses.txt" "${quick_humerus[@]}" --global-evaluations 6 --local-evaluations 4 \
+  --profile-points 0 --quiet --figure "" --output "$out/compare.h5" > /dev/null
 "$jointcal" tradeoff indentation --levels closed-form,fe-coarse --quiet --figure "" --output "$out/tradeoff.h5" > /dev/null
 "$jointcal" tradeoff humerus --fit "$out/growth.h5" "${quick_humerus[@]}" --levels extrapolated,equilibrium --quiet \
   --figure "" --output "$out/tradeoff-humerus.h5" > /dev/null
@@ -66,6 +69,7 @@ expect curve 1 curve,settings,inputs-inputs
 expect cycle 1 extremes,cost,inputs-inputs
 expect fit 1 estimates,fit-quality,curves,inputs-inputs,inputs-inputs-file0
 expect growth 1 estimates,fit-quality,chi2-terms,cycles,inputs-inputs
+expect compare 1 ranking,nested
 expect tradeoff 1 levels,inputs-inputs
 expect tradeoff-humerus 1 rates,levels,inputs-inputs
 expect morphometrics 1 features,frame,regions,inputs-inputs
@@ -82,6 +86,9 @@ expect other 0 tree-root
 grep -q 'result type</td><td>sensitivity' "$out/sensitivity-sobol.html"
 grep -q 'x3 has a first-order index of 0' "$out/sensitivity-sobol.html"
 grep -q 'result type</td><td>(unknown)' "$out/other.html"
+# The headlines: the fit's quality and, for a comparison, the hypothesis ranked first.
+grep -Eq '<p class="headline">chi2 = [0-9.e+-]+ on 6 degrees of freedom: chi2/nu = ' "$out/growth.html"
+grep -Eq '<p class="headline">(alpha|paper) ranks first by AICc \(Akaike weight [0-9.e+-]+\): chi2 = ' "$out/compare.html"
 # The index of several results (what `jointcal demo` writes as jointcal-demo/index.html), each page beside its result.
 mkdir "$out/index"
 cp "$out/fit.h5" "$out/curve.h5" "$out/index/"
@@ -100,7 +107,8 @@ printf '<!DOCTYPE html><html><body><p>x</p><img src="data:image/png;base64,AAAA"
 printf '<!DOCTYPE html><html><body></body></html>' > "$out/blank.html"
 if /usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "$out/broken.html:1:estimates" \
   > "$out/broken.txt"; then echo "a broken page passed"; exit 1; fi
-grep -q "1 of 1 images do not decode" "$out/broken.txt" && grep -q "tables missing: estimates" "$out/broken.txt"
+grep -q "1 of 1 images do not decode" "$out/broken.txt"
+grep -q "tables missing: estimates" "$out/broken.txt"
 if /usr/bin/python3 "$source/tests/check_report_pages.py" "$chromium" "$out" "$out/blank.html:0:" > "$out/blank.txt"; then
   echo "a blank page passed"; exit 1
 fi

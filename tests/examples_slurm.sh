@@ -27,5 +27,6 @@ assert g["evaluations"] > 0 and g["failed_evaluations"] == 0, g["evaluations"]
 assert r["resumed_evaluations"] == r["evaluations"], (r["resumed_evaluations"], r["evaluations"])
 assert r["chi2"] == g["chi2"] and r["free_parameters"] == g["free_parameters"]
 PY
-test -s "$out/job/fit.h5" && test -s "$out/job/fit.png"
+test -s "$out/job/fit.h5"
+test -s "$out/job/fit.png"
 echo "examples slurm: ok"

@@ -16,15 +16,15 @@ determines it:
 - The growth fit (`fit-growth`): its estimates' values ln(10) 1e-3 = 2.3e-3 (its searches stop at
   1e-3 decades in log10 k_b and k_m); the ends of its 95 % intervals ln(10) 1e-2 = 2.3e-2 (each end
   is bisected between profile points down to 1e-2 decades, then interpolated).
-- A fit that reports a free parameter as not identified (its 95 % interval open at both ends) or
-  bounded on one side only (open at one end: its profile is flat from its minimum to that bound) has
-  no unique estimate: its search may end anywhere along the valley the data leave undetermined (k_b
-  of the growth fit). The same holds for each hypothesis of `compare`, a growth fit each. Then no estimate's value is compared but the combination the data do determine
+- A fit that reports a free parameter as not identified (its 95 % interval open at both ends) has no
+  unique estimate: its search may end anywhere along the valley the data leave undetermined (k_b of
+  the growth fit). The same holds for each hypothesis of `compare` (a growth fit each), and for one
+  run without profiles, which cannot tell (the demo's comparison). Then no estimate's value is compared but the combination the data do determine
   (`estimates.combination`), nor anything evaluated at the estimate (`terms`, `metrics`,
-  `predicted`, `map_rms_difference`): between two paths to the same χ² (within 1e-6 of it) they
+  `predicted`, `map_rms_difference`, and the floor, the least over the points the search evaluated): between two paths to the same χ² (within 1e-6 of it) they
   differed by 5e-4 in a metric and 5e-3 in a χ² term. χ² itself, the degrees of freedom, the floor
   and the intervals, properties of the profiles rather than of one point, are compared.
-A p-value (`p_value`, `*_p`) is not compared (a function of χ² and the degrees of freedom, which are: at χ² = 368 a
+A fit's p-value (`p_value`, and a nested test's `likelihood_ratio_p`, `scaled_f_p`) is not compared (a function of χ² and the degrees of freedom, which are: at χ² = 368 a
 change of 1e-5 in χ² moves p by 2e-3). Sentences (`findings`) are compared with their numbers
 masked: their numbers are the structured fields', compared there with their own tolerances. Times,
 dates, versions, command lines, cost plans, the solver's and the optimiser's counters (iterations,
@@ -46,11 +46,11 @@ FIT_RTOL, INTERVAL_RTOL = math.log(10) * 1e-3, math.log(10) * 1e-2
 GROWTH_FIT_RTOL = {"value": FIT_RTOL, "interval95": INTERVAL_RTOL, "lower95": INTERVAL_RTOL, "upper95": INTERVAL_RTOL}
 FIELD_RTOL = {"fit-growth": GROWTH_FIT_RTOL, "compare": GROWTH_FIT_RTOL}
 # What a fit with an unidentified parameter evaluates at its (not unique) estimate.
-AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference", "map_rms", "gsk101_lateral_area")
+AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference", "map_rms", "gsk101_lateral_area", "floor")
 NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 # Keys whose values describe the run, not its result.
 IGNORED = {"seconds", "date", "version", "command_line", "journal", "resumed", "outputs", "identity", "resolved_parameters", "plan",
-           "ranking", "p_value"}
+           "ranking", "p_value", "likelihood_ratio_p", "scaled_f_p"}
 SENTENCES = {"findings"}
 COUNTERS = ("iterations", "factorisations", "cutbacks", "halvings", "krylov", "evaluations")
 
@@ -65,16 +65,16 @@ def cases(work, source):
              f"{source}/configs/gel.prm", "--output", f"{work}/fp.h5", "--summary", f"{work}/fit-permeability.json",
              "--figure", f"{work}/fp.png"],
             f"{work}/fit-permeability.json"),
-        "fit-growth-shared": (
+        "fit-growth-data": (
             ["fit-growth", "--mesh", mesh, "--targets", f"{data}/morphometrics/humeri_morphometrics.csv",
              "--mean-maps", f"{data}/maps/heatmap_means.h5", "--time-step", "0.05", "--global-evaluations", "40",
              "--local-evaluations", "40", "--map-points", "5", "--profile-points", "5", "--output", f"{work}/fg.h5",
              "--summary", f"{work}/fit-growth.json", "--figure", f"{work}/fg.png"],
             f"{work}/fit-growth.json"),
-        "stats-shared": (
+        "stats-data": (
             ["stats", f"{data}/morphometrics/humeri_morphometrics.csv", "--summary", f"{work}/stats.json"],
             f"{work}/stats.json"),
-        "morphometrics-shared": (
+        "morphometrics-data": (
             ["morphometrics", f"{data}/maps/mean_surfaces.h5", "--dataset", "/humerus_DMSO/Location", "--output",
              f"{work}/m.h5", "--summary", f"{work}/morphometrics.json", "--figure", f"{work}/m.png"],
             f"{work}/morphometrics.json"),
@@ -103,12 +103,17 @@ def deep(value, strip):
 
 
 def not_identified(estimate):
-    """An estimate whose 95 % interval is open at an end (fit-growth: interval95.open_*; compare:
-    open_* beside lower95 and upper95)."""
+    """An estimate whose 95 % interval is open at both ends (fit-growth: interval95.open_*; compare:
+    open_* beside lower95 and upper95), or that has no interval (a comparison without profiles)."""
     if not isinstance(estimate, dict):
         return False
-    interval = estimate.get("interval95") if isinstance(estimate.get("interval95"), dict) else estimate
-    return interval.get("open_below") is True or interval.get("open_above") is True
+    if isinstance(estimate.get("interval95"), dict):
+        interval = estimate["interval95"]
+    elif "lower95" in estimate:
+        interval = estimate
+    else:
+        return "value" in estimate and "unit" in estimate and "interval95" not in estimate
+    return interval.get("open_below") is True and interval.get("open_above") is True
 
 
 def without_values(parameters):
@@ -147,7 +152,7 @@ def differences(a, b, where, strip, rtol=RTOL, tolerances=None):
     if isinstance(a, dict) and isinstance(b, dict):
         out = []
         for k in sorted(set(a) | set(b)):
-            if k in IGNORED or k.endswith("_seconds") or k.endswith("_p") or any(c in k for c in COUNTERS):
+            if k in IGNORED or k.endswith("_seconds") or any(c in k for c in COUNTERS):
                 continue
             if k not in a or k not in b:
                 out.append(f"{where}.{k}: only in the {'reference' if k in a else 'new run'}")

@@ -40,7 +40,7 @@ namespace jointcal
     }
 
     // Whether the hypothesis frees no load parameter (only the rates and α).
-    bool rates_only(const Hypothesis &h)
+    bool frees_no_load_parameter(const Hypothesis &h)
     {
       return std::all_of(h.free.begin(), h.free.end(),
                          [](const std::string &p) { return p == "k_b" || p == "k_m" || p == "alpha"; });
@@ -149,7 +149,11 @@ namespace jointcal
     std::vector<GrowthFitRequest> requests(hypotheses.size());
     std::map<std::string, std::string> shared; // configuration → the journal of its rate-only hypotheses
     if (!s.journal.empty())
-      shared.emplace("", s.journal);
+      {
+        if (!std::filesystem::is_regular_file(s.journal))
+          throw InputError("option --journal: no such file " + s.journal + " (fit-growth writes OUTPUT.journal)");
+        shared.emplace("", s.journal); // read back by the base configuration's first rate-only hypothesis too
+      }
     for (const std::size_t i : order) // every request checked before the first cycle, in the order they run
       {
         const Hypothesis &h = hypotheses[i];
@@ -160,10 +164,10 @@ namespace jointcal
         // Hypotheses of one configuration that free no load parameter share their cycles: one
         // journal, which the later ones read back.
         std::string journal = hypothesis_file(s.output, h.name, ".journal");
-        if (rates_only(h))
+        if (frees_no_load_parameter(h))
           {
             const auto [it, first] = shared.emplace(h.configuration, journal);
-            journal = it->second, f.resume = f.resume || !first || journal == s.journal;
+            journal = it->second, f.resume = f.resume || !first;
           }
         GrowthFitRequest q = growth_fit_request(f, journal);
         if (!s.fit.config.empty())

@@ -46,6 +46,11 @@ namespace jointcal
     return targets;
   }
 
+  std::string growth_fit_journal(const FitGrowthSettings &s)
+  {
+    return s.output + ".journal";
+  }
+
   GrowthFitRequest growth_fit_request(FitGrowthSettings s, const std::string &journal)
   {
     log10_range(s.kb_range, "--kb-range", s.fit.log10_kb_min, s.fit.log10_kb_max);
@@ -61,9 +66,9 @@ namespace jointcal
 
   int run_fit_growth(FitGrowthSettings s)
   {
-    require_writable({{"--output", s.output}, {"--output (journal)", s.output + ".journal"},
+    require_writable({{"--output", s.output}, {"--output (journal)", growth_fit_journal(s)},
                       {"--summary", s.summary}, {"--figure", s.figure}});
-    const GrowthFitRequest request = growth_fit_request(s, s.output + ".journal");
+    const GrowthFitRequest request = growth_fit_request(s, growth_fit_journal(s));
     const GrowthTargets targets = growth_fit_targets(s);
     GrowthFitRun run = run_growth_fit(request, targets);
     run.in.command_line = invocation();

@@ -35,6 +35,7 @@ namespace jointcal
   };
 
   int run_fit_growth(FitGrowthSettings s);
+  std::string growth_fit_journal(const FitGrowthSettings &s); // OUTPUT.journal
   void add_fit_growth_command(CLI::App &app, int &status);
 
   // What `fit-growth` and `compare` share: the options of one growth fit (all but --free and the

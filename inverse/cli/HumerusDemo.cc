@@ -38,7 +38,7 @@ namespace jointcal
     // (compare's default) would take 4 minutes more here: alpha's fit draws two shapes per evaluation.
     c.fit.fit.profile_points = 0;
     c.hypotheses = resource("configs/hypotheses/demo.hypotheses");
-    c.journal = s.output + ".journal"; // the fit's cycles and evaluations: only alpha's search is new
+    c.journal = growth_fit_journal(s); // the fit's cycles and evaluations: only alpha's search is new
     c.output = directory + "/compare.h5";
     c.summary = directory + "/compare.json";
     c.figure = directory + "/compare.png";

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // SPDX-FileCopyrightText: 2026 the jointcal developers
 // The readers' mutation fuzzer (docs/testing.md "Sanitizers and fuzzing"):
-//   jointcal_fuzz TARGET --seconds S | --inputs N --seed K [--regressions DIR]   mutants of the target's seeds
+//   jointcal_fuzz TARGET (--seconds S | --inputs N) --seed K [--regressions DIR]   mutants of the target's seeds
 //   jointcal_fuzz TARGET --replay FILE|DIR...                        the given inputs, once each
 // Each input is written to a temporary file and read in-process. An InputError with a one-line
 // message naming the file is the expected outcome of bad input; a finding is any other exception,
@@ -231,7 +231,7 @@ namespace
 
   int usage()
   {
-    std::cerr << "usage: jointcal_fuzz TARGET --seconds S | --inputs N --seed K [--regressions DIR]\n"
+    std::cerr << "usage: jointcal_fuzz TARGET (--seconds S | --inputs N) --seed K [--regressions DIR]\n"
                  "       jointcal_fuzz TARGET --replay FILE|DIR...\n"
                  "targets:";
     for (const auto &t : fuzz_targets(JOINTCAL_SOURCE_DIR))
@@ -332,6 +332,7 @@ int main(int argc, char **argv)
     }
   double seconds = 10;
   std::size_t inputs = 0;
+  bool timed = false; // --seconds given
   std::uint64_t seed = 1;
   std::string regressions = JOINTCAL_FUZZ_REGRESSIONS;
   std::vector<std::string> replay_files;
@@ -345,7 +346,7 @@ int main(int argc, char **argv)
           else if (replaying)
             replay_files.push_back(args[i]);
           else if (args[i] == "--seconds" && i + 1 < args.size())
-            seconds = std::stod(args[++i]);
+            seconds = std::stod(args[++i]), timed = true;
           else if (args[i] == "--inputs" && i + 1 < args.size())
             inputs = std::stoull(args[++i]);
           else if (args[i] == "--seed" && i + 1 < args.size())
@@ -360,6 +361,8 @@ int main(int argc, char **argv)
     {
       return usage();
     }
+  if (timed && inputs > 0)
+    return usage(); // one stopping rule
 
   char tmp[] = "/tmp/jointcal-fuzz-XXXXXX";
   if (::mkdtemp(tmp) == nullptr)
