@@ -19,7 +19,10 @@
 #   last digit, tested by ctest `cli.fit_growth.rates`, 3 ranks against 1; ctest `examples.slurm`
 #   runs this script under `mpirun -np 2`).
 # The job is resumable: submitted again from the same directory with the same options, it reads
-# back what its journal (OUTPUT/fit.h5.journal) holds and solves only what is missing.
+# back what its journal (OUTPUT/fit.h5.journal) holds and solves only what is missing; with other
+# options it is refused naming the one that differs (set JOINTCAL_OUTPUT to another directory).
+# The data are looked for in PREFIX/share/jointcal of an installed jointcal (cmake --install); for a
+# build-tree binary set JOINTCAL_SHARE to the source tree.
 #
 #SBATCH --job-name=jointcal-fit-growth
 #SBATCH --ntasks=3

@@ -21,7 +21,8 @@ determines it:
   the growth fit). The same holds for each hypothesis of `compare` (a growth fit each), and for one
   run without profiles, which cannot tell (the demo's comparison). Then no estimate's value is compared but the combination the data do determine
   (`estimates.combination`), nor anything evaluated at the estimate (`terms`, `metrics`,
-  `predicted`, `map_rms_difference`, and the floor, the least over the points the search evaluated): between two paths to the same χ² (within 1e-6 of it) they
+  `predicted`, `map_rms_difference`; and with α free the floor, then the least over the points the
+  search happened to evaluate; with α = 0 it is fixed by the data, the GSK101 lateral terms): between two paths to the same χ² (within 1e-6 of it) they
   differed by 5e-4 in a metric and 5e-3 in a χ² term. χ² itself, the degrees of freedom, the floor
   and the intervals, properties of the profiles rather than of one point, are compared.
 A fit's p-value (`p_value`, and a nested test's `likelihood_ratio_p`, `scaled_f_p`) is not compared (a function of χ² and the degrees of freedom, which are: at χ² = 368 a
@@ -46,12 +47,12 @@ FIT_RTOL, INTERVAL_RTOL = math.log(10) * 1e-3, math.log(10) * 1e-2
 GROWTH_FIT_RTOL = {"value": FIT_RTOL, "interval95": INTERVAL_RTOL, "lower95": INTERVAL_RTOL, "upper95": INTERVAL_RTOL}
 FIELD_RTOL = {"fit-growth": GROWTH_FIT_RTOL, "compare": GROWTH_FIT_RTOL}
 # What a fit with an unidentified parameter evaluates at its (not unique) estimate.
-AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference", "map_rms", "gsk101_lateral_area", "floor")
+AT_THE_ESTIMATE = ("terms", "metrics", "predicted", "map_rms_difference", "map_rms", "gsk101_lateral_area")
 NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 # Keys whose values describe the run, not its result.
 IGNORED = {"seconds", "date", "version", "command_line", "journal", "resumed", "outputs", "identity", "resolved_parameters", "plan",
            "ranking", "p_value", "likelihood_ratio_p", "scaled_f_p"}
-SENTENCES = {"findings"}
+SENTENCES = {"findings", "reading"}
 COUNTERS = ("iterations", "factorisations", "cutbacks", "halvings", "krylov", "evaluations")
 
 
@@ -107,12 +108,16 @@ def not_identified(estimate):
     open_* beside lower95 and upper95), or that has no interval (a comparison without profiles)."""
     if not isinstance(estimate, dict):
         return False
+    if estimate.get("free") is False:  # a fixed parameter (α = 0)
+        return False
     if isinstance(estimate.get("interval95"), dict):
         interval = estimate["interval95"]
     elif "lower95" in estimate:
         interval = estimate
-    else:
-        return "value" in estimate and "unit" in estimate and "interval95" not in estimate
+    else:  # an estimate without an interval: a run without profiles
+        return "value" in estimate and "unit" in estimate
+    # Open at one end only (a bound, e.g. k_b < 6e-4): a case with one must not be added without a
+    # rule for it, since its value lies in the flat part of the profile too.
     return interval.get("open_below") is True and interval.get("open_above") is True
 
 
@@ -136,7 +141,9 @@ def determined(summary):
     parameters += free if isinstance(free, list) else list(free.values()) if isinstance(free, dict) else []
     if not any(not_identified(p) for p in parameters):
         return summary
-    out = {k: v for k, v in summary.items() if k not in AT_THE_ESTIMATE}
+    alpha_free = (isinstance(free, dict) and "alpha" in free) or \
+        (isinstance(free, list) and any(isinstance(p, dict) and p.get("name") == "alpha" for p in free))
+    out = {k: v for k, v in summary.items() if k not in AT_THE_ESTIMATE and not (k == "floor" and alpha_free)}
     if isinstance(estimates, dict):
         out["estimates"] = {k: (without_values({k: e})[k] if k != "combination" else e) for k, e in estimates.items()}
     if isinstance(free, (list, dict)):
