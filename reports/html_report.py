@@ -127,12 +127,15 @@ def draw(path):
         return Drawn(record, tables, figures, warned, headline, True, inputs, everything)
 
 
+def headline_html(d):
+    return "".join(f"<p class=\"headline\">{html.escape(h)}</p>" for h in d.headline)
+
+
 def page_html(d):
     header = table_html(result_tree.Table("run-record", "Run", ["", ""], [[k, v] for k, v in d.record.items()]))
     title = f"jointcal report: {d.record['result type']} — {d.record['result file']}"
     if d.drawn:
-        estimates = "<h2>Estimates</h2>" + "".join(f"<p class=\"headline\">{html.escape(h)}</p>" for h in d.headline) \
-            + "".join(table_html(t) for t in d.tables)
+        estimates = "<h2>Estimates</h2>" + headline_html(d) + "".join(table_html(t) for t in d.tables)
         figures = "<h2>Figures</h2>" + "".join(f"<figure>{image_html(c, png)}<figcaption>{html.escape(c)}</figcaption>"
                                                f"</figure>" for c, png in d.figures)
     else:
@@ -148,15 +151,14 @@ def page_html(d):
             + "".join(table_html(t) for t in d.everything) + "</details></body></html>\n")
 
 
-def page(path):
-    """The page of the result at path (ReportError for a file it cannot open)."""
-    return page_html(draw(path))
+def write_html(path, content):
+    with open(path, "w", encoding="utf-8") as stream:
+        stream.write(content)
 
 
 def write_page(result, out):
-    content = page(result)
-    with open(out, "w", encoding="utf-8") as stream:
-        stream.write(content)
+    """The page of the result at out (ReportError for a file it cannot open)."""
+    write_html(out, page_html(draw(result)))
 
 
 def page_path(result):
@@ -172,13 +174,12 @@ def key_results_html(d, link):
     name), its number of warnings and a thumbnail of each figure, linking to its page."""
     stem = os.path.splitext(d.record["result file"])[0]
     tables = "".join(table_html(t._replace(id=f"{stem}-{t.id}")) for t in d.tables if t.id in KEY_TABLES)
-    headline = "".join(f"<p class=\"headline\">{html.escape(h)}</p>" for h in d.headline)
     warned = len(d.warnings)
     warnings_line = (f'<p class="warning-count"><a href="{html.escape(link)}#warnings">{warned} warning'
                      f'{"" if warned == 1 else "s"}</a></p>') if warned else '<p class="warning-count">no warnings</p>'
     thumbnails = "".join(f'<a href="{html.escape(link)}">{image_html(c, png, 240)}</a>' for c, png in d.figures)
     return (f'<section class="result"><h2><a href="{html.escape(link)}">{html.escape(d.record["result type"])}</a>: '
-            f'{html.escape(d.record["result file"])}</h2>{headline}{tables}{warnings_line}'
+            f'{html.escape(d.record["result file"])}</h2>{headline_html(d)}{tables}{warnings_line}'
             f'<div class="thumbnails">{thumbnails}</div><p><code>{html.escape(d.record["command line"])}</code></p>'
             f"</section>")
 
@@ -190,19 +191,17 @@ def write_index(index, results):
     for result in results:
         try:
             d = draw(result)
-            with open(page_path(result), "w", encoding="utf-8") as stream:
-                stream.write(page_html(d))
+            write_html(page_path(result), page_html(d))
             link = os.path.relpath(page_path(result), os.path.dirname(os.path.abspath(index)) or ".")
             sections.append(key_results_html(d, link))
         except ReportError as error:
             messages.append(str(error))
             sections.append(f'<section class="result"><h2>(no report): {html.escape(os.path.basename(result))}</h2>'
                             f"<p>{html.escape(str(error))}</p></section>")
-    with open(index, "w", encoding="utf-8") as stream:
-        stream.write(f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>jointcal reports</title>'
-                     f"<style>{STYLE}</style></head><body><h1>jointcal reports</h1>"
-                     f"<p>The key results of each result file; its page has the rest.</p>{''.join(sections)}"
-                     f"</body></html>\n")
+    write_html(index, f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>jointcal reports</title>'
+                      f"<style>{STYLE}</style></head><body><h1>jointcal reports</h1>"
+                      f"<p>The key results of each result file; its page has the rest.</p>{''.join(sections)}"
+                      f"</body></html>\n")
     return messages
 
 

@@ -121,12 +121,9 @@ def not_identified(estimate):
     return interval.get("open_below") is True and interval.get("open_above") is True
 
 
-def without_values(parameters):
-    """Free parameters (a list, or a dict by name) without their values."""
-    strip = lambda p: {f: x for f, x in p.items() if f != "value"} if isinstance(p, dict) else p
-    if isinstance(parameters, list):
-        return [strip(p) for p in parameters]
-    return {k: strip(p) for k, p in parameters.items()}
+def without_value(parameter):
+    """An estimate or free parameter without its value."""
+    return {f: x for f, x in parameter.items() if f != "value"} if isinstance(parameter, dict) else parameter
 
 
 def determined(summary):
@@ -136,18 +133,19 @@ def determined(summary):
         return summary
     if isinstance(summary.get("hypotheses"), dict):
         summary = dict(summary, hypotheses={k: determined(h) for k, h in summary["hypotheses"].items()})
-    estimates, free = summary.get("estimates"), summary.get("free_parameters")
-    parameters = list(estimates.values()) if isinstance(estimates, dict) else []
-    parameters += free if isinstance(free, list) else list(free.values()) if isinstance(free, dict) else []
-    if not any(not_identified(p) for p in parameters):
+    estimates = summary["estimates"] if isinstance(summary.get("estimates"), dict) else {}
+    free = summary.get("free_parameters")  # fit-growth: a list of named entries; compare: a dict by name
+    named = free if isinstance(free, dict) else \
+        {p.get("name"): p for p in free if isinstance(p, dict)} if isinstance(free, list) else {}
+    if not any(not_identified(p) for p in [*estimates.values(), *named.values()]):
         return summary
-    alpha_free = (isinstance(free, dict) and "alpha" in free) or \
-        (isinstance(free, list) and any(isinstance(p, dict) and p.get("name") == "alpha" for p in free))
-    out = {k: v for k, v in summary.items() if k not in AT_THE_ESTIMATE and not (k == "floor" and alpha_free)}
-    if isinstance(estimates, dict):
-        out["estimates"] = {k: (without_values({k: e})[k] if k != "combination" else e) for k, e in estimates.items()}
-    if isinstance(free, (list, dict)):
-        out["free_parameters"] = without_values(free)
+    out = {k: v for k, v in summary.items() if k not in AT_THE_ESTIMATE and not (k == "floor" and "alpha" in named)}
+    if estimates:
+        out["estimates"] = {k: e if k == "combination" else without_value(e) for k, e in estimates.items()}
+    if isinstance(free, list):
+        out["free_parameters"] = [without_value(p) for p in free]
+    elif isinstance(free, dict):
+        out["free_parameters"] = {k: without_value(p) for k, p in free.items()}
     return out
 
 

@@ -33,6 +33,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -62,9 +63,20 @@ namespace
   }
 
   // The commands that spread their evaluations over MPI ranks; any other runs on one.
+  const std::vector<std::string> distributed_commands = {"sensitivity", "fit-growth", "compare", "tradeoff"};
+
   bool distributes_over_ranks(const std::string &command)
   {
-    return command == "sensitivity" || command == "fit-growth" || command == "compare" || command == "tradeoff";
+    return std::find(distributed_commands.begin(), distributed_commands.end(), command) != distributed_commands.end();
+  }
+
+  // "`a`, `b` and `c`": the distributed commands, as the refusal of a one-rank command names them.
+  std::string distributed_command_list()
+  {
+    std::string list;
+    for (std::size_t i = 0; i < distributed_commands.size(); ++i)
+      list += (i == 0 ? "" : i + 1 == distributed_commands.size() ? " and " : ", ") + ("`" + distributed_commands[i] + "`");
+    return list;
   }
 
   // `demo`: every verification scene, then the indentation, humerus and sensitivity demos, and the
@@ -149,8 +161,8 @@ int main(int argc, char **argv)
         {
           if (mpi_rank() == 0)
             std::cerr << "jointcal " << (argc < 2 ? "" : argv[1])
-                      << ": runs on one rank; under mpirun only `sensitivity`, `fit-growth`, `compare` and `tradeoff` spread "
-                         "their evaluations\n";
+                      << ": runs on one rank; under mpirun only " << distributed_command_list()
+                      << " spread their evaluations\n";
           return 2;
         }
       if (mpi_rank() != 0)
