@@ -16,9 +16,10 @@ namespace jointcal
     {
       const unsigned int n = SurfaceMap::n_azimuth, m = SurfaceMap::n_height;
       const double s = SurfaceMap::bin_width();
-      // Azimuths unwrapped from the first vertex, across the seam.
-      const double X[3] = {v[0].X, v[0].X + std::remainder(v[1].X - v[0].X, 2 * M_PI),
-                           v[0].X + std::remainder(v[2].X - v[0].X, 2 * M_PI)};
+      // Azimuths unwrapped from the first vertex, across the seam: differences of azimuths in
+      // [−π, π] brought into [−π, π] (exactly std::remainder(d, 2π) there, at a fraction of its cost).
+      const auto wrapped = [](const double d) { return d > M_PI ? d - 2 * M_PI : d < -M_PI ? d + 2 * M_PI : d; };
+      const double X[3] = {v[0].X, v[0].X + wrapped(v[1].X - v[0].X), v[0].X + wrapped(v[2].X - v[0].X)};
       const double X_min = std::min({X[0], X[1], X[2]}), X_max = std::max({X[0], X[1], X[2]});
       if (X_max - X_min > 0.5 * M_PI)
         return; // it surrounds the pole: no azimuth is its own

@@ -6,10 +6,12 @@
 #include "forward/morphometrics/Smoothstep.h"
 
 #include <ceres/ceres.h>
+#include <deal.II/base/tensor.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace jointcal
@@ -18,36 +20,6 @@ namespace jointcal
 
   namespace
   {
-    // Weighted radial residuals √w_i (ρ_i − R) of points about a vertical axis through (x0, y0)
-    // (step 3), with the analytic Jacobian: one block holds every point (plain least squares) or one
-    // point (a robust loss acts per point).
-    class RadialResiduals : public ceres::CostFunction
-    {
-    public:
-      explicit RadialResiduals(std::vector<std::array<double, 3>> xyw) : xy_(std::move(xyw))
-      {
-        set_num_residuals(int(xy_.size()));
-        mutable_parameter_block_sizes()->assign({2, 1});
-      }
-      bool Evaluate(double const *const *p, double *r, double **J) const override
-      {
-        for (std::size_t i = 0; i < xy_.size(); ++i)
-          {
-            const double dx = xy_[i][0] - p[0][0], dy = xy_[i][1] - p[0][1], rho = std::hypot(dx, dy);
-            const double sw = std::sqrt(xy_[i][2]);
-            r[i] = sw * (rho - p[1][0]);
-            if (J && J[0])
-              J[0][2 * i] = -sw * dx / rho, J[0][2 * i + 1] = -sw * dy / rho;
-            if (J && J[1])
-              J[1][i] = -sw;
-          }
-        return true;
-      }
-
-    private:
-      std::vector<std::array<double, 3>> xy_; // x, y, weight
-    };
-
     // Distance to a free axis through (x0, y0, z_ref) along (a, b, 1), minus R (the tilt diagnostic).
     struct TiltedRadialResidual
     {
@@ -87,23 +59,73 @@ namespace jointcal
       return smoothstep((z_max - R - z) / band - 1) * smoothstep((z - z_cut) / band - 1);
     }
 
-    // (x0, y0, R) of the shaft points below z_max − R_guess, each weighted by shaft_weight.
+    // (x0, y0, R) of the shaft points below z_max − R_guess, each weighted by shaft_weight: the
+    // least squares of the radial residuals r_i = √w_i (ρ_i − R), ρ_i the distance of point i from
+    // the vertical axis through (x0, y0), or of Huber's loss of them at a = 0.05 R (step 3). Gauss–
+    // Newton on the 3 × 3 normal equations, the loss by reweighting (each residual's weight
+    // min(1, a/|r_i|)), each step halved until the cost does not rise, until a step is below 1e-12
+    // of (x0, y0, R). (Written out: at every evaluation of a growth fit, Ceres' set-up took half of
+    // the shape metrics' time.)
     void fit_cylinder(const std::vector<Point<3>> &p, double z_max, double z_cut, const SurfaceMapOptions &o,
                       double axis[2], double &R)
     {
-      std::vector<std::array<double, 3>> shaft; // x, y, weight
+      std::vector<std::array<double, 3>> shaft; // x, y, √weight
       for (const auto &x : p)
         if (const double w = shaft_weight(x[2], z_max, z_cut, R); w > 0)
-          shaft.push_back({{x[0], x[1], w}});
+          shaft.push_back({{x[0], x[1], std::sqrt(w)}});
       if (shaft.size() < 3)
         throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
-      ceres::Problem problem;
-      if (o.cylinder_loss == CylinderLoss::none)
-        problem.AddResidualBlock(new RadialResiduals(std::move(shaft)), nullptr, axis, &R);
-      else
-        for (const auto &xy : shaft)
-          problem.AddResidualBlock(new RadialResiduals({xy}), new ceres::HuberLoss(0.05 * R), axis, &R);
-      solve(problem);
+      const bool huber = o.cylinder_loss == CylinderLoss::huber;
+      const double a = 0.05 * R;
+      // At q: the cost Σ ρ(r_i²)/2 (ρ(s) = s, or Huber's), Σ ω_i ∇r_i ∇r_iᵀ and Σ ω_i r_i ∇r_i, ω_i
+      // the loss's weight.
+      struct Linearised
+      {
+        double cost = 0;
+        dealii::Tensor<2, 3> JtJ;
+        dealii::Tensor<1, 3> Jtr;
+      };
+      const auto linearise = [&](const dealii::Tensor<1, 3> &q) {
+        Linearised l;
+        for (const auto &[x, y, sw] : shaft)
+          {
+            const double dx = x - q[0], dy = y - q[1], rho = std::sqrt(dx * dx + dy * dy), r = sw * (rho - q[2]);
+            const bool linear = huber && std::abs(r) > a;
+            l.cost += linear ? 2 * a * std::abs(r) - a * a : r * r;
+            const double omega = linear ? a / std::abs(r) : 1.0;
+            const double g[3] = {-sw * dx / rho, -sw * dy / rho, -sw}; // ∇r_i
+            for (unsigned int i = 0; i < 3; ++i)
+              {
+                l.Jtr[i] += omega * r * g[i];
+                for (unsigned int j = 0; j <= i; ++j)
+                  l.JtJ[i][j] += omega * g[i] * g[j];
+              }
+          }
+        l.cost *= 0.5;
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < i; ++j)
+            l.JtJ[j][i] = l.JtJ[i][j];
+        return l;
+      };
+      dealii::Tensor<1, 3> q;
+      q[0] = axis[0], q[1] = axis[1], q[2] = R;
+      Linearised at = linearise(q);
+      for (unsigned int iteration = 0; iteration < 100; ++iteration)
+        {
+          const dealii::Tensor<1, 3> step = -(dealii::invert(at.JtJ) * at.Jtr);
+          double t = 1;
+          Linearised trial;
+          for (unsigned int halving = 0; halving < 40; ++halving, t *= 0.5)
+            if ((trial = linearise(q + t * step)).cost <= at.cost)
+              break;
+          if (!(trial.cost <= at.cost))
+            break; // no descent left along the step: the minimum to round-off
+          const double decrease = at.cost - trial.cost, moved = t * step.norm(), size = q.norm();
+          q += t * step, at = trial;
+          if (moved <= 1e-12 * size || decrease <= 1e-14 * at.cost)
+            break;
+        }
+      axis[0] = q[0], axis[1] = q[1], R = q[2];
     }
 
     // Step 4's cap top: the intercept a of z ≈ a + c d², fitted by least squares to the distal
@@ -248,16 +270,31 @@ namespace jointcal
     for (const auto &x : points)
       z_min = std::min(z_min, x[2]), z_max = std::max(z_max, x[2]);
     const double quantum = 1e-9 * (z_max - z_min);
+    // Each point kept at its first occurrence, in the order given: an open-addressing table of the
+    // quantised coordinates finds the ones seen before.
     using Key = std::array<long long, 3>;
-    std::vector<std::pair<Key, Point<3>>> keyed;
-    keyed.reserve(points.size());
+    std::vector<Key> keys;
+    keys.reserve(points.size());
     for (const auto &x : points)
-      keyed.push_back({{{std::llround(x[0] / quantum), std::llround(x[1] / quantum), std::llround(x[2] / quantum)}}, x});
-    std::sort(keyed.begin(), keyed.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+      keys.push_back({{std::llround(x[0] / quantum), std::llround(x[1] / quantum), std::llround(x[2] / quantum)}});
+    std::size_t slots = 16;
+    while (slots < 2 * points.size())
+      slots *= 2;
+    constexpr std::size_t empty = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> table(slots, empty); // indices into keys
     PreparedSurface p;
-    for (std::size_t k = 0; k < keyed.size(); ++k)
-      if (k == 0 || keyed[k].first != keyed[k - 1].first)
-        p.points.push_back(keyed[k].second);
+    p.points.reserve(points.size());
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      {
+        std::uint64_t h = 0;
+        for (const long long c : keys[k])
+          h = (h ^ std::uint64_t(c)) * 0x9e3779b97f4a7c15ULL, h ^= h >> 29;
+        std::size_t i = h & (slots - 1);
+        while (table[i] != empty && keys[table[i]] != keys[k])
+          i = (i + 1) & (slots - 1);
+        if (table[i] == empty)
+          table[i] = k, p.points.push_back(points[k]);
+      }
 
     // Step 2: trim the proximal end.
     p.trim_z = z_min + o.trim_fraction * (z_max - z_min);
