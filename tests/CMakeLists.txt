@@ -36,22 +36,24 @@ set(JOINTCAL_VERIFICATION_TESTS
   GrowthFitTest.BiologicalResponseIsNearlyAUniformDilation
   Sensitivity.IshigamiSobolIndicesMeetTheExactValues Sensitivity.SobolGFunctionIndicesMeetTheExactValues)
 set(JOINTCAL_REGRESSION_TESTS
-  GrowthFitTest.FitRecoversTheRatesBehindSyntheticTargets GrowthFitTest.ResumedFitRepeatsNoEvaluationAndEndsIdentically
-  GrowthFitTest.FailingForwardModelIsReportedWithItsMessage EvaluationJournal.AResumedFeFitRepeatsNoSolve
+  EvaluationJournal.AResumedFeFitRepeatsNoSolve
   Humerus.AveragedSupportsSpreadTheLateralReaction Sensitivity.HumerusLocalElasticitiesGiveTheSlopeOfTheFitObjective
   IndentationTradeoff.* IndentationFe.ForwardDifferenceStepSuitsTheModelsNoise
   PermeabilityFit.ProfilesWithMuAndLambdaFreeAreSmooth PermeabilityFit.PeakNormalisedCurvesDetermineOnlyNuAndD
-  GrowthFitTest.LoadFitRecoversAMovedRadiusPatch GrowthFitTest.ComparisonRanksTheHypothesisBehindSyntheticTargetsFirst
-  GrowthFitTest.TheMetricsDoNotTellASteeperStimulusFromThePapers GrowthFitTest.TreatedGroupKeepsItsShareOfTheMechanosensitivity
-  GrowthFitTest.PredictedMetricsAreContinuousInTheRates)
+  GrowthFitTest.LoadFitRecoversAMovedRadiusPatch)
 list(JOIN JOINTCAL_VERIFICATION_TESTS ":" verification_filter)
 list(JOIN JOINTCAL_REGRESSION_TESTS ":" regression_filter)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${verification_filter}"
                      PROPERTIES LABELS verification)
 gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "${regression_filter}"
                      PROPERTIES LABELS regression)
-gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${verification_filter}:${regression_filter}"
+gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${verification_filter}:${regression_filter}:GrowthFitTest.*"
                      TEST_LIST jointcal_unit_tests PROPERTIES LABELS unit)
+# The rate fits on the idealised humerus's three response cycles: one process, so that the
+# fixture solves its cycles once (12 s each time), not once per fit.
+add_test(NAME GrowthFitTest.rate_fits
+         COMMAND jointcal_tests "--gtest_filter=GrowthFitTest.*:-${verification_filter}:${regression_filter}")
+set_tests_properties(GrowthFitTest.rate_fits PROPERTIES LABELS regression TIMEOUT 1200)
 # The unit tests are also `quick`: a list-valued label does not pass through gtest_discover_tests,
 # so it is set on the discovered list after ctest has read it.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/quick_labels.cmake
