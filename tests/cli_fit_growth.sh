@@ -47,10 +47,10 @@ fi
 
 if [ "$part" = loads ]; then
 # The radius patch's path free: a small load search, its summary, and a resumed run that solves no cycle.
-free=(--free k_b,k_m,radius_azimuth --mean-maps "$data/maps/heatmap_means.h5" --map-noise 0.05 --map-from 3)
-load=("${free[@]}" --load-evaluations 3,2 --load-profile-points 3)
+load=(--free k_b,k_m,radius_azimuth --load-evaluations 2,1 --load-profile-points 2
+      --mean-maps "$data/maps/heatmap_means.h5" --map-noise 0.05 --map-from 3)
 "$jointcal" fit-growth "${fit[@]}" "${load[@]}" --output "$out/l.h5" --summary "$out/l.json" > "$out/l.txt"
-grep -q "load search over 1 free load parameter; budget: at most 9 loadings (1 configured, 3 DIRECT-L, 2 local, 3 profile)" "$out/l.txt"
+grep -q "load search over 1 free load parameter; budget: at most 6 loadings (1 configured, 2 DIRECT-L, 1 local, 2 profile)" "$out/l.txt"
 "$jointcal" fit-growth "${fit[@]}" "${load[@]}" --output "$out/l.h5" --summary "$out/lr.json" --resume > /dev/null
 /usr/bin/python3 - "$out/l.json" "$out/lr.json" <<'PY'
 import json, sys
@@ -69,20 +69,21 @@ assert abs(L["likelihood_ratio"] - (L["configured_chi2"] - L["fitted_chi2"])) < 
 assert [t["name"] for t in g["terms"]][-2:] == ["control map", "gsk101 map"] and g["degrees_of_freedom"] == 7
 assert r["loading"]["cycles_solved"] == 0 and r["chi2"] == g["chi2"] and r["free_parameters"] == g["free_parameters"]
 PY
-# Each loading's two cycles on 2 MPI ranks: the same load fit to the last digit. A smaller load
-# search (3 loadings), serially from the journal of the one above (its first loadings are the same)
-# and on the ranks solving its cycles afresh.
-small=("${free[@]}" --load-evaluations 1,1 --load-profile-points 0)
-cp "$out/l.h5.journal" "$out/ls.h5.journal"
-"$jointcal" fit-growth "${fit[@]}" "${small[@]}" --quiet --resume \
-  --output "$out/ls.h5" --summary "$out/ls.json" > /dev/null
-mpirun --allow-run-as-root --oversubscribe -np 2 "$jointcal" fit-growth "${fit[@]}" "${small[@]}" --quiet \
+# Each loading's two cycles on 2 MPI ranks: the same load fit to the last digit, resumed from its
+# journal cut before the last loading's cycles (the ranks solve those two, side by side).
+/usr/bin/python3 - "$out/l.h5.journal" "$out/lm.h5.journal" <<'PY'
+import json, sys
+lines = open(sys.argv[1]).read().split("\n")[:-1]
+cycles = [k for k, line in enumerate(lines) if k > 0 and "cycle" in json.loads(line)]
+open(sys.argv[2], "w").write("\n".join(lines[:cycles[-2]]) + "\n")
+PY
+mpirun --allow-run-as-root --oversubscribe -np 2 "$jointcal" fit-growth "${fit[@]}" "${load[@]}" --quiet --resume \
   --output "$out/lm.h5" --summary "$out/lm.json" > /dev/null
-/usr/bin/python3 - "$out/ls.json" "$out/lm.json" <<'PY'
+/usr/bin/python3 - "$out/l.json" "$out/lm.json" <<'PY'
 import json, sys
 g, m = (json.load(open(f)) for f in sys.argv[1:])
 assert m["chi2"] == g["chi2"] and m["free_parameters"] == g["free_parameters"], (m["chi2"], g["chi2"])
-assert m["loading"]["loadings"] == g["loading"]["loadings"] and m["loading"]["cycles_solved"] > 0, m["loading"]
+assert m["loading"]["loadings"] == g["loading"]["loadings"] and m["loading"]["cycles_solved"] == 2, m["loading"]
 PY
 fi
 

@@ -2,7 +2,8 @@
 // SPDX-FileCopyrightText: 2026 the jointcal developers
 // Benchmark (not a test): observed convergence orders of the Terzaghi and ramp-hold verification
 // scenes under mesh refinement (at a small time step) and time-step refinement (on a fine mesh).
-// Expected (docs/model.md, Exact solutions and convergence orders): Q1 pressure O(h²) in L², backward Euler O(Δt).
+// Expected (docs/model.md, Exact solutions and convergence orders): Q1 pressure O(h²) in L², backward Euler O(Δt);
+// the settlement (the Q2 displacement of the drained face) is printed as well.
 // Usage: jointcal_bench_convergence [terzaghi|mow]   (default: both)
 #include "forward/verification/Verification.h"
 
@@ -45,6 +46,8 @@ int main(int argc, char **argv)
     {
       study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "mesh", true);
       study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "time step", false);
+      study("terzaghi", "settlement error / final settlement", "mesh", true);
+      study("terzaghi", "settlement error / final settlement", "time step", false);
     }
   if (only.empty() || only == "mow")
     {
