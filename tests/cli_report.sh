@@ -3,8 +3,8 @@
 # SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: small results of every type (forward verify, forward indentation, forward humerus,
 # fit-permeability, fit-growth, compare, tradeoff indentation and humerus, morphometrics, synthetic
-# sensitivity results of each method and two real ones, a file of no known type), `jointcal
-# report` of each, and
+# sensitivity results of each method and two real ones, a file of no known type), the page of
+# each (written by one index of them all; `jointcal report` of two, one compared byte for byte),
 # each page loaded in headless Chromium (check_report_pages.py: it loads, every image decodes, the
 # expected tables are there, the screenshot is not blank); the checker's own failures on a broken
 # and an empty page; an index of two results; the one-line messages for a missing and a non-HDF5 file.
@@ -59,9 +59,9 @@ with h5py.File(f"{d}/terzaghi.h5", "r") as f:
     assert f["checks"].attrs["passed"] == 1 and len(f["checks"]) >= 2
 PY
 
-pages=()
-expect() { # RESULT MIN_IMAGES TABLES: report it and queue its page for the check
-  "$jointcal" report "$out/$1.h5" -o "$out/$1.html" > /dev/null
+results=() pages=()
+expect() { # RESULT MIN_IMAGES TABLES: queue the result for its page and the page for the check
+  results+=("$out/$1.h5")
   pages+=("$out/$1.html:$2:run-record,$3")
 }
 expect terzaghi 1 checks,steps,inputs-inputs
@@ -80,7 +80,13 @@ expect sensitivity-sobol 2 run,parameters,indices-y,inputs-inputs
 expect real-sobol 2 run,parameters,indices-y,inputs-inputs
 expect real-local 2 run,parameters,fisher,inputs-inputs
 expect other 0 tree-root
+# Every page in one Python process: an index of all the results writes each one's page beside it,
+# the page `jointcal report` writes (one process per page would take 2 s each).
+/usr/bin/python3 "$source/reports/html_report.py" --index "$out/all.html" "${results[@]}"
+"$jointcal" report "$out/growth.h5" -o "$out/growth-alone.html" > /dev/null
+cmp "$out/growth.html" "$out/growth-alone.html"
 # The default page is RESULT.html beside the result.
+rm "$out/fit.html"
 "$jointcal" report "$out/fit.h5" > /dev/null
 [ -s "$out/fit.html" ]
 grep -q 'result type</td><td>sensitivity' "$out/sensitivity-sobol.html"
