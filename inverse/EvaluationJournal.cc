@@ -68,7 +68,7 @@ namespace jointcal
         const std::string difference = first_difference(header.value("inputs", nlohmann::json()), inputs);
         if (!difference.empty())
           throw InputError(path + ":1: the journal belongs to other inputs (" + difference +
-                           "); start without --resume");
+                           "); give the options it was written with, or start without it");
         for (std::size_t i = 1; i < lines.size(); ++i)
           try
             {

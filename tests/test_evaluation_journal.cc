@@ -108,7 +108,8 @@ TEST(EvaluationJournal, RefusesAJournalOfOtherInputs)
   catch (const InputError &e)
     {
       EXPECT_EQ(std::string(e.what()), file + ":1: the journal belongs to other inputs (data is \"abc\" in the "
-                                              "journal, \"abd\" now); start without --resume");
+                                              "journal, \"abd\" now); "
+                                              "give the options it was written with, or start without it");
     }
   // A journal written by another version of the program is refused too.
   std::string header = lines_of(file).at(0);
@@ -123,7 +124,8 @@ TEST(EvaluationJournal, RefusesAJournalOfOtherInputs)
   catch (const InputError &e)
     {
       EXPECT_EQ(std::string(e.what()), file + ":1: the journal belongs to other inputs (program is \"jointcal 0.0\" "
-                                              "in the journal, \"" + version + "\" now); start without --resume");
+                                              "in the journal, \"" + version + "\" now); "
+                                              "give the options it was written with, or start without it");
     }
   EvaluationJournal(file, {{"data", "abc"}}, false);
   std::ofstream(file, std::ios::app) << "{\"x\": \n{}\n";

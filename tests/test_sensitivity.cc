@@ -221,7 +221,8 @@ TEST(EvaluationPool, ResumedPoolRepeatsNoEvaluation)
   catch (const InputError &e)
     {
       EXPECT_EQ(std::string(e.what()), journal + ":1: the journal belongs to other inputs (model is \"sine\" in the "
-                                                 "journal, \"cosine\" now); start without --resume");
+                                                 "journal, \"cosine\" now); "
+                                                 "give the options it was written with, or start without it");
     }
 }
 
