@@ -66,9 +66,10 @@ namespace jointcal
         if (!header.is_object()) // valid JSON, but not the header object (value() below would throw)
           throw InputError(path + ":1: not an evaluation journal");
         const std::string difference = first_difference(header.value("inputs", nlohmann::json()), inputs);
-        if (!difference.empty())
-          throw InputError(path + ":1: the journal belongs to other inputs (" + difference +
-                           "); give the options it was written with, or start without it");
+        if (!difference.empty()) // another version's results may differ: only a fresh start helps
+          throw InputError(path + ":1: the journal belongs to other inputs (" + difference + "); " +
+                           (difference.rfind("program ", 0) == 0 ? "start without it"
+                                                                 : "give the options it was written with, or start without it"));
         for (std::size_t i = 1; i < lines.size(); ++i)
           try
             {

@@ -53,7 +53,8 @@ gtest_discover_tests(jointcal_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-${verifi
 # fixture solves its cycles once (12 s each time), not once per fit.
 add_test(NAME GrowthFitTest.rate_fits
          COMMAND jointcal_tests "--gtest_filter=GrowthFitTest.*:-${verification_filter}:${regression_filter}")
-set_tests_properties(GrowthFitTest.rate_fits PROPERTIES LABELS regression TIMEOUT 1200)
+set_tests_properties(GrowthFitTest.rate_fits PROPERTIES LABELS regression TIMEOUT 1200
+                     FAIL_REGULAR_EXPRESSION "\\[==========\\] 0 tests") # a filter that selects none fails
 # The unit tests are also `quick`: a list-valued label does not pass through gtest_discover_tests,
 # so it is set on the discovered list after ctest has read it.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/quick_labels.cmake

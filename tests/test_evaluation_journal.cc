@@ -124,8 +124,7 @@ TEST(EvaluationJournal, RefusesAJournalOfOtherInputs)
   catch (const InputError &e)
     {
       EXPECT_EQ(std::string(e.what()), file + ":1: the journal belongs to other inputs (program is \"jointcal 0.0\" "
-                                              "in the journal, \"" + version + "\" now); "
-                                              "give the options it was written with, or start without it");
+                                              "in the journal, \"" + version + "\" now); start without it");
     }
   EvaluationJournal(file, {{"data", "abc"}}, false);
   std::ofstream(file, std::ios::app) << "{\"x\": \n{}\n";

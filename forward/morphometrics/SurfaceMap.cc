@@ -6,6 +6,7 @@
 #include "forward/morphometrics/Smoothstep.h"
 
 #include <ceres/ceres.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
 #include <algorithm>
@@ -75,6 +76,8 @@ namespace jointcal
           shaft.push_back({{x[0], x[1], std::sqrt(w)}});
       if (shaft.size() < 3)
         throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
+      if (!(R > 0))
+        throw InputError("morphometrics: the cylinder fit gave no positive radius");
       const bool huber = o.cylinder_loss == CylinderLoss::huber;
       const double a = 0.05 * R;
       // At q: the cost Σ ρ(r_i²)/2 (ρ(s) = s, or Huber's), Σ ω_i ∇r_i ∇r_iᵀ and Σ ω_i r_i ∇r_i, ω_i
@@ -93,7 +96,7 @@ namespace jointcal
             const bool linear = huber && std::abs(r) > a;
             l.cost += linear ? 2 * a * std::abs(r) - a * a : r * r;
             const double omega = linear ? a / std::abs(r) : 1.0;
-            const double g[3] = {-sw * dx / rho, -sw * dy / rho, -sw}; // ∇r_i
+            const double g[3] = {rho > 0 ? -sw * dx / rho : 0.0, rho > 0 ? -sw * dy / rho : 0.0, -sw}; // ∇r_i
             for (unsigned int i = 0; i < 3; ++i)
               {
                 l.Jtr[i] += omega * r * g[i];
@@ -112,7 +115,12 @@ namespace jointcal
       Linearised at = linearise(q);
       for (unsigned int iteration = 0; iteration < 100; ++iteration)
         {
-          const dealii::Tensor<1, 3> step = -(dealii::invert(at.JtJ) * at.Jtr);
+          dealii::Tensor<1, 3> step = -(dealii::invert(at.JtJ) * at.Jtr);
+          if (!std::isfinite(step.norm())) // singular (too few azimuths): damped by 1e-10 of its trace
+            step = -(dealii::invert(at.JtJ + 1e-10 * (dealii::trace(at.JtJ) + 1e-300) *
+                                                 dealii::unit_symmetric_tensor<3>()) * at.Jtr);
+          if (!std::isfinite(step.norm()))
+            throw InputError("morphometrics: the shaft cylinder fit is singular (its points do not surround an axis)");
           double t = 1;
           Linearised trial;
           for (unsigned int halving = 0; halving < 40; ++halving, t *= 0.5)

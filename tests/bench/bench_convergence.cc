@@ -29,8 +29,11 @@ namespace
         o.time_step_factor = in_space ? 0.125 : factors[i];
         const VerificationReport r = verify(scene, o);
         const double e = r.check(quantity).error;
-        std::printf("| %s | %s | %u | %.4g | %.3e | %s |\n", scene, label, 8 * o.refinement, o.time_step_factor, e,
-                    i == 0 ? "" : std::to_string(std::log2(previous / e)).substr(0, 4).c_str());
+        char order[16] = "";
+        if (i > 0)
+          std::snprintf(order, sizeof order, "%.2f", std::log2(previous / e)); // (M43)
+        std::printf("| %s | %s | %s | %u | %.4g | %.3e | %s |\n", scene, quantity, label, 8 * o.refinement,
+                    o.time_step_factor, e, order);
         std::fflush(stdout);
         previous = e;
       }
@@ -41,7 +44,8 @@ int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
   const std::string only = argc > 1 ? argv[1] : "";
-  std::printf("| scene | refined | elements | dt factor | error | observed order |\n|---|---|---|---|---|---|\n");
+  std::printf("| scene | quantity | refined | elements | dt factor | error | observed order |\n"
+              "|---|---|---|---|---|---|---|\n");
   if (only.empty() || only == "terzaghi")
     {
       study("terzaghi", "pressure L2 error / (sigma0 sqrt(V))", "mesh", true);
