@@ -118,3 +118,13 @@ add_test(NAME regression.summaries
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression_summaries.py $<TARGET_FILE:jointcal>
                  ${CMAKE_CURRENT_BINARY_DIR}/regression ${PROJECT_SOURCE_DIR})
 set_tests_properties(regression.summaries PROPERTIES LABELS regression TIMEOUT 1500)
+
+# The longest tests start first on a fresh build too (ctest orders by COST until it has measured
+# times): their seconds alone on a 2-core machine (BENCHMARKS.md, test-suite durations).
+foreach(test_cost cli.fit_growth.loads:110 cli.report:120 regression.summaries:110 cli.kill_resume:75
+                  GrowthFitTest.rate_fits:90 cli.options:60 cli.compare:45 cli.fit_growth.rates:40)
+  string(REPLACE ":" ";" test_cost ${test_cost})
+  list(GET test_cost 0 test)
+  list(GET test_cost 1 cost)
+  set_tests_properties(${test} PROPERTIES COST ${cost})
+endforeach()
