@@ -380,7 +380,8 @@ namespace
       {"morphometrics, a cylinder without a cap", "", [] { return morphometrics(shaft_and_cap(100, "none", false)); }},
       {"morphometrics, a flat cap", "", [] { return morphometrics(shaft_and_cap(100, "flat", false)); }},
       {"morphometrics, a surface with holes", "", [] { return morphometrics(shaft_and_cap(100, "hemisphere", true)); }},
-      {"morphometrics, ten points", "", [] {
+      // The first ten points lie on one vertical line (one azimuth): no cylinder about them.
+      {"morphometrics, ten points", "the cylinder fit gave no positive radius", [] {
          auto p = shaft_and_cap(100, "hemisphere", false);
          p.resize(10);
          return morphometrics(p);

@@ -413,6 +413,23 @@ TEST(Morphometrics, PureBulletHasNoFeaturesAndItsCylinderIsExact)
   EXPECT_TRUE(epicondyle_metrics(map).regions.empty());
 }
 
+// Points on one vertical line have no radius about their centroid: refused by name, not fitted.
+TEST(Morphometrics, ASurfaceOnItsAxisIsRefusedByName)
+{
+  std::vector<dealii::Point<3>> line;
+  for (unsigned int k = 0; k < 20; ++k)
+    line.emplace_back(5.0, -3.0, 10.0 * k);
+  try
+    {
+      surface_map(line, no_trim);
+      FAIL() << "a surface on its axis was fitted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), "morphometrics: the cylinder fit gave no positive radius");
+    }
+}
+
 TEST(Morphometrics, MetricsAreInvariantToScaleAndTranslationAlongZ)
 {
   const EpicondyleMetrics a = epicondyle_metrics(surface_map(bullet(250.0, 0.0, sum_of(cap_bumps)), no_trim));

@@ -76,8 +76,6 @@ namespace jointcal
           shaft.push_back({{x[0], x[1], std::sqrt(w)}});
       if (shaft.size() < 3)
         throw InputError("morphometrics: fewer than 3 shaft points more than one radius below the distal end");
-      if (!(R > 0))
-        throw InputError("morphometrics: the cylinder fit gave no positive radius");
       const bool huber = o.cylinder_loss == CylinderLoss::huber;
       const double a = 0.05 * R;
       // At q: the cost Σ ρ(r_i²)/2 (ρ(s) = s, or Huber's), Σ ω_i ∇r_i ∇r_iᵀ and Σ ω_i r_i ∇r_i, ω_i
@@ -244,10 +242,15 @@ namespace jointcal
         rho.push_back(std::hypot(x[0] - axis[0], x[1] - axis[1]));
       std::nth_element(rho.begin(), rho.begin() + rho.size() / 2, rho.end());
       double R = rho[rho.size() / 2];
+      const auto require_radius = [&] { // a radius the surface's height can tell from zero
+        if (!(R > 1e-9 * (z_max - z_cut)))
+          throw InputError("morphometrics: the cylinder fit gave no positive radius");
+      };
+      require_radius();
       fit_cylinder(points, z_max, z_cut, o, axis, R);
+      require_radius();
       fit_cylinder(points, z_max, z_cut, o, axis, R);
-      if (!(R > 0))
-        throw InputError("morphometrics: the cylinder fit gave no positive radius");
+      require_radius();
 
       tilt_deg = 0;
       if (o.tilt_diagnostic)
