@@ -65,8 +65,8 @@ namespace jointcal
     // the vertical axis through (x0, y0), or of Huber's loss of them at a = 0.05 R (step 3). Gauss–
     // Newton on the 3 × 3 normal equations, the loss by reweighting (each residual's weight
     // min(1, a/|r_i|)), each step halved until the cost does not rise, until a step is below 1e-12
-    // of (x0, y0, R). (Written out: at every evaluation of a growth fit, Ceres' set-up took half of
-    // the shape metrics' time.)
+    // of (x0, y0, R) or the cost falls by less than 1e-14 of itself. (Written out: at every evaluation
+    // of a growth fit, Ceres' set-up took half of the shape metrics' time.)
     void fit_cylinder(const std::vector<Point<3>> &p, double z_max, double z_cut, const SurfaceMapOptions &o,
                       double axis[2], double &R)
     {
