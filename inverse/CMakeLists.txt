@@ -20,6 +20,7 @@ add_library(jointcal_inverse
   indentation/CurveMetadataFile.cc
   indentation/PermeabilityProblem.cc
   indentation/PermeabilityFit.cc
+  indentation/CorrelatedNoise.cc
   indentation/ContactPointEffect.cc
   indentation/SyntheticCurve.cc
   indentation/FeResidual.cc

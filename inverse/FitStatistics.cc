@@ -83,4 +83,10 @@ namespace jointcal
         }
     return text;
   }
+  void FitStatistics::scale_variance(const double factor)
+  {
+    residual_variance *= factor;
+    covariance *= factor;
+    half_width *= std::sqrt(factor);
+  }
 } // namespace jointcal

@@ -28,6 +28,10 @@ namespace jointcal
     double rss = 0;
     double t_quantile = 0;
 
+    // Scales the residual variance, the covariance and the half-widths for noise whose variance the
+    // independent estimate s² understates by `factor` (correlated noise, CorrelatedNoise.h).
+    void scale_variance(double factor);
+
     // Describes a direction as a linear combination "0.71 log10_mu + 0.71 log10_lambda".
     std::string combination(unsigned int column) const;
   };

@@ -33,6 +33,48 @@ p = c["contact_point"]
 assert p["method"] == "detected" and abs(p["recorded_depth_um"] - 0.1) <= max(p["uncertainty95_um"], 0.01), p
 assert abs(c["baseline_uN"] - 0.5) < 0.05, c["baseline_uN"]
 PY
+# A poroviscoelastic curve (one Prony term, tau = 5 s, well apart from a^2/D = 370 s), compared with
+# the poroelastic model on the same curve: the comparison prefers the viscous solid and writes its fit.
+"$jointcal" forward indentation --csv "$dir/pve.csv" --K0 1e-3 --mu 100 --lambda 100 --rate-hz 2 --seed 5 \
+  --model poroviscoelastic --prony-weights 0.5 --prony-times 5 > /dev/null
+"$jointcal" fit-permeability "$dir/pve.csv" --config "$source/configs/gel.prm" --quiet --figure "" \
+  --model poroelastic,poroviscoelastic --profile-points 0 --output "$dir/pve.h5" --summary "$dir/pve.json" > "$dir/pve.txt"
+grep -q "the data support the poroviscoelastic (1 Prony term) model" "$dir/pve.txt" || { cat "$dir/pve.txt"; exit 1; }
+/usr/bin/python3 - "$dir/pve.json" "$dir/pve.h5" <<'PY'
+import json, math, sys, h5py
+j = json.load(open(sys.argv[1]))
+assert j["solid"] == "poroviscoelastic", j["solid"]
+rows = {m["model"]: m for m in j["model_comparison"]}
+assert rows["poroviscoelastic (1 Prony term)"]["preferred"] and not rows["poroelastic"]["preferred"], rows
+assert rows["poroelastic"]["lag1_autocorrelation"] > 0.5 > abs(rows["poroviscoelastic (1 Prony term)"]["lag1_autocorrelation"]), rows
+# tau within its statistical interval and the contact point's share, combined (as the fit states them)
+t = j["estimates"]["tau_1"]
+contact = j["curves"][0]["contact_point"]["uncertainty95_of_log10"]["log10_tau_1"]
+half_width = math.log10(t["upper95"] / t["value"])
+assert t["unit"] == "s" and abs(math.log10(t["value"] / 5)) <= math.hypot(half_width, contact), (t, contact)
+with h5py.File(sys.argv[2]) as h5:
+    assert h5["model_comparison"].attrs["preferred"] == 1
+    assert h5["inputs"].attrs["solid"] == "poroviscoelastic"
+PY
+# Refusals of the solid's options: exit status 2 and one line. The fidelity words --model once took
+# point to --fidelity.
+refused() {
+  local expected=$1 message status
+  shift
+  set +e
+  message=$("$jointcal" fit-permeability "$dir/gel.csv" --config "$source/configs/gel.prm" --quiet --figure "" \
+            --output "$dir/refused.h5" "$@" 2>&1)
+  status=$?
+  set -e
+  [ "$status" -eq 2 ] || { echo "$*: exit status $status"; exit 1; }
+  [ "$message" = "jointcal: $expected" ] || { echo "$*: $message"; exit 1; }
+}
+refused "option --model: 'fe' is a fidelity level: give --fidelity fe (--model names the solid: poroelastic, viscoelastic, poroviscoelastic)" --model fe
+refused "option --model: unknown solid 'elastic' (known: poroelastic, viscoelastic, poroviscoelastic)" --model poroelastic,elastic
+refused "option --prony: 1 to 3 terms" --model poroviscoelastic --prony 4
+refused "option --free: the viscoelastic model has no fluid, so no permeability K0 to fit" --model viscoelastic --free K0,mu
+refused "option --model: the FE level has a poroelastic solid only; fit a viscous solid with --fidelity closed-form" \
+  --model poroviscoelastic --fidelity fe
 # Bad input: one line naming the file and line, exit status 2.
 printf 'time_s,depth_um,force_uN\n0,0,0\n1,x,1\n' > "$dir/bad.csv"
 set +e

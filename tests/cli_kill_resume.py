@@ -107,7 +107,7 @@ kill_and_resume("fit-growth",
 run(["forward", "indentation", "--output", "gel.csv", "--K0", "1e-3", "--mu", "100", "--lambda", "100",
      "--depth", "0.5", "--ramp-rate", "0.05", "--hold", "20", "--rate-hz", "2", "--approach", "0"])
 kill_and_resume("fit-permeability (fe)",
-                ["fit-permeability", "gel.csv", "--config", os.path.join(source, "configs", "gel.prm"), "--model", "fe", "--element", "1", "--sample-radius", "40",
+                ["fit-permeability", "gel.csv", "--config", os.path.join(source, "configs", "gel.prm"), "--fidelity", "fe", "--element", "1", "--sample-radius", "40",
                  "--thickness", "40", "--scan-points", "3", "--max-iterations", "4", "--profile-points", "0", "--figure", "", "--quiet",
                  "--contact-point", "depth", "--baseline", "none"],
                 ["estimates"], "p.h5", "p.json")

@@ -8,6 +8,7 @@
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/indentation/PermeabilityFit.h"
 #include "inverse/indentation/SyntheticCurve.h"
+#include "inverse/indentation/CorrelatedNoise.h"
 
 #include <gtest/gtest.h>
 
@@ -33,6 +34,34 @@ namespace
     });
     prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
     return c;
+  }
+
+  // A curve of a viscous solid, with an approach and an unloading, as an instrument records it.
+  IndentationCurve viscous_curve(const MaterialParameters &m, SolidModel solid, const PronySeries &prony, unsigned int seed)
+  {
+    Sampling s;
+    s.rate_hz = 2;
+    s.noise = 0.002;
+    s.seed = seed;
+    s.approach_start_depth_um = -0.5;
+    s.unload_s = 20;
+    const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 25.0};
+    const UnitInterval rule(24);
+    IndentationCurve c = synthetic_curve("v" + std::to_string(seed), s, 25.0, [&](double t) {
+      return RampHoldKernel(t, h, rule).force_and_derivatives(m.shear_modulus, m.lame_lambda, m.consolidation_coefficient(),
+                                                              solid, prony)[0];
+    });
+    prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
+    return c;
+  }
+
+  // The model's fit as the comparison sees it.
+  ModelEvidence evidence(const PermeabilityFitResult &r, const std::string &name)
+  {
+    std::vector<std::vector<double>> e(1);
+    for (std::size_t i = 0; i < r.curves[0].data.size(); ++i)
+      e[0].push_back(r.curves[0].model[i] - r.curves[0].data[i]);
+    return model_evidence(name, unsigned(r.statistics.names.size()), r.rms_residual, e);
   }
 
   MaterialParameters start_from(MaterialParameters m, double K0)
@@ -264,4 +293,51 @@ TEST(PermeabilityFit, FitsAnInstrumentExportEndToEnd)
     EXPECT_LE(std::abs(r.statistics.estimate(k) - truth[k]),
               std::hypot(r.statistics.half_width(k), r.curves[0].contact_effect_log10[k]))
       << r.statistics.names[k] << " = " << r.statistics.estimate(k);
+}
+
+TEST(PermeabilityFit, PoroviscoelasticCurveIsRecoveredWithinItsIntervals)
+{
+  // The gel with a viscous solid well apart from its poroelastic time (τ = 5 s against a²/D ≈ 370 s):
+  // K0, w and τ come back inside their intervals, and the poroelastic model, which cannot follow
+  // the fast relaxation, leaves correlated residuals and loses the comparison.
+  const PronySeries truth{{0.5}, {5.0}};
+  const IndentationCurve c = viscous_curve(gel(), SolidModel::poroviscoelastic, truth, 3);
+  PermeabilityFitOptions o;
+  o.solid = SolidModel::poroviscoelastic;
+  const PermeabilityFitResult pve = fit_permeability({c}, start_from(gel(), 1e-2), o);
+  EXPECT_TRUE(pve.converged) << pve.termination;
+  for (const auto &[name, value] : {std::pair<std::string, double>{"K0", 1e-3}, {"w_1", 0.5}, {"tau_1", 5.0}})
+    {
+      const ParameterEstimate &e = estimate(pve, name);
+      EXPECT_TRUE(e.determined) << name;
+      EXPECT_LT(e.lower, value) << name;
+      EXPECT_GT(e.upper, value) << name;
+    }
+  EXPECT_NEAR(estimate(pve, "g_inf = G_inf/G0").value, 1 / 1.5, 0.02);
+  EXPECT_NEAR(pve.rms_residual, 0.002, 0.0003);
+  EXPECT_LT(std::abs(pve.noise.rho), 0.2);
+
+  const PermeabilityFitResult pe = fit_permeability({c}, start_from(gel(), 1e-2), {});
+  EXPECT_GT(pe.noise.rho, 0.5);
+  EXPECT_GT(pe.rms_residual, 3 * pve.rms_residual);
+  std::vector<ModelEvidence> models = {evidence(pe, "poroelastic"), evidence(pve, "poroviscoelastic")};
+  EXPECT_EQ(choose_model(models), 1u);
+}
+
+TEST(PermeabilityFit, PoroelasticCurveKeepsThePoroelasticModel)
+{
+  // On a curve without a viscous solid the Prony weight goes to (near) zero, K0 stays inside its
+  // interval, and the comparison keeps the simpler model: two more parameters do not pay for
+  // themselves against the AR(1) likelihood's penalty.
+  const IndentationCurve c = viscous_curve(gel(), SolidModel::poroelastic, {}, 4);
+  PermeabilityFitOptions o;
+  o.solid = SolidModel::poroviscoelastic;
+  const PermeabilityFitResult pve = fit_permeability({c}, start_from(gel(), 1e-2), o);
+  const PermeabilityFitResult pe = fit_permeability({c}, start_from(gel(), 1e-2), {});
+  EXPECT_TRUE(pe.converged && pve.converged);
+  EXPECT_LT(estimate(pve, "w_1").value, 0.02);
+  EXPECT_LT(estimate(pe, "K0").lower, 1e-3);
+  EXPECT_GT(estimate(pe, "K0").upper, 1e-3);
+  std::vector<ModelEvidence> models = {evidence(pe, "poroelastic"), evidence(pve, "poroviscoelastic")};
+  EXPECT_EQ(choose_model(models), 0u);
 }

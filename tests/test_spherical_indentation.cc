@@ -5,6 +5,7 @@
 #include "forward/indentation/SphericalIndentation.h"
 
 #include <array>
+#include <utility>
 #include <cmath>
 
 #include <ceres/jet.h>
@@ -72,9 +73,73 @@ TEST(SphericalIndentation, AnalyticGradientIsTheAutomaticOne)
         const Jet m = exp(lmu), l = exp(llambda), nu = l / (2.0 * (l + m)), D = (l + 2.0 * m) * exp(lK0) / viscosity;
         const Jet automatic = spherical_ramp_hold_force(t, paper_ramp, m, nu, D, rule);
         const double d = (lambda_kPa + 2 * mu_kPa) * K0 / viscosity;
-        const std::array<double, 4> analytic = RampHoldKernel(t, paper_ramp, rule).force_and_log_derivatives(mu_kPa, lambda_kPa, d);
+        const RampHoldKernel::Derivatives analytic = RampHoldKernel(t, paper_ramp, rule).force_and_derivatives(mu_kPa, lambda_kPa, d);
         EXPECT_NEAR(analytic[0] / automatic.a, 1.0, 1e-14) << "K0 = " << K0 << ", t = " << t;
         for (int k = 0; k < 3; ++k)
           EXPECT_NEAR(analytic[k + 1], automatic.v[k], 1e-12 * automatic.a) << "K0 = " << K0 << ", t = " << t << ", k = " << k;
+      }
+}
+
+TEST(SphericalIndentation, ViscousSolidsMeetTheHereditaryIntegral)
+{
+  // (M48)–(M50) against adaptive quadrature of the same integrals (tests/reference/
+  // viscoelastic_indentation.py: scipy quad to 1e-13): R = 25 µm, 100 nm/s to 5 µm, μ = λ = 100 kPa,
+  // D = 5 µm²/s, one Prony term w = 0.5, τ = 10 s; in the ramp (20 s), at its end and in the hold.
+  // The 24-point rule's error is below 1e-8 of the force (QuadratureIsConverged).
+  const UnitInterval rule(24);
+  const PronySeries prony{{0.5}, {10.0}};
+  const double times[3] = {20.0, 50.0, 120.0};
+  const std::pair<SolidModel, std::array<double, 3>> cases[3] = {
+    {SolidModel::poroelastic, {6.100137568718e+03, 2.411291094689e+04, 2.077487542087e+04}},
+    {SolidModel::viscoelastic, {6.310546428397e+03, 2.251261784438e+04, 1.987856393854e+04}},
+    {SolidModel::poroviscoelastic, {7.719133215605e+03, 2.758928840245e+04, 2.077740180657e+04}}};
+  for (const auto &[solid, exact] : cases)
+    for (unsigned int i = 0; i < 3; ++i)
+      EXPECT_NEAR(RampHoldKernel(times[i], paper_ramp, rule).force_and_derivatives(100, 100, 5, solid, prony)[0] / exact[i],
+                  1.0, 1e-8)
+        << word(solid_models(), solid) << ", t = " << times[i];
+}
+
+TEST(SphericalIndentation, ViscousSolidLimits)
+{
+  // A Prony weight of zero is the elastic solid; a poroviscoelastic solid that drains at once
+  // (D → ∞) is the viscoelastic one; an undrained one (D → 0) is the viscoelastic solid of ν = ½.
+  const UnitInterval rule(24);
+  const PronySeries none{{0.0}, {10.0}}, one{{0.8}, {3.0}};
+  for (const double t : {10.0, 50.0, 90.0})
+    {
+      const RampHoldKernel k(t, paper_ramp, rule);
+      EXPECT_EQ(k.force_and_derivatives(100, 300, 5, SolidModel::poroviscoelastic, none)[0],
+                k.force_and_derivatives(100, 300, 5)[0]);
+      const double drained = k.force_and_derivatives(100, 300, 1e12, SolidModel::poroviscoelastic, one)[0];
+      EXPECT_NEAR(drained / k.force_and_derivatives(100, 300, 5, SolidModel::viscoelastic, one)[0], 1.0, 1e-6);
+      const double undrained = k.force_and_derivatives(100, 300, 1e-14, SolidModel::poroviscoelastic, one)[0];
+      EXPECT_NEAR(undrained / k.force_and_derivatives(100, 1e12, 5, SolidModel::viscoelastic, one)[0], 1.0, 1e-6);
+    }
+}
+
+TEST(SphericalIndentation, PronyDerivativesAreTheDifferenceQuotients)
+{
+  // ∂F/∂w_i and ∂F/∂ln τ_i of the analytic gradient against central differences (step 1e-5,
+  // truncation error ~1e-10 of F), for two terms, in ramp and hold, with and without the fluid.
+  const UnitInterval rule(24);
+  const PronySeries prony{{0.7, 0.2}, {2.0, 40.0}};
+  for (const SolidModel solid : {SolidModel::viscoelastic, SolidModel::poroviscoelastic})
+    for (const double t : {5.0, 50.0, 51.0, 200.0})
+      {
+        const RampHoldKernel k(t, paper_ramp, rule);
+        const auto f = k.force_and_derivatives(100, 300, 5, solid, prony);
+        for (unsigned int i = 0; i < 2; ++i)
+          for (const bool time : {false, true})
+            {
+              auto moved = [&](double step) {
+                PronySeries p = prony;
+                (time ? p.tau_s[i] : p.weight[i]) = time ? prony.tau_s[i] * std::exp(step) : prony.weight[i] + step;
+                return k.force_and_derivatives(100, 300, 5, solid, p)[0];
+              };
+              const double h = 1e-5, difference = (moved(h) - moved(-h)) / (2 * h);
+              EXPECT_NEAR(f[4 + (time ? max_prony_terms : 0) + i], difference, 1e-8 * f[0])
+                << word(solid_models(), solid) << ", t = " << t << ", term " << i << (time ? " tau" : " w");
+            }
       }
 }

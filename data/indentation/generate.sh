@@ -9,7 +9,7 @@
 set -euo pipefail
 jointcal=${1:-build/jointcal}
 here=$(dirname "$0")
-fine="--model fe --element 1 --penalty 100 --first-step 0.25 --rate-hz 10 --noise 0.002"
+fine="--fidelity fe --element 1 --penalty 100 --first-step 0.25 --rate-hz 10 --noise 0.002"
 # The paper's parameters (Table C.1): the hold relaxes by under 0.1 %.
 "$jointcal" forward indentation $fine --seed 11 --name paper --csv "$here/paper-parameters.csv"
 # A soft, compressible gel-like tissue (configs/gel.prm): strong relaxation.

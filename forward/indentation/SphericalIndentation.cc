@@ -33,26 +33,51 @@ namespace jointcal
         const double dh32_ds = 1.5 * std::pow(V, 1.5) * std::sqrt(elapsed);
         weight_.push_back(rule.w[k] * ds_dy * dh32_ds);
         lag_.push_back((t - h.contact_time_s - elapsed) / a2);
+        elapsed_.push_back(t - h.contact_time_s - elapsed);
       }
   }
 
-  std::array<double, 4> RampHoldKernel::force_and_log_derivatives(const double mu, const double lambda,
-                                                                 const double D) const
+  RampHoldKernel::Derivatives RampHoldKernel::force_and_derivatives(const double mu, const double lambda, const double D,
+                                                                    const SolidModel solid, const PronySeries &prony) const
   {
     const double nu = lambda / (2.0 * (lambda + mu)), r_inf = 1.0 / (2.0 * (1.0 - nu)), H = lambda + 2 * mu;
-    double integral = 0, drained = 0, relaxing = 0; // Σ w [r∞ + (1 − r∞) g], Σ w (1 − g), Σ w τ g'(τ)
+    const bool draining = drains(solid);
+    const unsigned int n = relaxes(solid) ? prony.terms() : 0;
+    // Σ w P V, Σ w (1 − g) V (∂/∂r∞), Σ w τ g'(τ) V (∂/∂ln D), Σ w P e_i and Σ w P w_i e_i (t − s)/τ_i
+    double integral = 0, drained = 0, relaxing = 0, by_weight[max_prony_terms] = {}, by_time[max_prony_terms] = {};
     for (std::size_t k = 0; k < weight_.size(); ++k)
       {
-        const double tau = D * lag_[k], root = std::sqrt(tau);
-        const double fast = 0.491 * std::exp(-0.908 * root), slow = 0.509 * std::exp(-1.679 * tau);
-        const double g = fast + slow;
-        integral += weight_[k] * (r_inf + (1.0 - r_inf) * g);
-        drained += weight_[k] * (1.0 - g);
-        relaxing += weight_[k] * (-0.5 * 0.908 * root * fast - 1.679 * tau * slow); // τ g'(τ)
+        double P = r_inf, dP_dr = 1, tau_dg = 0;
+        if (draining)
+          {
+            const double tau = D * lag_[k], root = std::sqrt(tau);
+            const double fast = 0.491 * std::exp(-0.908 * root), slow = 0.509 * std::exp(-1.679 * tau);
+            P = r_inf + (1.0 - r_inf) * (fast + slow);
+            dP_dr = 1.0 - (fast + slow);
+            tau_dg = -0.5 * 0.908 * root * fast - 1.679 * tau * slow; // τ g'(τ)
+          }
+        double V = 1;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const double e = std::exp(-elapsed_[k] / prony.tau_s[i]);
+            V += prony.weight[i] * e;
+            by_weight[i] += weight_[k] * P * e;
+            by_time[i] += weight_[k] * P * prony.weight[i] * e * elapsed_[k] / prony.tau_s[i];
+          }
+        integral += weight_[k] * P * V;
+        drained += weight_[k] * dP_dr * V;
+        relaxing += weight_[k] * (1.0 - r_inf) * tau_dg * V;
       }
     const double C = (16.0 / 3.0) * mu * sqrt_R_, F = C * integral;
-    const double dF_dlnD = C * (1.0 - r_inf) * relaxing;
-    const double dF_dr_inf = C * drained, dr_inf = lambda * mu / (H * H); // r∞ = (λ + μ)/(λ + 2μ): λ ∂r∞/∂λ = −μ ∂r∞/∂μ
-    return {{F, dF_dlnD, F - dF_dr_inf * dr_inf + dF_dlnD * 2 * mu / H, dF_dr_inf * dr_inf + dF_dlnD * lambda / H}};
+    const double dF_dlnD = C * relaxing, dF_dr_inf = C * drained;
+    const double dr_inf = lambda * mu / (H * H); // r∞ = (λ + μ)/(λ + 2μ): λ ∂r∞/∂λ = −μ ∂r∞/∂μ
+    Derivatives f{};
+    f[0] = F;
+    f[1] = dF_dlnD;
+    f[2] = F - dF_dr_inf * dr_inf + dF_dlnD * 2 * mu / H;
+    f[3] = dF_dr_inf * dr_inf + dF_dlnD * lambda / H;
+    for (unsigned int i = 0; i < n; ++i)
+      f[4 + i] = C * by_weight[i], f[4 + max_prony_terms + i] = C * by_time[i];
+    return f;
   }
 } // namespace jointcal

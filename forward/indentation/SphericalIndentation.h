@@ -11,6 +11,9 @@
 // Ramp: the depth increments d(h^{3/2}) superpose as steps that relax on the time scale of the
 // current contact radius a = √(R h(t)) (so that a fast ramp gives the step response):
 // F(t) = (16/3) μ √R ∫ [r∞ + (1 − r∞) g(D (t − s)/a²)] d(h(s)^{3/2}).
+// A viscous solid multiplies each step's response by its relaxation G(t − s)/μ (M49), (M50).
+
+#include "forward/indentation/SolidRelaxation.h"
 
 #include <array>
 #include <cmath>
@@ -61,13 +64,18 @@ namespace jointcal
       return (16.0 / 3.0) * mu * sqrt_R_ * integral;
     }
 
-    // The force [nN] and its derivatives by ln K0, ln μ and ln λ, for μ, λ [kPa] and D = (λ + 2μ)
-    // K0/μ_f [µm²/s]: the analytic gradient of force(μ, ν(μ, λ), D(μ, λ, K0)).
-    std::array<double, 4> force_and_log_derivatives(double mu, double lambda, double D) const;
+    // The force [nN] of a solid (SolidRelaxation.h) for μ, λ [kPa] and D = (λ + 2μ) K0/μ_f [µm²/s],
+    // and its analytic derivatives by ln K0, ln μ, ln λ, then by each Prony weight w_i and ln τ_i:
+    // F(t) = (16/3) μ √R Σ_k w_k P_k V_k with P_k = r∞ + (1 − r∞) g(D c_k) for a draining solid
+    // (r∞ alone for one that does not) and V_k = G(t − s_k)/μ (M48)–(M50).
+    using Derivatives = std::array<double, 4 + 2 * max_prony_terms>;
+    Derivatives force_and_derivatives(double mu, double lambda, double D, SolidModel solid = SolidModel::poroelastic,
+                                      const PronySeries &prony = {}) const;
 
   private:
     double sqrt_R_ = 0;                // √R [µm^{1/2}]
     std::vector<double> weight_, lag_; // w_k [µm^{3/2}], c_k [s/µm²]; none before contact
+    std::vector<double> elapsed_;      // t − s_k [s]
   };
 
   // Force [nN] at time t [s] for shear modulus mu [kPa], Poisson ratio nu and consolidation

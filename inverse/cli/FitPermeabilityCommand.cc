@@ -10,8 +10,10 @@
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
 #include "inverse/cli/OptionChecks.h"
+#include "inverse/cli/SolidModelOption.h"
 #include "forward/io/AtomicFile.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <iostream>
@@ -42,6 +44,28 @@ namespace jointcal
       return MaterialParameters::from_file(config);
     }
 
+    std::string model_name(SolidModel m, unsigned int terms)
+    {
+      return word(solid_models(), m) +
+             (relaxes(m) ? " (" + std::to_string(terms) + " Prony term" + (terms == 1 ? ")" : "s)") : std::string());
+    }
+
+    // One model's fit as the comparison sees it.
+    ModelEvidence evidence_of(const PermeabilityFitResult &r, const std::string &name)
+    {
+      std::vector<std::vector<double>> residuals;
+      for (const auto &c : r.curves)
+        {
+          residuals.emplace_back();
+          for (std::size_t i = 0; i < c.data.size(); ++i)
+            residuals.back().push_back(c.model[i] - c.data[i]);
+        }
+      ModelEvidence e = model_evidence(name, unsigned(r.statistics.names.size()), r.rms_residual, residuals);
+      for (const auto &k : r.estimates)
+        if (k.name == "K0")
+          e.K0 = k.value, e.K0_lower = k.lower, e.K0_upper = k.upper;
+      return e;
+    }
   } // namespace
 
   int run_fit_permeability(const FitPermeabilitySettings &s)
@@ -61,6 +85,18 @@ namespace jointcal
       std::fprintf(stderr, "note: --resume applies to FE fits only; a closed-form fit is not journaled\n");
     o.validate();
     o.fe.validate();
+    // One set of options per solid model, each checked before any curve is read.
+    const std::vector<SolidModel> models = solid_models_of(s.models);
+    std::vector<PermeabilityFitOptions> options;
+    for (const SolidModel m : models)
+      {
+        PermeabilityFitOptions om = o;
+        om.solid = m;
+        if (!drains(m) && !s.free_given) // a solid without fluid has no K0 to fit
+          om.free.erase(std::remove(om.free.begin(), om.free.end(), "K0"), om.free.end());
+        om.validate();
+        options.push_back(om);
+      }
 
     std::vector<IndentationCurve> curves;
     CurveMetadata defaults;
@@ -84,10 +120,31 @@ namespace jointcal
     inputs.resolved = {{"material", identity(start)}, {"model", word(indentation_models(), o.model)}};
     if (o.model == IndentationModelKind::fe)
       inputs.resolved["fe"] = identity(o.fe);
-    if (!s.quiet)
-      std::fprintf(stderr, "fitting %zu curve(s) with the %s model\n", curves.size(), word(indentation_models(), o.model).c_str());
-    const PermeabilityFitResult r = fit_permeability(curves, start, o);
-    print_permeability_fit(r, o, stdout);
+    inputs.resolved["solid"] = s.models;
+    if (std::any_of(models.begin(), models.end(), relaxes))
+      inputs.resolved["prony_terms"] = o.prony_terms;
+    std::vector<PermeabilityFitResult> fits;
+    std::vector<ModelEvidence> evidence;
+    for (const PermeabilityFitOptions &om : options)
+      {
+        const std::string name = model_name(om.solid, om.prony_terms);
+        if (!s.quiet)
+          std::fprintf(stderr, "fitting %zu curve(s) with the %s %s model\n", curves.size(),
+                       word(indentation_models(), o.model).c_str(), name.c_str());
+        fits.push_back(fit_permeability(curves, start, om));
+        evidence.push_back(evidence_of(fits.back(), name));
+        if (models.size() > 1)
+          std::printf("model %s:\n", name.c_str());
+        print_permeability_fit(fits.back(), om, stdout);
+      }
+    const std::size_t chosen = models.size() > 1 ? choose_model(evidence) : 0;
+    PermeabilityFitResult &r = fits[chosen];
+    o = options[chosen];
+    if (models.size() > 1)
+      {
+        r.comparison = evidence;
+        print_model_comparison(evidence, stdout);
+      }
     if (r.resumed_solves > 0)
       std::printf("resumed %u of the %zu FE solves from %s\n", r.resumed_solves, r.fe_solves.size(), o.journal.c_str());
 
@@ -110,8 +167,11 @@ namespace jointcal
                                         "(data/README.md)")
       ->required()->check(CLI::ExistingFile);
     cmd->add_option("--config", s->config, "parameter file (.prm): start values and the fluid viscosity")->check(CLI::ExistingFile);
-    add_choice(*cmd, "--model", s->options.model, indentation_models(),
-               "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
+    cmd->add_option("--model", s->models, "the solid, or several to compare, comma-separated: poroelastic (default) | "
+                                          "viscoelastic | poroviscoelastic (closed form: separable)");
+    add_choice(*cmd, "--fidelity", s->options.model, indentation_models(),
+               "closed-form (master curve, default) | fe (axisymmetric finite-strain FE, poroelastic)");
+    cmd->add_option("--prony", s->options.prony_terms, "Prony terms of a viscous solid (1 to 3, default 1)");
     cmd->add_option("--free", s->free, "parameters to fit, comma-separated: K0, mu, lambda (default K0)");
     cmd->add_flag("--absolute", s->options.absolute_force, "fit absolute forces instead of peak-normalised curves");
     add_choice(*cmd, "--loss", s->options.loss, robust_losses(), "none | huber | cauchy (robust loss)");
@@ -157,6 +217,7 @@ namespace jointcal
     cmd->callback([s, &status, cmd]() {
       s->scan_given = cmd->count("--scan-points") > 0;
       s->profile_given = cmd->count("--profile-points") > 0;
+      s->free_given = cmd->count("--free") > 0;
       status = run_fit_permeability(*s);
     });
   }

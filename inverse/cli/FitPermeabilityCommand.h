@@ -19,6 +19,8 @@ namespace jointcal
     std::vector<std::string> files;
     std::string metadata, config, output = "permeability-fit.h5", summary, figure = "permeability-fit.png";
     std::string free = "K0";
+    std::string models = "poroelastic"; // solid models, comma-separated: several are compared
+    bool free_given = false;
     double radius = 25;                 // [µm]
     std::optional<double> thickness;    // [µm]; unset: not stated (a half-space)
     std::size_t min_hold = 10;

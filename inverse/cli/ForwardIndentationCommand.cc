@@ -9,6 +9,7 @@
 #include "forward/io/RunRecord.h"
 #include "inverse/indentation/SyntheticCurve.h"
 #include "inverse/cli/OptionChecks.h"
+#include "inverse/cli/SolidModelOption.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -28,6 +29,7 @@ namespace jointcal
         auto in = h5.create_group("inputs");
         in.set_attribute("command_line", command_line);
         in.set_attribute("model", word(indentation_models(), s.model));
+        in.set_attribute("solid", s.solid);
         in.set_attribute("settings", settings);
         in.set_attribute("curve_file", s.csv);
         in.set_attribute("curve_format", word(curve_formats(), s.format));
@@ -54,6 +56,17 @@ namespace jointcal
     s.material.validate();
     require_positive("option --radius", s.radius);
     s.sampling.validate();
+    const std::vector<SolidModel> solids = solid_models_of(s.solid);
+    if (solids.size() != 1)
+      throw InputError("option --model: one solid for a forward run, not '" + s.solid + "'");
+    const SolidModel solid = solids.front();
+    s.prony.validate();
+    if (relaxes(solid) && s.prony.terms() == 0)
+      throw InputError("option --model: a " + s.solid + " solid needs its Prony terms (--prony-weights, --prony-times)");
+    if (!relaxes(solid) && s.prony.terms() > 0)
+      throw InputError("option --prony-weights: a poroelastic solid does not relax; give --model poroviscoelastic");
+    if (relaxes(solid) && s.model == IndentationModelKind::fe)
+      throw InputError("option --model: the FE level has a poroelastic solid only; give --fidelity closed-form");
     const MaterialParameters &m = s.material;
     const RampHoldHistory h{s.sampling.approach_s, s.sampling.ramp_rate_um_per_s, s.sampling.hold_depth_um, s.radius};
     const UnitInterval rule(48);
@@ -67,7 +80,8 @@ namespace jointcal
     const IndentationCurve c = synthetic_curve(s.name, s.sampling, s.radius, [&](double t) {
       if (s.model == IndentationModelKind::fe)
         return fe.force_at(t - h.contact_time_s);
-      return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
+      return RampHoldKernel(t, h, rule).force_and_derivatives(m.shear_modulus, m.lame_lambda, m.consolidation_coefficient(),
+                                                              solid, s.prony)[0];
     });
     char fe_settings[256] = "";
     if (s.model == IndentationModelKind::fe)
@@ -76,15 +90,21 @@ namespace jointcal
                     "%u + %u force samples",
                     s.fe.geometry.sample_radius_um, s.fe.geometry.sample_thickness_um, s.fe.geometry.contact_element_um,
                     s.fe.geometry.grading, s.fe.time_step, s.fe.ramp_outputs, s.fe.hold_outputs);
-    const std::string fe_text = fe_settings;
+    std::string fe_text = fe_settings;
+    for (unsigned int i = 0; i < s.prony.terms(); ++i)
+      {
+        char term[96];
+        std::snprintf(term, sizeof term, "; Prony term %u: w = %g, tau = %g s", i + 1, s.prony.weight[i], s.prony.tau_s[i]);
+        fe_text += term;
+      }
     const Sampling &sa = s.sampling;
     char settings[1024];
     std::snprintf(settings, sizeof settings,
-                  "model %s; K0 = %g um^2, mu = %g kPa, lambda = %g kPa, mu_f = %g kPa s (nu = %.4f, D = %.4g um^2/s); "
+                  "model %s %s; K0 = %g um^2, mu = %g kPa, lambda = %g kPa, mu_f = %g kPa s (nu = %.4f, D = %.4g um^2/s); "
                   "R = %g um, approach %g s from %g um, ramp %g um/s to %g um, hold %g s, unloading %g s, %g Hz, force "
                   "noise SD %g of the peak, depth noise SD %g um, baseline %g uN drifting %g uN/s, recorded depth = true "
                   "depth + %g um, seed %u%s",
-                  word(indentation_models(), s.model).c_str(), m.initial_permeability, m.shear_modulus, m.lame_lambda, m.fluid_viscosity,
+                  word(indentation_models(), s.model).c_str(), s.solid.c_str(), m.initial_permeability, m.shear_modulus, m.lame_lambda, m.fluid_viscosity,
                   m.poisson_ratio(), m.consolidation_coefficient(), s.radius, sa.approach_s, sa.approach_start_depth_um,
                   sa.ramp_rate_um_per_s, sa.hold_depth_um, sa.hold_s, sa.unload_s, sa.rate_hz, sa.noise,
                   sa.depth_noise_um, 1e-3 * sa.baseline_nN, 1e-3 * sa.drift_nN_per_s, sa.depth_offset_um, sa.seed,
@@ -110,8 +130,13 @@ namespace jointcal
   {
     auto s = std::make_shared<ForwardIndentationSettings>();
     auto *cmd = forward.add_subcommand("indentation", "a ramp-hold spherical indentation curve, sampled with noise, as CSV");
-    add_choice(*cmd, "--model", s->model, indentation_models(),
-               "closed-form (linear poroelastic master curve) | fe (axisymmetric FE)");
+    cmd->add_option("--model", s->solid, "the solid: poroelastic (default) | viscoelastic | poroviscoelastic");
+    add_choice(*cmd, "--fidelity", s->model, indentation_models(),
+               "closed-form (master curve, default) | fe (axisymmetric finite-strain FE, poroelastic)");
+    cmd->add_option("--prony-weights", s->prony.weight, "a viscous solid's Prony weights w_i = G_i/G_inf, comma-separated")
+      ->delimiter(',')->check(checks::nonnegative());
+    cmd->add_option("--prony-times", s->prony.tau_s, "their relaxation times tau_i [s], comma-separated")
+      ->delimiter(',')->check(checks::positive());
     cmd->add_option("--output,--csv", s->csv, "output file (the project CSV or, with --format triboscan, the export)")
       ->required();
     cmd->add_option("--result", s->result, "HDF5 result: the run record, the settings and the curve");

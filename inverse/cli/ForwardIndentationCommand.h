@@ -30,7 +30,9 @@ namespace jointcal
 
   struct ForwardIndentationSettings
   {
-    IndentationModelKind model = IndentationModelKind::closed_form;
+    IndentationModelKind model = IndentationModelKind::closed_form; // the fidelity level
+    std::string solid = "poroelastic";  // --model, one solid
+    PronySeries prony;                  // of a viscous solid
     std::string csv, name = "A";
     CurveFormat format = CurveFormat::csv;
     std::string result; // HDF5 result of the run (empty: none)

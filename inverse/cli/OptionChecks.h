@@ -50,7 +50,7 @@ namespace jointcal::checks
 namespace jointcal
 {
   // An option whose value is one of an enum's words; any other is refused naming the option and the
-  // words it knows ("--model: unknown value 'x' (known: closed-form, fe)").
+  // words it knows ("--fidelity: unknown value 'x' (known: closed-form, fe)").
   template <class E>
   CLI::Option *add_choice(CLI::App &cmd, const std::string &name, E &value, const Words<E> &words,
                           const std::string &description)

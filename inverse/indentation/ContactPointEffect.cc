@@ -4,6 +4,7 @@
 
 #include "forward/ParameterFile.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace jointcal
@@ -26,6 +27,7 @@ namespace jointcal
       const std::vector<IndentationCurve> one = {moved};
       PermeabilityProblem q(one, fitted, single);
       q.scales[0] = p.scales[c.curve];
+      std::copy(p.prony.begin(), p.prony.end(), q.prony.begin());
       Eigen::VectorXd rc;
       Eigen::MatrixXd Jc;
       q.evaluate(rc, &Jc);
@@ -47,9 +49,7 @@ namespace jointcal
                                                         const Eigen::MatrixXd &J, const MaterialParameters &fitted,
                                                         const PermeabilityFitOptions &o)
   {
-    Eigen::Index parameters = 0;
-    for (unsigned int k = 0; k < 3; ++k)
-      parameters += is_free(o, k);
+    const Eigen::Index parameters = p.parameter_columns();
     PermeabilityFitOptions single = o;
     single.journal.clear(), single.resume = false, single.progress = false;
 

@@ -102,15 +102,32 @@ namespace jointcal
       for (std::size_t i = c.peak; i < n; ++i)
         hold += c.depth_um[i];
       c.peak_depth_um = hold / (n - c.peak);
-      double st = 0, sd = 0, stt = 0, std_ = 0;
-      const double m = double(c.peak - c.contact + 1);
-      for (std::size_t i = c.contact; i <= c.peak; ++i)
-        st += c.time_s[i], sd += c.depth_um[i], stt += c.time_s[i] * c.time_s[i], std_ += c.time_s[i] * c.depth_um[i];
-      const double denominator = m * stt - st * st;
-      c.ramp_rate_um_per_s = denominator > 0 ? (m * std_ - st * sd) / denominator : 0;
-      if (!(c.ramp_rate_um_per_s > 0))
-        throw InputError(at(c, c.peak) + "the ramp's depth does not increase with time");
-      c.contact_time_s = std::min(st / m - sd / m / c.ramp_rate_um_per_s, c.time_s[c.contact]);
+      // The ramp: a line fitted to the samples from contact to peak; its zero is the contact time.
+      double zero = 0;
+      auto fit_ramp = [&] {
+        double st = 0, sd = 0, stt = 0, std_ = 0;
+        const double m = double(c.peak - c.contact + 1);
+        for (std::size_t i = c.contact; i <= c.peak; ++i)
+          st += c.time_s[i], sd += c.depth_um[i], stt += c.time_s[i] * c.time_s[i], std_ += c.time_s[i] * c.depth_um[i];
+        const double denominator = m * stt - st * st;
+        c.ramp_rate_um_per_s = denominator > 0 ? (m * std_ - st * sd) / denominator : 0;
+        if (!(c.ramp_rate_um_per_s > 0))
+          throw InputError(at(c, c.peak) + "the ramp's depth does not increase with time");
+        zero = st / m - sd / m / c.ramp_rate_um_per_s;
+      };
+      fit_ramp();
+      // A depth resting just above zero before the ramp (a contact point a little below the resting
+      // depth) is no part of the ramp: when a whole sample lies before the line's zero, the contact
+      // moves to the first sample after it and the line is refitted, until the contact stays.
+      if (c.contact + 1 < c.peak && c.time_s[c.contact + 1] <= zero)
+        for (std::size_t before = n; before != c.contact;)
+          {
+            before = c.contact;
+            while (c.contact + 1 < c.peak && c.time_s[c.contact] < zero)
+              ++c.contact;
+            fit_ramp();
+          }
+      c.contact_time_s = std::min(zero, c.time_s[c.contact]);
       c.peak_time_s = c.contact_time_s + c.peak_depth_um / c.ramp_rate_um_per_s;
       // The peak sample: the one nearest the end of the idealised ramp.
       while (c.peak + 2 < n && std::abs(c.time_s[c.peak + 1] - c.peak_time_s) < std::abs(c.time_s[c.peak] - c.peak_time_s))

@@ -5,6 +5,7 @@
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
 #include "inverse/indentation/ContactPointEffect.h"
+#include "inverse/indentation/CorrelatedNoise.h"
 #include "inverse/indentation/PermeabilityProblem.h"
 
 #include <ceres/ceres.h>
@@ -30,12 +31,11 @@ namespace jointcal
     // A refitted point of the profile: the blocks and the residual sum of squares.
     struct ProfileState
     {
-      std::array<double, 3> theta{};
-      std::vector<double> scales;
+      PermeabilityState point;
       double rss = 0;
     };
 
-    ProfileState state_of(const PermeabilityProblem &p, double rss) { return {{{p.theta[0], p.theta[1], p.theta[2]}}, p.scales, rss}; }
+    ProfileState state_of(const PermeabilityProblem &p, double rss) { return {p.state(), rss}; }
 
     // Point i of n evenly spaced over [lo, hi] (the start scan and the profile grid).
     double grid_point(double lo, double hi, unsigned int n, unsigned int i) { return lo + (hi - lo) * i / (n - 1); }
@@ -108,8 +108,15 @@ namespace jointcal
   {
     if (!(fd_step_log10 > 0 && fd_step_log10 < 1))
       throw InputError("option --fd-step: must lie in (0, 1) (log10 units)");
-    if (free.empty())
+    if (free.empty() && !relaxes(solid))
       throw InputError("option --free: no parameter to fit (choose from K0, mu, lambda)");
+    if (prony_terms < 1 || prony_terms > max_prony_terms)
+      throw InputError("option --prony: 1 to " + std::to_string(max_prony_terms) + " terms");
+    if (relaxes(solid) && model == IndentationModelKind::fe)
+      throw InputError("option --model: the FE level has a poroelastic solid only; fit a viscous solid with "
+                       "--fidelity closed-form");
+    if (!drains(solid) && std::find(free.begin(), free.end(), "K0") != free.end())
+      throw InputError("option --free: the viscoelastic model has no fluid, so no permeability K0 to fit");
     for (const auto &f : free)
       if (f != "K0" && f != "mu" && f != "lambda")
         throw InputError("option --free: unknown parameter '" + f + "' (known: K0, mu, lambda)");
@@ -144,22 +151,52 @@ namespace jointcal
     // Start from the best point of a coarse scan over log10 K0: the objective is not convex in it.
     void start_from_scan(PermeabilityProblem &p, const PermeabilityFitOptions &o)
     {
-      const double initial[3] = {p.theta[0], p.theta[1], p.theta[2]};
-      const std::vector<double> initial_scales = p.scales;
-      double best = INFINITY, best_value = initial[0];
+      const PermeabilityState initial = p.state();
+      double best = INFINITY, best_value = initial.theta[0];
       for (unsigned int i = 0; i < o.scan_points; ++i)
         {
           const double v = grid_point(o.log10_bounds[0][0], o.log10_bounds[0][1], o.scan_points, i);
-          const double rss = p.rss_at_log10_K0(v, initial, initial_scales, o);
+          const double rss = p.rss_at_log10_K0(v, initial, o);
           if (rss < best)
             best = rss, best_value = v;
         }
-      std::copy(initial, initial + 3, p.theta);
+      p.set(initial);
       p.theta[0] = best_value;
-      p.scales = initial_scales;
       if (o.progress)
         std::fprintf(stderr, "  start scan over log10 K0 in [%g, %g]: best %.2f\n", o.log10_bounds[0][0],
                      o.log10_bounds[0][1], best_value);
+    }
+
+    // A viscous solid's start: the objective is not convex in its times either (a term started a
+    // decade from its time fades to zero weight). The problem is solved from first times half a
+    // decade apart across their bounds (further terms a decade apart, the last within the record),
+    // each weight from 0.5, and the best is kept.
+    void start_viscous_terms_from_scan(PermeabilityProblem &p, const PermeabilityFitOptions &o)
+    {
+      const std::size_t n = p.prony.size() / 2;
+      if (n == 0)
+        return;
+      const PermeabilityState initial = p.state();
+      const double lo = p.problem.GetParameterLowerBound(&p.prony[n], 0);
+      const double hi = p.problem.GetParameterUpperBound(&p.prony[n], 0) - 1; // the record's length
+      PermeabilityState best = initial;
+      double best_rss = INFINITY;
+      for (double first = lo + 0.5; first <= hi - double(n - 1) + 1e-9; first += 0.5)
+        {
+          PermeabilityState start = initial;
+          for (std::size_t i = 0; i < n; ++i)
+            start.prony[i] = 0.5, start.prony[n + i] = first + double(i);
+          p.set(start);
+          p.solve(o);
+          Eigen::VectorXd r;
+          p.evaluate(r, nullptr);
+          if (r.squaredNorm() < best_rss)
+            best_rss = r.squaredNorm(), best = p.state();
+        }
+      p.set(best);
+      if (o.progress)
+        std::fprintf(stderr, "  start scan over log10 tau_1 in [%.2f, %.2f]: best %.2f\n", lo + 0.5, hi - double(n - 1),
+                     best.prony[n]);
     }
 
     // The profile of the residual sum of squares over log10 K0 across its bounds, the other free
@@ -181,12 +218,12 @@ namespace jointcal
       // Smooth by construction: the grid is swept outwards from the optimum, each point refitted
       // from its neighbour's optimum and from the global one, the better kept (the inner refit
       // has other minima when mu or lambda is free; with only peak factors it is convex).
-      const bool two_starts = is_free(o, 1) || is_free(o, 2);
+      const bool two_starts = is_free(o, 1) || is_free(o, 2) || !p.prony.empty();
       auto profile_at = [&](double v, const ProfileState &neighbour) {
-        ProfileState a = state_of(p, p.rss_at_log10_K0(v, neighbour.theta.data(), neighbour.scales, o));
+        ProfileState a = state_of(p, p.rss_at_log10_K0(v, neighbour.point, o));
         if (two_starts)
           {
-            const ProfileState b = state_of(p, p.rss_at_log10_K0(v, best.theta.data(), best.scales, o));
+            const ProfileState b = state_of(p, p.rss_at_log10_K0(v, best.point, o));
             if (b.rss < a.rss)
               a = b;
           }
@@ -200,7 +237,7 @@ namespace jointcal
       for (unsigned int i = 0; i < o.profile_points; ++i)
         {
           x.push_back(grid_point(lo, hi, o.profile_points, i));
-          if (std::abs(x[i] - best.theta[0]) < std::abs(x[nearest] - best.theta[0]))
+          if (std::abs(x[i] - best.point.theta[0]) < std::abs(x[nearest] - best.point.theta[0]))
             nearest = i;
         }
       for (unsigned int i = nearest; i < o.profile_points; ++i)
@@ -211,11 +248,11 @@ namespace jointcal
         r.grid_rss.push_back(g.rss);
 
       // The optimum joins the grid, so that a valley narrower than the grid spacing is not missed.
-      const std::size_t after = std::upper_bound(x.begin(), x.end(), best.theta[0]) - x.begin();
+      const std::size_t after = std::upper_bound(x.begin(), x.end(), best.point.theta[0]) - x.begin();
       std::vector<ProfileState> states = grid;
       states.insert(states.begin() + long(after), best);
       std::vector<double> xs = x, y = r.grid_rss;
-      xs.insert(xs.begin() + long(after), best.theta[0]);
+      xs.insert(xs.begin() + long(after), best.point.theta[0]);
       y.insert(y.begin() + long(after), best.rss);
       auto bisect = [&](std::size_t inside, std::size_t outside, double threshold) {
         double in = xs[inside], out = xs[outside];
@@ -227,11 +264,10 @@ namespace jointcal
         return 0.5 * (in + out);
       };
       r.set = profile_likelihood(xs, y, s.rss, s.residual_variance * chi_squared_95(1), bisect);
-      r.low = std::min(r.set.lower(), best.theta[0]);
-      r.high = std::max(r.set.upper(), best.theta[0]);
+      r.low = std::min(r.set.lower(), best.point.theta[0]);
+      r.high = std::max(r.set.upper(), best.point.theta[0]);
       r.open_low = r.low <= lo, r.open_high = r.high >= hi;
-      std::copy(best.theta.begin(), best.theta.end(), p.theta);
-      p.scales = best.scales;
+      p.set(best.point);
       return r;
     }
 
@@ -241,7 +277,8 @@ namespace jointcal
                                                   const K0Profile *profile, const PermeabilityFitOptions &o)
     {
       std::vector<ParameterEstimate> estimates;
-      for (unsigned int k = 0, column = 0; k < 3; ++k)
+      unsigned int column = 0;
+      for (unsigned int k = 0; k < 3; ++k)
         {
           if (!is_free(o, k))
             continue;
@@ -268,22 +305,71 @@ namespace jointcal
           estimates.push_back(e);
           ++column;
         }
+      // The Prony terms: weights on the linear scale, times on the log scale; a time whose weight
+      // sits at zero is not determined, whatever its covariance says.
+      const unsigned int n = unsigned(p.prony.size() / 2);
+      for (unsigned int j = 0; j < 2 * n; ++j, ++column)
+        {
+          const bool weight = j < n;
+          const double v = p.prony[j], h = s.half_width(column);
+          const std::string term = std::to_string(j % n + 1);
+          ParameterEstimate e = weight ? ParameterEstimate{"w_" + term, "-", v, v - h, v + h, s.determined[column], false, "covariance"}
+                                       : ParameterEstimate{"tau_" + term, "s", std::pow(10.0, v), std::pow(10.0, v - h),
+                                                           std::pow(10.0, v + h), s.determined[column], false, "covariance"};
+          e.at_bound = weight ? v <= 1e-9 : false;
+          if (!weight && p.prony[j - n] <= 1e-9)
+            e.determined = false;
+          if (!e.determined)
+            e.interval = "not determined", e.lower = weight ? -INFINITY : 0, e.upper = INFINITY;
+          estimates.push_back(e);
+        }
       return estimates;
     }
 
-    // Derived quantities k = K0/μ_f, ν and D, with delta-method intervals in the free log10 parameters.
+    // The gradient of a derived quantity in the free columns, from its derivatives by log10 K0, μ, λ
+    // and by each Prony weight.
+    Eigen::VectorXd free_gradient(const FitStatistics &s, const PermeabilityFitOptions &o, const double dK0,
+                                  const double dmu, const double dlambda, const std::vector<double> &dw = {})
+    {
+      Eigen::VectorXd g = Eigen::VectorXd::Zero(s.estimate.size());
+      const double d[3] = {dK0, dmu, dlambda};
+      Eigen::Index column = 0;
+      for (unsigned int k = 0; k < 3; ++k)
+        if (is_free(o, k))
+          g(column++) = d[k];
+      for (std::size_t i = 0; i < dw.size(); ++i)
+        g(column + Eigen::Index(i)) = dw[i];
+      return g;
+    }
+
+    // A viscous solid's G0 = μ (1 + Σ w_i) and g∞ = G∞/G0 = 1/(1 + Σ w_i) (M48), delta-method intervals.
+    void add_viscous_estimates(std::vector<ParameterEstimate> &estimates, const MaterialParameters &m,
+                               const PronySeries &prony, const FitStatistics &s, const PermeabilityFitOptions &o)
+    {
+      const std::size_t terms = prony.terms();
+      if (terms == 0)
+        return;
+      const double sum = prony.instantaneous(), mu = m.shear_modulus;
+      estimates.push_back(derived("G0", "kPa", mu * sum, free_gradient(s, o, 0, 1, 0, std::vector<double>(terms, 1 / (sum * ln10))), s, true));
+      estimates.push_back(derived("g_inf = G_inf/G0", "-", 1 / sum, free_gradient(s, o, 0, 0, 0, std::vector<double>(terms, -1 / (sum * sum))), s, false));
+    }
+
+    // Derived quantities k = K0/μ_f, ν and D, with delta-method intervals in the free log10 parameters;
+    // a solid that does not drain has ν alone.
     void add_derived_estimates(std::vector<ParameterEstimate> &estimates, const MaterialParameters &m,
                                const FitStatistics &s, const PermeabilityFitOptions &o)
     {
       auto gradient = [&](const double dK0, const double dmu, const double dlambda) {
-        Eigen::VectorXd g = Eigen::VectorXd::Zero(s.estimate.size());
-        const double d[3] = {dK0, dmu, dlambda};
-        for (unsigned int k = 0, column = 0; k < 3; ++k)
-          if (is_free(o, k))
-            g(column++) = d[k];
-        return g;
+        return free_gradient(s, o, dK0, dmu, dlambda);
       };
       const double mu = m.shear_modulus, lambda = m.lame_lambda, H = lambda + 2 * mu;
+      const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
+      if (!drains(o.solid))
+        {
+          if (is_free(o, 1) || is_free(o, 2))
+            estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
+          return;
+        }
       ParameterEstimate k = estimates.front().name == "K0" ? estimates.front()
                                                            : derived("K0", "um^2", m.initial_permeability, gradient(1, 0, 0), s, true);
       k.name = "k = K0/mu_f", k.unit = "um^4/(nN s)";
@@ -299,7 +385,6 @@ namespace jointcal
           estimates.push_back(d);
           return;
         }
-      const double dnu = ln10 * lambda * mu / (2 * std::pow(lambda + mu, 2));
       estimates.push_back(derived("nu", "-", m.poisson_ratio(), gradient(0, -dnu, dnu), s, false));
       estimates.push_back(derived("D = (lambda + 2 mu) K0/mu_f", "um^2/s", m.consolidation_coefficient(),
                                   gradient(1, 2 * mu / H, lambda / H), s, true));
@@ -315,7 +400,7 @@ namespace jointcal
       for (std::size_t c = 0; c < curves.size(); ++c)
         {
           const IndentationCurve &curve = curves[c];
-          CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), curve.source, curve.format, curve.prepared, {}};
+          CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), 0, curve.source, curve.format, curve.prepared, {}};
           for (std::size_t i = curve.contact; i < curve.time_s.size(); ++i, ++row)
             {
               const double data = curve.force_nN[i] / curve.peak_force_nN;
@@ -347,37 +432,46 @@ namespace jointcal
                 char w[400];
                 std::snprintf(w, sizeof w,
                               "curve %s: the contact point's uncertainty (+-%.2g um, baseline +-%.2g uN, 95 %%) moves %s by "
-                              "+-%.2g decades, more than its statistical 95 %% half-width (%.2g decades), which covers the "
-                              "force noise only",
+                              "+-%.2g%s, more than its statistical 95 %% half-width (%.2g%s), which covers the force noise only",
                               curves[c].name.c_str(), curves[c].prepared.contact_estimate->uncertainty_um,
                               1e-3 * curves[c].prepared.contact_estimate->baseline_uncertainty_nN, p.free_names[k].c_str(),
-                              effect[c][k], s.half_width(Eigen::Index(k)));
+                              effect[c][k], column_unit(p.free_names[k]).c_str(), s.half_width(Eigen::Index(k)),
+                              column_unit(p.free_names[k]).c_str());
                 result.warnings.push_back(w);
               }
         }
     }
 
+    // The residuals (model − data) of each curve, in time order.
+    std::vector<std::vector<double>> residuals_by_curve(const std::vector<IndentationCurve> &curves, const Eigen::VectorXd &r)
+    {
+      std::vector<std::vector<double>> e;
+      Eigen::Index row = 0;
+      for (const auto &c : curves)
+        {
+          e.emplace_back(r.data() + row, r.data() + row + Eigen::Index(c.fitted_samples()));
+          row += Eigen::Index(c.fitted_samples());
+        }
+      return e;
+    }
+
     // Lag-1 autocorrelation of each curve's residuals: near 0 for noise, near 1 when the model misses the shape.
     void warn_of_correlated_residuals(PermeabilityFitResult &result)
     {
-      for (const auto &f : result.curves)
+      for (auto &f : result.curves)
         {
-          double num = 0, den = 0;
+          std::vector<double> e(f.data.size());
           for (std::size_t i = 0; i < f.data.size(); ++i)
+            e[i] = f.model[i] - f.data[i];
+          f.lag1_autocorrelation = ar1_noise({e}).rho;
+          if (f.lag1_autocorrelation > 0.5)
             {
-              const double e = f.model[i] - f.data[i];
-              den += e * e;
-              if (i > 0)
-                num += e * (f.model[i - 1] - f.data[i - 1]);
-            }
-          const double rho = den > 0 ? num / den : 0;
-          if (rho > 0.5)
-            {
-              char w[320];
+              char w[400];
               std::snprintf(w, sizeof w,
                             "curve %s: the residuals are correlated (lag-1 autocorrelation %.2f): the model misses the "
-                            "curve's shape, and the intervals, which assume independent noise, omit that model error",
-                            f.name.c_str(), rho);
+                            "curve's shape; the intervals admit it as AR(1) noise (widened x%.3g against independent "
+                            "noise), which a model error need not be",
+                            f.name.c_str(), f.lag1_autocorrelation, std::sqrt(result.noise.variance_factor()));
               result.warnings.push_back(w);
             }
         }
@@ -414,11 +508,11 @@ namespace jointcal
           std::snprintf(w, sizeof w,
                         "K0 is weakly identified by these curves: the 95 %% confidence set of log10 K0 spans [%.2f, %.2f]%s%s "
                         "(%.1f decades)%s; the measured hold relaxes by %.2g %% of the peak and the model curve moves by "
-                        "at most %.2g %% of the peak per decade of K0, against a residual SD of %.2g %%",
+                        "at most %.2g %% of the peak per decade of K0, against an RMS residual of %.2g %%",
                         std::log10(k.lower), std::log10(k.upper), open_low ? ", reaching the lower bound" : "",
                         open_high ? ", reaching the upper bound" : "", decades,
                         pieces_text(profile ? profile->set.pieces : std::vector<std::pair<double, double>>{}).c_str(),
-                        100 * relaxation, 100 * result.max_sensitivity, 100 * std::sqrt(result.statistics.residual_variance));
+                        100 * relaxation, 100 * result.max_sensitivity, 100 * result.rms_residual);
           result.warnings.push_back(w);
         }
       if (k.at_bound)
@@ -437,6 +531,50 @@ namespace jointcal
                         "decades, more than its statistical interval (%.2g decades)",
                         100 * result.max_sensitivity, 100 * accuracy, word(indentation_models(), o.model).c_str(), shift, decades);
           result.warnings.push_back(w);
+        }
+    }
+
+    // What the curves can tell of each viscous term, and where the separable approximation fails:
+    // a time beyond the longest hold, a weight at zero, and (poroviscoelastic) a time within a decade
+    // of the poroelastic time a²/D of the deepest contact.
+    void assess_viscous_terms(PermeabilityFitResult &result, const std::vector<IndentationCurve> &curves)
+    {
+      const PronySeries &g = result.prony;
+      double hold = 0, contact_area = 0; // the longest hold [s] and the largest a² = R h [µm²]
+      for (const auto &c : curves)
+        {
+          hold = std::max(hold, c.time_s.back() - c.peak_time_s);
+          contact_area = std::max(contact_area, c.metadata.indenter_radius_um * c.peak_depth_um);
+        }
+      const double poroelastic_time = contact_area / result.material.consolidation_coefficient();
+      char w[480];
+      for (unsigned int i = 0; i < g.terms(); ++i)
+        {
+          if (g.weight[i] <= 1e-9)
+            {
+              std::snprintf(w, sizeof w,
+                            "viscous term %u: its weight is zero (at its bound): the curves show no relaxation of the "
+                            "solid that this term would carry, and its time tau_%u is not determined", i + 1, i + 1);
+              result.warnings.push_back(w);
+              continue;
+            }
+          if (g.tau_s[i] > hold)
+            {
+              std::snprintf(w, sizeof w,
+                            "viscous term %u: tau_%u = %.3g s exceeds the longest hold (%.3g s): a hold shorter than a "
+                            "relaxation time cannot determine it; its interval and G_inf rest on the curve's start of "
+                            "that decay only", i + 1, i + 1, g.tau_s[i], hold);
+              result.warnings.push_back(w);
+            }
+          if (drains(result.solid) && std::abs(std::log10(g.tau_s[i] / poroelastic_time)) < 1)
+            {
+              std::snprintf(w, sizeof w,
+                            "viscous term %u: tau_%u = %.3g s lies within a decade of the poroelastic time a^2/D = %.3g s: "
+                            "the separable poroviscoelastic form assumes the two apart, and K0 and tau_%u trade off here "
+                            "(a finite-element poroviscoelastic model, exact there, is not yet built)",
+                            i + 1, i + 1, g.tau_s[i], poroelastic_time, i + 1);
+              result.warnings.push_back(w);
+            }
         }
     }
 
@@ -465,6 +603,7 @@ namespace jointcal
     const bool K0_free = is_free(o, 0);
     if (K0_free && o.scan_points > 1)
       start_from_scan(p, o);
+    start_viscous_terms_from_scan(p, o);
 
     Progress progress(p, o.progress, result.iterations);
     const ceres::Solver::Summary summary = p.solve(o, &progress);
@@ -479,8 +618,12 @@ namespace jointcal
     Eigen::VectorXd estimate(Eigen::Index(p.free.size()));
     for (std::size_t k = 0; k < p.free.size(); ++k)
       estimate(Eigen::Index(k)) = *p.free[k];
-    const FitStatistics &s = result.statistics = fit_statistics(J, r, estimate, p.free_names);
+    FitStatistics &s = result.statistics = fit_statistics(J, r, estimate, p.free_names);
     result.rms_residual = std::sqrt(s.rss / s.observations);
+    // Residuals a model leaves along a curve are correlated: the intervals and the profile's
+    // threshold take the AR(1) noise's long-run variance (M52), not the independent s².
+    result.noise = ar1_noise(residuals_by_curve(curves, r));
+    s.scale_variance(result.noise.variance_factor());
     for (unsigned int k = 0; k < s.rank; ++k)
       result.determined.push_back(s.combination(k));
     for (Eigen::Index k = s.rank; k < estimate.size(); ++k)
@@ -499,7 +642,10 @@ namespace jointcal
         result.profile_shape = profile->set.shape("log10 K0", s.residual_variance, "residual variances");
       }
     result.estimates = free_estimates(p, s, profile ? &*profile : nullptr, o);
+    result.solid = o.solid;
+    result.prony = p.prony_series();
     add_derived_estimates(result.estimates, m, s, o);
+    add_viscous_estimates(result.estimates, m, result.prony, s, o);
     result.curves = fitted_curves(curves, p, r, J, K0_free, result.max_sensitivity);
 
     // What the user must know.
@@ -510,7 +656,9 @@ namespace jointcal
     warn_of_rank_deficiency(result, o);
     if (K0_free)
       assess_K0(result, profile ? &*profile : nullptr, o);
-    warn_of_viscosity(result);
+    assess_viscous_terms(result, curves);
+    if (drains(o.solid))
+      warn_of_viscosity(result);
 
     for (const auto &cache : p.caches)
       for (const auto &e : cache->evaluations())

@@ -7,8 +7,10 @@
 
 #include "forward/MaterialParameters.h"
 #include "forward/indentation/IndentationModel.h"
+#include "forward/indentation/SolidRelaxation.h"
 #include "inverse/FitStatistics.h"
 #include "inverse/ProfileLikelihood.h"
+#include "inverse/indentation/CorrelatedNoise.h"
 #include "inverse/indentation/IndentationCurve.h"
 
 #include <array>
@@ -34,7 +36,9 @@ namespace jointcal
 
   struct PermeabilityFitOptions
   {
-    IndentationModelKind model = IndentationModelKind::closed_form;
+    IndentationModelKind model = IndentationModelKind::closed_form; // the fidelity level
+    SolidModel solid = SolidModel::poroelastic; // closed form: a viscous solid adds Prony terms (SolidRelaxation.h)
+    unsigned int prony_terms = 1;            // of a viscous solid, 1 to max_prony_terms
     IndentationFeOptions fe;                 // discretisation of the FE model
     double fd_step_log10 = 0.02;             // FE: forward-difference step in log10 units (see FeResidual.h)
     // How closely the model can follow a real curve [fraction of the peak]; 0: the model's own figure,
@@ -73,6 +77,7 @@ namespace jointcal
     std::vector<double> time_s, data, model; // fitted samples, in units of the measured peak force
     double peak_factor = 1;                  // the fitted s (peak-normalised fits)
     double hold_relaxation = 0;              // measured: 1 − (mean of the last tenth of the hold)/peak
+    double lag1_autocorrelation = 0;         // of the residuals: near 0 for noise, near 1 for a missed shape
     std::string source, format;
     CurvePreparation prepared;               // segments, contact point, baseline, notes
     // The 95 % half-width each free parameter [log10 units] inherits from a detected contact point
@@ -87,10 +92,15 @@ namespace jointcal
     std::vector<double> log10_parameters;    // K0, μ, λ
   };
 
+  // The unit of a free column's change: decades for the log10 parameters, none for a Prony weight.
+  inline std::string column_unit(const std::string &name) { return name.rfind("log10_", 0) == 0 ? " decades" : ""; }
+
   struct PermeabilityFitResult
   {
     MaterialParameters material;             // the fitted values
-    std::vector<ParameterEstimate> estimates; // free parameters, then k = K0/μ_f, ν and D
+    SolidModel solid = SolidModel::poroelastic;
+    PronySeries prony;                       // a viscous solid's fitted terms (G(t) = μ [1 + Σ w_i e^(−t/τ_i)])
+    std::vector<ParameterEstimate> estimates; // free parameters, Prony terms, then k = K0/μ_f, ν, D, G0, g∞
     FitStatistics statistics;                // of the free log10 parameters and the peak factors
     std::vector<std::string> determined, undetermined; // combinations of log10 parameters
     std::vector<CurveFit> curves;
@@ -98,6 +108,8 @@ namespace jointcal
     ProfileLikelihood profile;               // the grid and the optimum: the 95 % set {RSS ≤ RSS_min + s² χ²₁(0.95)}
     std::string profile_shape;               // "unimodal", or where its second valley lies (ProfileLikelihood.h)
     double rms_residual = 0;                 // [fraction of the peak force]
+    Ar1Noise noise;                          // the residuals as AR(1) noise, which the intervals admit
+    std::vector<ModelEvidence> comparison;   // when several models were fitted to the same curves
     double max_sensitivity = 0;              // max |∂r/∂log10 K0| [fraction of the peak per decade]
     std::vector<std::string> warnings;
     std::vector<IterationRecord> iterations;

@@ -45,8 +45,8 @@ namespace jointcal
 
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out)
   {
-    std::fprintf(out, "permeability fit (%s model, %s force, %zu curve%s, %u samples): %s after %zu iterations, %.2f s\n",
-                 word(indentation_models(), o.model).c_str(), o.absolute_force ? "absolute" : "peak-normalised", r.curves.size(),
+    std::fprintf(out, "permeability fit (%s %s model, %s force, %zu curve%s, %u samples): %s after %zu iterations, %.2f s\n",
+                 word(indentation_models(), o.model).c_str(), word(solid_models(), o.solid).c_str(), o.absolute_force ? "absolute" : "peak-normalised", r.curves.size(),
                  r.curves.size() == 1 ? "" : "s", r.statistics.observations, r.converged ? "converged" : "NOT converged",
                  r.iterations.empty() ? 0 : r.iterations.size() - 1, r.seconds);
     for (const auto &e : r.estimates)
@@ -59,20 +59,23 @@ namespace jointcal
       std::fprintf(out, "  %-28s   with the model's accuracy (%s): [%.4g, %.4g]\n", "K0", word(indentation_models(), o.model).c_str(),
                    r.estimates.front().lower_with_model, r.estimates.front().upper_with_model);
     std::fprintf(out, "  assumed fluid viscosity mu_f = %.4g kPa s\n", r.material.fluid_viscosity);
-    std::fprintf(out, "  RMS residual %.3g %% of the peak force; residual SD %.3g %%\n", 100 * r.rms_residual,
-                 100 * std::sqrt(r.statistics.residual_variance));
+    std::fprintf(out, "  RMS residual %.3g %% of the peak force; as AR(1) noise: lag-1 autocorrelation %.3f, innovation "
+                 "SD %.3g %%, intervals x%.3g of independent noise's\n", 100 * r.rms_residual, r.noise.rho,
+                 100 * r.noise.innovation_sd, std::sqrt(r.noise.variance_factor()));
     for (const auto &c : r.curves)
       {
-        std::fprintf(out, "  curve %s: measured hold relaxation %.3g %% of the peak, fitted peak factor %.4f\n",
-                     c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor);
+        std::fprintf(out, "  curve %s: measured hold relaxation %.3g %% of the peak, fitted peak factor %.4f, residual "
+                     "lag-1 autocorrelation %.3f\n", c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor,
+                     c.lag1_autocorrelation);
         if (c.prepared.contact_estimate && !c.contact_effect_log10.empty())
           {
             std::fprintf(out, "    contact point +-%.2g um, baseline +-%.2g uN (95 %%): uncertainty of",
                          c.prepared.contact_estimate->uncertainty_um,
                          1e-3 * c.prepared.contact_estimate->baseline_uncertainty_nN);
             for (std::size_t k = 0; k < c.contact_effect_log10.size(); ++k)
-              std::fprintf(out, "%s %s +-%.2g", k == 0 ? "" : ",", r.statistics.names[k].c_str(), c.contact_effect_log10[k]);
-            std::fprintf(out, " decades\n");
+              std::fprintf(out, "%s %s +-%.2g%s", k == 0 ? "" : ",", r.statistics.names[k].c_str(), c.contact_effect_log10[k],
+                           column_unit(r.statistics.names[k]).c_str());
+            std::fprintf(out, "\n");
           }
       }
     if (!r.profile_shape.empty())
@@ -96,6 +99,24 @@ namespace jointcal
       std::fprintf(out, "warning: %s\n", w.c_str());
   }
 
+  void print_model_comparison(const std::vector<ModelEvidence> &models, std::FILE *out)
+  {
+    std::fprintf(out, "model comparison on the same curves (AR(1) noise likelihood; smaller AIC/BIC is better):\n");
+    std::fprintf(out, "  %-36s %5s %9s %7s %12s %12s %12s %12s  %s\n", "model", "param", "RMS [%]", "rho", "AIC",
+                 "BIC", "AIC indep.", "K0 [um^2]", "95 % interval");
+    double best_bic = INFINITY;
+    for (const auto &m : models)
+      best_bic = std::min(best_bic, m.bic);
+    for (const auto &m : models)
+      std::fprintf(out, "  %-36s %5u %9.4f %7.4f %12.2f %12.2f %12.2f %12.4g  [%.4g, %.4g]%s\n", m.model.c_str(),
+                   m.parameters, 100 * m.rms, m.noise.rho, m.aic, m.bic, m.independent_aic, m.K0, m.K0_lower,
+                   m.K0_upper, m.preferred ? "  <- preferred" : "");
+    for (const auto &m : models)
+      if (m.preferred)
+        std::fprintf(out, "  the data support the %s model%s; its fit is the result written\n", m.model.c_str(),
+                     m.bic > best_bic ? " (within 2 of the lowest BIC with fewer parameters)" : "");
+  }
+
   namespace
   {
     using dealii::HDF5::Group;
@@ -114,6 +135,7 @@ namespace jointcal
           write_file_hash(in, "configuration_file", inputs.configuration_file);
         }
       in.set_attribute("model", word(indentation_models(), o.model));
+      in.set_attribute("solid", word(solid_models(), o.solid));
       in.set_attribute("normalisation", std::string(o.absolute_force ? "absolute" : "peak"));
       in.set_attribute("loss", word(robust_losses(), o.loss));
       in.set_attribute("units", std::string("um, s, kPa, nN; curves in units of the measured peak force"));
@@ -159,6 +181,9 @@ namespace jointcal
       est.set_attribute("termination", r.termination);
       est.set_attribute("rms_residual", r.rms_residual);
       est.set_attribute("residual_variance", r.statistics.residual_variance);
+      est.set_attribute("residual_lag1_autocorrelation", r.noise.rho);
+      est.set_attribute("residual_innovation_sd", r.noise.innovation_sd);
+      est.set_attribute("interval_variance_factor", r.noise.variance_factor());
       est.set_attribute("rank", r.statistics.rank);
       est.set_attribute("fluid_viscosity_kPa_s", r.material.fluid_viscosity);
       for (const auto &e : r.estimates)
@@ -201,6 +226,7 @@ namespace jointcal
     {
       g.set_attribute("name", f.name);
       g.set_attribute("hold_relaxation", f.hold_relaxation);
+      g.set_attribute("residual_lag1_autocorrelation", f.lag1_autocorrelation);
       g.set_attribute("source", f.source);
       g.set_attribute("format", f.format);
       for (unsigned int k = 0; k < 4; ++k)
@@ -237,6 +263,37 @@ namespace jointcal
       g.write_dataset("model", f.model);
     }
 
+    // The models fitted to the same curves: one row each, in the order fitted.
+    void write_comparison(Group &h5, const std::vector<ModelEvidence> &models)
+    {
+      auto g = h5.create_group("model_comparison");
+      std::string names;
+      std::vector<double> columns[10];
+      unsigned int preferred = 0;
+      for (std::size_t i = 0; i < models.size(); ++i)
+        {
+          const ModelEvidence &m = models[i];
+          names += (i ? "," : "") + m.model;
+          const double row[10] = {double(m.parameters), m.rms, m.noise.rho, m.noise.innovation_sd, m.noise.log_likelihood,
+                                  m.aic, m.bic, m.independent_aic, m.K0, m.K0_upper};
+          for (unsigned int k = 0; k < 10; ++k)
+            columns[k].push_back(row[k]);
+          preferred = m.preferred ? unsigned(i) : preferred;
+        }
+      const char *const keys[10] = {"parameters", "rms_residual", "lag1_autocorrelation", "innovation_sd",
+                                    "ar1_log_likelihood", "aic", "bic", "independent_noise_aic", "K0_um2", "K0_upper95_um2"};
+      for (unsigned int k = 0; k < 10; ++k)
+        g.write_dataset(keys[k], columns[k]);
+      std::vector<double> lower;
+      for (const auto &m : models)
+        lower.push_back(m.K0_lower);
+      g.write_dataset("K0_lower95_um2", lower);
+      g.set_attribute("models", names);
+      g.set_attribute("preferred", preferred);
+      g.set_attribute("noise_model", std::string("AR(1) Gaussian, exact likelihood at the least-squares fit; rho and the "
+                                                 "innovation SD counted as parameters"));
+    }
+
     void write_profile(Group &h5, const PermeabilityFitResult &r)
     {
       auto p = h5.create_group("profile");
@@ -268,6 +325,8 @@ namespace jointcal
         }
       if (!r.profile_rss.empty())
         write_profile(h5, r);
+      if (!r.comparison.empty())
+        write_comparison(h5, r.comparison);
     });
   }
 
@@ -278,6 +337,12 @@ namespace jointcal
     j["status"] = r.converged ? "converged" : "not converged";
     j["objective"] = r.statistics.rss;
     j["rms_residual_fraction_of_peak"] = r.rms_residual;
+    j["residual_lag1_autocorrelation"] = r.noise.rho;
+    j["solid"] = word(solid_models(), r.solid);
+    for (const auto &m : r.comparison)
+      j["model_comparison"].push_back({{"model", m.model}, {"parameters", m.parameters}, {"rms", m.rms},
+                                       {"lag1_autocorrelation", m.noise.rho}, {"aic", m.aic}, {"bic", m.bic},
+                                       {"K0_um2", finite_or_null(m.K0)}, {"preferred", m.preferred}});
     j["fluid_viscosity_kPa_s"] = r.material.fluid_viscosity;
     for (const auto &e : r.estimates)
       {
@@ -294,7 +359,8 @@ namespace jointcal
         nlohmann::json curve = {{"name", f.name}, {"source", f.source}, {"format", f.format},
                                 {"baseline_uN", 1e-3 * f.prepared.baseline_nN},
                                 {"baseline_source", to_string(f.prepared.baseline_source)}, {"notes", f.prepared.notes},
-                                {"hold_relaxation", f.hold_relaxation}, {"peak_factor", f.peak_factor}};
+                                {"hold_relaxation", f.hold_relaxation}, {"peak_factor", f.peak_factor},
+                                {"residual_lag1_autocorrelation", f.lag1_autocorrelation}};
         for (unsigned int k = 0; k < 4; ++k)
           {
             const Segment &s = segment(f.prepared.segments, k);

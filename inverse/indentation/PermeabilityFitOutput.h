@@ -27,6 +27,8 @@ namespace jointcal
   // The segments, contact point, baseline and notes of a prepared curve.
   void print_curve_preparation(const IndentationCurve &c, std::FILE *out);
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out);
+  // The models fitted to the same curves, side by side, and which the data support.
+  void print_model_comparison(const std::vector<ModelEvidence> &models, std::FILE *out);
   void write_permeability_fit_result(const std::string &file, const FitInputs &inputs, const PermeabilityFitOptions &o,
                                      const PermeabilityFitResult &r);
   // The summary's content (estimates with units and intervals, status, warnings); RunOutputs writes it.

@@ -16,6 +16,24 @@ namespace jointcal
 
   namespace
   {
+    // A viscous solid's start: weights 0.5, times spread geometrically between a few sample
+    // intervals and the longest hold; the bounds of log10 τ: one sample interval to ten records.
+    struct PronyRange
+    {
+      double log10_tau_min = 0, log10_tau_max = 0;
+    };
+    PronyRange prony_range(const std::vector<IndentationCurve> &curves)
+    {
+      double dt = INFINITY, record = 0;
+      for (const auto &c : curves)
+        {
+          for (std::size_t i = c.contact + 1; i < c.time_s.size(); ++i)
+            dt = std::min(dt, c.time_s[i] - c.time_s[i - 1]);
+          record = std::max(record, c.time_s.back() - c.contact_time_s);
+        }
+      return {std::log10(std::max(dt, 1e-6)), std::log10(10 * std::max(record, 1e-6))};
+    }
+
     ceres::Problem::Options problem_options(ceres::EvaluationCallback *callback)
     {
       ceres::Problem::Options options;
@@ -30,6 +48,12 @@ namespace jointcal
     , scales(curves.size(), 1.0), problem(problem_options(o.model == IndentationModelKind::fe ? nullptr : &peaks)), rule(o.quadrature_points)
   {
     const bool fe = o.model == IndentationModelKind::fe;
+    const unsigned int terms = relaxes(o.solid) ? o.prony_terms : 0;
+    const PronyRange range = prony_range(curves);
+    for (unsigned int i = 0; i < terms; ++i)
+      prony.push_back(0.5);
+    for (unsigned int i = 0; i < terms; ++i)
+      prony.push_back(range.log10_tau_min + 1 + (range.log10_tau_max - 2 - range.log10_tau_min) * (i + 1) / (terms + 1));
     if (fe && !o.journal.empty())
       journal = std::make_unique<EvaluationJournal>(o.journal, fe_journal_inputs(curves, m, o.fe), o.resume);
     if (fe)
@@ -38,19 +62,22 @@ namespace jointcal
       {
         if (fe)
           caches.push_back(std::make_unique<FeCurveCache>(curves[c], m, o.fe, o.progress, *fe_solves, c));
-        const ClosedFormPeaks::Peak *peak = fe ? nullptr : &peaks.add(curves[c], m.fluid_viscosity, rule);
+        const ClosedFormPeaks::Peak *peak = fe ? nullptr : &peaks.add(curves[c], m.fluid_viscosity, o.solid, rule);
         for (std::size_t i = curves[c].contact; i < curves[c].time_s.size(); ++i)
           {
             ceres::CostFunction *cost =
               fe ? static_cast<ceres::CostFunction *>(
                      new FeSampleResidual(curves[c], i, *caches.back(), o.absolute_force, o.fd_step_log10))
-                 : new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, rule, *peak);
+                 : new ClosedFormResidual(curves[c], i, m.fluid_viscosity, o.absolute_force, o.solid, rule, *peak);
             ceres::LossFunction *loss = nullptr;
             if (o.loss == RobustLoss::huber)
               loss = new ceres::HuberLoss(o.loss_scale);
             else if (o.loss == RobustLoss::cauchy)
               loss = new ceres::CauchyLoss(o.loss_scale);
-            problem.AddResidualBlock(cost, loss, &theta[0], &theta[1], &theta[2], &scales[c]);
+            std::vector<double *> blocks = {&theta[0], &theta[1], &theta[2], &scales[c]};
+            for (double &x : prony)
+              blocks.push_back(&x);
+            problem.AddResidualBlock(cost, loss, blocks);
           }
       }
     for (unsigned int k = 0; k < 3; ++k)
@@ -65,6 +92,15 @@ namespace jointcal
             free_names.push_back(std::string("log10_") + permeability_parameter_names[k]);
           }
       }
+    for (unsigned int i = 0; i < 2 * terms; ++i)
+      {
+        const bool weight = i < terms;
+        problem.SetParameterLowerBound(&prony[i], 0, weight ? 0.0 : range.log10_tau_min);
+        problem.SetParameterUpperBound(&prony[i], 0, weight ? 1e3 : range.log10_tau_max);
+        free.push_back(&prony[i]);
+        free_names.push_back((weight ? "w_" : "log10_tau_") + std::to_string(i % terms + 1));
+      }
+    scales_fixed = o.absolute_force;
     for (std::size_t c = 0; c < curves.size(); ++c)
       if (o.absolute_force)
         problem.SetParameterBlockConstant(&scales[c]);
@@ -102,12 +138,29 @@ namespace jointcal
     return summary;
   }
 
-  double PermeabilityProblem::rss_at_log10_K0(const double value, const double start[3],
-                                              const std::vector<double> &start_scales, const PermeabilityFitOptions &o)
+  PermeabilityState PermeabilityProblem::state() const { return {{{theta[0], theta[1], theta[2]}}, prony, scales}; }
+
+  void PermeabilityProblem::set(const PermeabilityState &s)
   {
-    std::copy(start, start + 3, theta);
+    std::copy(s.theta.begin(), s.theta.end(), theta);
+    std::copy(s.prony.begin(), s.prony.end(), prony.begin()); // in place: Ceres holds the addresses
+    std::copy(s.scales.begin(), s.scales.end(), scales.begin());
+  }
+
+  PronySeries PermeabilityProblem::prony_series() const
+  {
+    PronySeries p;
+    const std::size_t n = prony.size() / 2;
+    for (std::size_t i = 0; i < n; ++i)
+      p.weight.push_back(prony[i]), p.tau_s.push_back(std::pow(10.0, prony[n + i]));
+    return p;
+  }
+
+  double PermeabilityProblem::rss_at_log10_K0(const double value, const PermeabilityState &start,
+                                              const PermeabilityFitOptions &o)
+  {
+    set(start);
     theta[0] = value;
-    scales = start_scales;
     const bool was_free = !problem.IsParameterBlockConstant(&theta[0]);
     problem.SetParameterBlockConstant(&theta[0]);
     std::vector<double *> others;

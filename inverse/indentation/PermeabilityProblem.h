@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,13 +24,21 @@ namespace jointcal
   extern const char *const permeability_parameter_names[3]; // K0, mu, lambda
   bool is_free(const PermeabilityFitOptions &o, unsigned int k);
 
+  // A point of the problem: what the profile and the start scan move between.
+  struct PermeabilityState
+  {
+    std::array<double, 3> theta{};      // log10 K0, μ, λ
+    std::vector<double> prony, scales;
+  };
+
   struct PermeabilityProblem
   {
     double theta[3];               // log10 K0, μ, λ
+    std::vector<double> prony;     // a viscous solid's w_1…w_N, then log10 τ_1…τ_N [s] (PronySeries)
     std::vector<double> scales;    // per-curve peak factors
-    std::vector<double *> free;    // the blocks that vary, in reporting order: parameters, then peak factors
+    std::vector<double *> free;    // the blocks that vary, in reporting order: parameters, Prony terms, peak factors
     std::vector<std::string> free_names;
-    ClosedFormPeaks peaks{theta};  // closed form: the model's peak force of each curve, per evaluation
+    ClosedFormPeaks peaks{theta, prony}; // closed form: the model's peak force of each curve, per evaluation
     ceres::Problem problem;
     UnitInterval rule;
     std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
@@ -42,10 +51,15 @@ namespace jointcal
 
     ceres::Solver::Summary solve(const PermeabilityFitOptions &o, ceres::IterationCallback *callback = nullptr);
 
+    PermeabilityState state() const;
+    void set(const PermeabilityState &s);
+    PronySeries prony_series() const; // the viscous solid's terms at the present point
+    unsigned int parameter_columns() const { return unsigned(free.size() - (scales.size() * !scales_fixed)); }
+    bool scales_fixed = false;     // absolute forces: no peak factors
+
     // The residual sum of squares with log10 K0 held at a value and the other free blocks refitted
-    // from the given start; the refitted blocks are left in theta and scales.
-    double rss_at_log10_K0(double value, const double start[3], const std::vector<double> &start_scales,
-                           const PermeabilityFitOptions &o);
+    // from the given start; the refitted blocks are left in the problem.
+    double rss_at_log10_K0(double value, const PermeabilityState &start, const PermeabilityFitOptions &o);
 
     // Residuals (without the robust loss) and their Jacobian with respect to the free blocks.
     void evaluate(Eigen::VectorXd &r, Eigen::MatrixXd *J);

@@ -24,7 +24,7 @@ namespace jointcal
     };
     return {{"closed-form", "linear poroelastic master curve, ramp superposed", false, {}},
             fe("fe-coarse", "FE, 4 um contact elements, penalty 30, first step 0.5 s", 4, 30, 0.5),
-            fe("fe-default", "FE, 2 um, penalty 30, first step 0.5 s (fit-permeability --model fe)", 2, 30, 0.5),
+            fe("fe-default", "FE, 2 um, penalty 30, first step 0.5 s (fit-permeability --fidelity fe)", 2, 30, 0.5),
             fe("fe-fine", "FE, 1 um, penalty 100, first step 0.25 s (generator of data/indentation)", 1, 100, 0.25),
             fe("fe-reference", "FE, 0.5 um, penalty 100, first step 0.125 s", 0.5, 100, 0.125)};
   }
