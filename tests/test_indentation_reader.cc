@@ -313,6 +313,31 @@ TEST(IndentationReader, BadInputNamesFileAndLine)
     }
 }
 
+// A depth resting at its recorded zero before the ramp, with the contact point a little below it
+// (as the Hertzian onset finds it when the solid relaxes during the ramp): the resting samples lie
+// above the corrected zero, yet they are no part of the ramp. The contact time is the ramp line's
+// zero, 0.04 s before the ramp leaves the rest at 5 s (0.25 µm/s), and the contact the first sample
+// after it.
+TEST(IndentationReader, ARestingDepthAboveTheContactPointIsNotRamp)
+{
+  std::string text = "time_s,depth_um,force_uN,curve\n";
+  for (unsigned int i = 0; i < 6; ++i) // resting at depth 0 for 5 s
+    text += std::to_string(i) + ",0,0,A\n";
+  for (unsigned int i = 1; i <= 8; ++i) // ramp at 0.25 µm/s to 2 µm, then a hold
+    text += std::to_string(5 + i) + "," + std::to_string(0.25 * i) + "," + std::to_string(0.2 * i) + ",A\n";
+  for (unsigned int i = 1; i <= 20; ++i)
+    text += std::to_string(13 + i) + ",2,1.5,A\n";
+  auto curves = read_indentation_curves(write("resting.csv", text));
+  read_curve_metadata(write("resting.json", R"({"curves": {"A": {"contact_point_um": -0.01, "baseline_force_uN": 0}}})"),
+                      curves);
+  prepare_curve(curves[0], {}, 10);
+  const IndentationCurve &c = curves[0];
+  EXPECT_EQ(c.contact, 5u); // t = 5 s (before the fix: t = 0, the rest taken for ramp)
+  EXPECT_NEAR(c.ramp_rate_um_per_s, 0.25, 1e-12);
+  EXPECT_NEAR(c.contact_time_s, 5.0 - 0.01 / 0.25, 1e-12);
+  EXPECT_NEAR(c.peak_time_s, 13.0, 1e-12);
+}
+
 TEST(IndentationReader, MetadataSidecar)
 {
   auto curves = read_indentation_curves(write("m.csv", "time_s,depth_um,force_uN,curve\n" + ramp_hold(3, "A") + ramp_hold(3, "B")));
