@@ -324,6 +324,49 @@ TEST(PermeabilityFit, PoroviscoelasticCurveIsRecoveredWithinItsIntervals)
   EXPECT_EQ(choose_model(models), 1u);
 }
 
+// An instrument-like record of a poroviscoelastic gel (approach from a negative depth, the depth's
+// zero 0.15 µm before the true contact, 20 Hz, unloading cut): the Hertzian onset assumes an elastic
+// solid and puts the contact early; with the contact fitted as a nuisance parameter, the contact,
+// K0, w and τ come back within their intervals (which now carry the contact's uncertainty) and the
+// residuals are white.
+TEST(PermeabilityFit, AFittedContactPointRecoversAViscousGel)
+{
+  MaterialParameters m = gel();
+  m.initial_permeability = 1e-2; // a²/D ≈ 310 s at R = 239 µm, 4.4 µm: two decades above τ = 3 s
+  const PronySeries truth{{0.5}, {3.0}};
+  Sampling s;
+  s.rate_hz = 20, s.approach_s = 2, s.approach_start_depth_um = -0.44, s.ramp_rate_um_per_s = 0.22;
+  s.hold_depth_um = 4.4, s.hold_s = 60, s.unload_s = 10, s.noise = 0.003, s.depth_offset_um = 0.15, s.seed = 7;
+  const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 239.0};
+  const UnitInterval rule(24);
+  IndentationCurve c = synthetic_curve("viscous", s, 239.0, [&](double t) {
+    return RampHoldKernel(t, h, rule).force_and_derivatives(m.shear_modulus, m.lame_lambda, m.consolidation_coefficient(),
+                                                            SolidModel::poroviscoelastic, truth)[0];
+  });
+  c.metadata.indenter_radius_um = 239;
+  prepare_curve(c, {}, 10);
+  ASSERT_TRUE(c.prepared.contact_estimate);
+  PermeabilityFitOptions o;
+  o.solid = SolidModel::poroviscoelastic;
+  o.fit_contact = true;
+  o.profile_points = 0;
+  const PermeabilityFitResult r = fit_permeability({c}, start_from(gel(), 1e-3), o);
+  EXPECT_TRUE(r.converged) << r.termination;
+  EXPECT_NEAR(r.curves[0].fitted_contact_um, 0.15, r.curves[0].fitted_contact_half_width_um);
+  EXPECT_LT(r.curves[0].fitted_contact_half_width_um, 0.022); // under 0.5 % of the 4.4 µm depth
+  // The detection's baseline, the onset fit's offset, is biased with it; the fitted offset corrects it.
+  EXPECT_NEAR(1e3 * r.curves[0].fitted_baseline_offset_uN, -c.prepared.baseline_nN, 1e3 * r.curves[0].fitted_baseline_half_width_uN);
+  for (const auto &[name, value] : {std::pair<std::string, double>{"K0", 1e-2}, {"w_1", 0.5}, {"tau_1", 3.0}})
+    {
+      const ParameterEstimate &e = estimate(r, name);
+      EXPECT_LT(e.lower, value) << name << " = " << e.value;
+      EXPECT_GT(e.upper, value) << name << " = " << e.value;
+    }
+  EXPECT_NEAR(r.rms_residual, 0.003, 0.0003);
+  EXPECT_LT(std::abs(r.noise.rho), 0.1);
+  EXPECT_TRUE(r.curves[0].contact_effect_log10.empty()); // in the covariance, not added beside it
+}
+
 TEST(PermeabilityFit, PoroelasticCurveKeepsThePoroelasticModel)
 {
   // On a curve without a viscous solid the Prony weight goes to (near) zero, K0 stays inside its

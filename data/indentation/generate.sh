@@ -22,3 +22,10 @@ fine="--fidelity fe --element 1 --penalty 100 --first-step 0.25 --rate-hz 10 --n
 "$jointcal" forward indentation --format triboscan --seed 13 --csv "$here/triboscan-export.txt" \
   --K0 1e-2 --mu 100 --lambda 100 --radius 239 --depth 4.4 --ramp-rate 0.22 --hold 60 --unload 10 --rate-hz 60 \
   --approach 2 --approach-from -0.44 --noise 0.003 --depth-noise 0.001 --baseline 2 --drift 0.0005 --depth-offset 0.15
+# The same export of a poroviscoelastic gel (closed form, separable): one Prony term w = 0.5,
+# tau = 3 s, two decades below the poroelastic time a^2/D = 312 s; the positive case of the model
+# comparison.
+"$jointcal" forward indentation --format triboscan --seed 14 --csv "$here/triboscan-export-viscous.txt" \
+  --model poroviscoelastic --prony-weights 0.5 --prony-times 3 \
+  --K0 1e-2 --mu 100 --lambda 100 --radius 239 --depth 4.4 --ramp-rate 0.22 --hold 60 --unload 10 --rate-hz 60 \
+  --approach 2 --approach-from -0.44 --noise 0.003 --depth-noise 0.001 --baseline 2 --drift 0.0005 --depth-offset 0.15

@@ -172,6 +172,9 @@ namespace jointcal
     add_choice(*cmd, "--fidelity", s->options.model, indentation_models(),
                "closed-form (master curve, default) | fe (axisymmetric finite-strain FE, poroelastic)");
     cmd->add_option("--prony", s->options.prony_terms, "Prony terms of a viscous solid (1 to 3, default 1)");
+    cmd->add_flag("--fit-contact", s->options.fit_contact,
+                  "closed form: fit each curve's contact point with the parameters, from the detected or given one "
+                  "(its uncertainty then enters every interval)");
     cmd->add_option("--free", s->free, "parameters to fit, comma-separated: K0, mu, lambda (default K0)");
     cmd->add_flag("--absolute", s->options.absolute_force, "fit absolute forces instead of peak-normalised curves");
     add_choice(*cmd, "--loss", s->options.loss, robust_losses(), "none | huber | cauchy (robust loss)");

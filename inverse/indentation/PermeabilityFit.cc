@@ -115,6 +115,9 @@ namespace jointcal
     if (relaxes(solid) && model == IndentationModelKind::fe)
       throw InputError("option --model: the FE level has a poroelastic solid only; fit a viscous solid with "
                        "--fidelity closed-form");
+    if (fit_contact && model == IndentationModelKind::fe)
+      throw InputError("option --fit-contact: the FE level takes the contact point as prepared; fit it with "
+                       "--fidelity closed-form");
     if (!drains(solid) && std::find(free.begin(), free.end(), "K0") != free.end())
       throw InputError("option --free: the viscoelastic model has no fluid, so no permeability K0 to fit");
     for (const auto &f : free)
@@ -400,7 +403,7 @@ namespace jointcal
       for (std::size_t c = 0; c < curves.size(); ++c)
         {
           const IndentationCurve &curve = curves[c];
-          CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), 0, curve.source, curve.format, curve.prepared, {}};
+          CurveFit f{curve.name, {}, {}, {}, p.scales[c], hold_relaxation(curve), 0, NAN, NAN, NAN, NAN, curve.source, curve.format, curve.prepared, {}};
           for (std::size_t i = curve.contact; i < curve.time_s.size(); ++i, ++row)
             {
               const double data = curve.force_nN[i] / curve.peak_force_nN;
@@ -421,6 +424,8 @@ namespace jointcal
                                   const PermeabilityProblem &p, const Eigen::VectorXd &r, const Eigen::MatrixXd &J,
                                   const PermeabilityFitOptions &o)
     {
+      if (o.fit_contact) // the contact's uncertainty is in the covariance
+        return;
       const FitStatistics &s = result.statistics;
       const std::vector<std::vector<double>> effect = contact_point_effect(curves, p, r, J, result.material, o);
       for (std::size_t c = 0; c < curves.size(); ++c)
@@ -647,6 +652,16 @@ namespace jointcal
     add_derived_estimates(result.estimates, m, s, o);
     add_viscous_estimates(result.estimates, m, result.prony, s, o);
     result.curves = fitted_curves(curves, p, r, J, K0_free, result.max_sensitivity);
+    for (std::size_t c = 0; c < p.contact_shifts.size(); ++c)
+      {
+        const Eigen::Index column = Eigen::Index(p.parameter_columns() + c);
+        result.curves[c].fitted_contact_um = curves[c].prepared.contact_shift_um + p.contact_shifts[c];
+        result.curves[c].fitted_contact_half_width_um = s.half_width(column);
+        const double uN = 1e-3 * curves[c].peak_force_nN; // the offset's unit, the measured peak, in µN
+        const Eigen::Index offset = column + Eigen::Index(p.contact_shifts.size());
+        result.curves[c].fitted_baseline_offset_uN = uN * p.baseline_offsets[c];
+        result.curves[c].fitted_baseline_half_width_uN = uN * s.half_width(offset);
+      }
 
     // What the user must know.
     add_contact_point_effect(result, curves, p, r, J, o);

@@ -39,6 +39,7 @@ namespace jointcal
     IndentationModelKind model = IndentationModelKind::closed_form; // the fidelity level
     SolidModel solid = SolidModel::poroelastic; // closed form: a viscous solid adds Prony terms (SolidRelaxation.h)
     unsigned int prony_terms = 1;            // of a viscous solid, 1 to max_prony_terms
+    bool fit_contact = false;                // closed form: each curve's contact point a fitted nuisance parameter
     IndentationFeOptions fe;                 // discretisation of the FE model
     double fd_step_log10 = 0.02;             // FE: forward-difference step in log10 units (see FeResidual.h)
     // How closely the model can follow a real curve [fraction of the peak]; 0: the model's own figure,
@@ -78,6 +79,10 @@ namespace jointcal
     double peak_factor = 1;                  // the fitted s (peak-normalised fits)
     double hold_relaxation = 0;              // measured: 1 − (mean of the last tenth of the hold)/peak
     double lag1_autocorrelation = 0;         // of the residuals: near 0 for noise, near 1 for a missed shape
+    double fitted_contact_um = NAN;          // a fitted contact point's recorded depth [µm] (NaN: not fitted)
+    double fitted_contact_half_width_um = NAN; // its 95 % half-width [µm]
+    double fitted_baseline_offset_uN = NAN;  // the baseline fitted beside it, beyond the one subtracted [µN]
+    double fitted_baseline_half_width_uN = NAN; // its 95 % half-width [µN]
     std::string source, format;
     CurvePreparation prepared;               // segments, contact point, baseline, notes
     // The 95 % half-width each free parameter [log10 units] inherits from a detected contact point

@@ -67,6 +67,11 @@ namespace jointcal
         std::fprintf(out, "  curve %s: measured hold relaxation %.3g %% of the peak, fitted peak factor %.4f, residual "
                      "lag-1 autocorrelation %.3f\n", c.name.c_str(), 100 * c.hold_relaxation, c.peak_factor,
                      c.lag1_autocorrelation);
+        if (std::isfinite(c.fitted_contact_um))
+          std::fprintf(out, "    contact point fitted at recorded depth %.4g +- %.2g um (95 %%; prepared at %.4g um), "
+                       "baseline %+.3g +- %.2g uN beyond the one subtracted\n", c.fitted_contact_um,
+                       c.fitted_contact_half_width_um, c.prepared.contact_shift_um, c.fitted_baseline_offset_uN,
+                       c.fitted_baseline_half_width_uN);
         if (c.prepared.contact_estimate && !c.contact_effect_log10.empty())
           {
             std::fprintf(out, "    contact point +-%.2g um, baseline +-%.2g uN (95 %%): uncertainty of",
@@ -238,6 +243,13 @@ namespace jointcal
         }
       g.set_attribute("contact_point_method", to_string(f.prepared.contact_source));
       g.set_attribute("contact_point_recorded_depth_um", f.prepared.contact_shift_um);
+      if (std::isfinite(f.fitted_contact_um))
+        {
+          g.set_attribute("contact_point_fitted_recorded_depth_um", f.fitted_contact_um);
+          g.set_attribute("contact_point_fitted_half_width95_um", f.fitted_contact_half_width_um);
+          g.set_attribute("baseline_fitted_offset_uN", f.fitted_baseline_offset_uN);
+          g.set_attribute("baseline_fitted_half_width95_uN", f.fitted_baseline_half_width_uN);
+        }
       if (f.prepared.contact_estimate)
         g.set_attribute("contact_point_uncertainty95_um", f.prepared.contact_estimate->uncertainty_um);
       g.set_attribute("baseline_uN", 1e-3 * f.prepared.baseline_nN);
@@ -376,6 +388,13 @@ namespace jointcal
           }
         for (std::size_t k = 0; k < f.contact_effect_log10.size(); ++k)
           curve["contact_point"]["uncertainty95_of_log10"][r.statistics.names[k]] = f.contact_effect_log10[k];
+        if (std::isfinite(f.fitted_contact_um))
+          {
+            curve["contact_point"]["fitted_recorded_depth_um"] = f.fitted_contact_um;
+            curve["contact_point"]["fitted_half_width95_um"] = finite_or_null(f.fitted_contact_half_width_um);
+            curve["contact_point"]["fitted_baseline_offset_uN"] = f.fitted_baseline_offset_uN;
+            curve["contact_point"]["fitted_baseline_half_width95_uN"] = finite_or_null(f.fitted_baseline_half_width_uN);
+          }
         j["curves"].push_back(curve);
       }
     if (!r.profile_shape.empty())

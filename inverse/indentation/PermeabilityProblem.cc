@@ -45,7 +45,8 @@ namespace jointcal
   PermeabilityProblem::PermeabilityProblem(const std::vector<IndentationCurve> &curves, const MaterialParameters &m,
                                            const PermeabilityFitOptions &o)
     : theta{std::log10(m.initial_permeability), std::log10(m.shear_modulus), std::log10(m.lame_lambda)}
-    , scales(curves.size(), 1.0), problem(problem_options(o.model == IndentationModelKind::fe ? nullptr : &peaks)), rule(o.quadrature_points)
+    , scales(curves.size(), 1.0), contact_shifts(o.fit_contact ? curves.size() : 0, 0.0)
+    , baseline_offsets(contact_shifts.size(), 0.0), problem(problem_options(o.model == IndentationModelKind::fe ? nullptr : &peaks)), rule(o.quadrature_points)
   {
     const bool fe = o.model == IndentationModelKind::fe;
     const unsigned int terms = relaxes(o.solid) ? o.prony_terms : 0;
@@ -77,6 +78,8 @@ namespace jointcal
             std::vector<double *> blocks = {&theta[0], &theta[1], &theta[2], &scales[c]};
             for (double &x : prony)
               blocks.push_back(&x);
+            if (o.fit_contact)
+              blocks.push_back(&contact_shifts[c]), blocks.push_back(&baseline_offsets[c]);
             problem.AddResidualBlock(cost, loss, blocks);
           }
       }
@@ -99,6 +102,22 @@ namespace jointcal
         problem.SetParameterUpperBound(&prony[i], 0, weight ? 1e3 : range.log10_tau_max);
         free.push_back(&prony[i]);
         free_names.push_back((weight ? "w_" : "log10_tau_") + std::to_string(i % terms + 1));
+      }
+    // A fitted contact moves within a fifth of the hold depth of the prepared one, its baseline
+    // within a twentieth of the peak force of the subtracted one.
+    for (std::size_t c = 0; c < contact_shifts.size(); ++c)
+      {
+        problem.SetParameterLowerBound(&contact_shifts[c], 0, -0.2 * curves[c].peak_depth_um);
+        problem.SetParameterUpperBound(&contact_shifts[c], 0, 0.2 * curves[c].peak_depth_um);
+        free.push_back(&contact_shifts[c]);
+        free_names.push_back("contact_shift_um[" + curves[c].name + "]");
+      }
+    for (std::size_t c = 0; c < baseline_offsets.size(); ++c)
+      {
+        problem.SetParameterLowerBound(&baseline_offsets[c], 0, -0.05);
+        problem.SetParameterUpperBound(&baseline_offsets[c], 0, 0.05);
+        free.push_back(&baseline_offsets[c]);
+        free_names.push_back("baseline_offset[" + curves[c].name + "]");
       }
     scales_fixed = o.absolute_force;
     for (std::size_t c = 0; c < curves.size(); ++c)
@@ -138,13 +157,18 @@ namespace jointcal
     return summary;
   }
 
-  PermeabilityState PermeabilityProblem::state() const { return {{{theta[0], theta[1], theta[2]}}, prony, scales}; }
+  PermeabilityState PermeabilityProblem::state() const
+  {
+    return {{{theta[0], theta[1], theta[2]}}, prony, scales, contact_shifts, baseline_offsets};
+  }
 
   void PermeabilityProblem::set(const PermeabilityState &s)
   {
     std::copy(s.theta.begin(), s.theta.end(), theta);
     std::copy(s.prony.begin(), s.prony.end(), prony.begin()); // in place: Ceres holds the addresses
     std::copy(s.scales.begin(), s.scales.end(), scales.begin());
+    std::copy(s.contact_shifts.begin(), s.contact_shifts.end(), contact_shifts.begin());
+    std::copy(s.baseline_offsets.begin(), s.baseline_offsets.end(), baseline_offsets.begin());
   }
 
   PronySeries PermeabilityProblem::prony_series() const

@@ -28,7 +28,7 @@ namespace jointcal
   struct PermeabilityState
   {
     std::array<double, 3> theta{};      // log10 K0, μ, λ
-    std::vector<double> prony, scales;
+    std::vector<double> prony, scales, contact_shifts, baseline_offsets;
   };
 
   struct PermeabilityProblem
@@ -36,9 +36,12 @@ namespace jointcal
     double theta[3];               // log10 K0, μ, λ
     std::vector<double> prony;     // a viscous solid's w_1…w_N, then log10 τ_1…τ_N [s] (PronySeries)
     std::vector<double> scales;    // per-curve peak factors
-    std::vector<double *> free;    // the blocks that vary, in reporting order: parameters, Prony terms, peak factors
+    std::vector<double> contact_shifts; // per-curve contact shifts [µm] when the contact is fitted (else empty)
+    std::vector<double> baseline_offsets; // and the baseline's offsets beside them [fraction of the measured peak]
+    std::vector<double *> free;    // the blocks that vary, in reporting order: parameters, Prony terms,
+                                   // contact shifts, baseline offsets, peak factors
     std::vector<std::string> free_names;
-    ClosedFormPeaks peaks{theta, prony}; // closed form: the model's peak force of each curve, per evaluation
+    ClosedFormPeaks peaks{theta, prony, contact_shifts}; // closed form: each curve's model peak force, per evaluation
     ceres::Problem problem;
     UnitInterval rule;
     std::unique_ptr<EvaluationJournal> journal;         // FE, when asked for
@@ -54,7 +57,11 @@ namespace jointcal
     PermeabilityState state() const;
     void set(const PermeabilityState &s);
     PronySeries prony_series() const; // the viscous solid's terms at the present point
-    unsigned int parameter_columns() const { return unsigned(free.size() - (scales.size() * !scales_fixed)); }
+    // The columns of the material and Prony parameters; the contact shifts and baseline offsets follow them.
+    unsigned int parameter_columns() const
+    {
+      return unsigned(free.size() - scales.size() * !scales_fixed - contact_shifts.size() - baseline_offsets.size());
+    }
     bool scales_fixed = false;     // absolute forces: no peak factors
 
     // The residual sum of squares with log10 K0 held at a value and the other free blocks refitted
