@@ -503,12 +503,14 @@ namespace jointcal
     {
       ParameterEstimate &k = result.estimates.front();
       const double decades = std::log10(k.upper / k.lower);
-      if (k.interval != "covariance" || decades > 1.0)
+      // Weak: a set wider than a decade, open at a bound or in pieces (a profile interval alone, as where
+      // a Prony weight sits at its bound, is not).
+      const bool open_low = profile && profile->open_low, open_high = profile && profile->open_high;
+      if (decades > 1.0 || open_low || open_high || (profile && profile->set.pieces.size() > 1))
         {
           double relaxation = 0;
           for (const auto &f : result.curves)
             relaxation = std::max(relaxation, f.hold_relaxation);
-          const bool open_low = profile && profile->open_low, open_high = profile && profile->open_high;
           char w[512];
           std::snprintf(w, sizeof w,
                         "K0 is weakly identified by these curves: the 95 %% confidence set of log10 K0 spans [%.2f, %.2f]%s%s "

@@ -92,8 +92,11 @@ namespace jointcal
         for (std::size_t i = 0; i < s.names.size(); ++i)
           {
             std::fprintf(out, "    %-22s", s.names[i].c_str());
-            for (std::size_t j = 0; j < s.names.size(); ++j)
-              std::fprintf(out, " %6.3f", s.correlation(Eigen::Index(i), Eigen::Index(j)));
+            for (std::size_t j = 0; j < s.names.size(); ++j) // an undetermined column has none: "-"
+              {
+                const double rho = s.correlation(Eigen::Index(i), Eigen::Index(j));
+                std::isfinite(rho) ? std::fprintf(out, " %6.3f", rho) : std::fprintf(out, " %6s", "-");
+              }
             std::fprintf(out, "\n");
           }
         std::fprintf(out, "  determined combinations (strongest first):\n");
