@@ -118,6 +118,33 @@ TEST(SphericalIndentation, ViscousSolidLimits)
     }
 }
 
+TEST(SphericalIndentation, ADelayedContactIsTheShiftedHistory)
+{
+  // A contact δ later (the hold V δ shallower, the ramp's end unchanged), applied to a kernel's nodes,
+  // equals the kernel built on that history to rounding (1e-12 of F), in ramp and hold; and ∂F/∂δ is
+  // the central difference (step 1e-5 s, truncation ~1e-10 of F).
+  const UnitInterval rule(24);
+  const PronySeries prony{{0.7}, {2.0}};
+  for (const SolidModel solid : {SolidModel::poroelastic, SolidModel::viscoelastic, SolidModel::poroviscoelastic})
+    for (const double t : {5.0, 50.0, 51.0, 200.0})
+      for (const double delay : {-0.3, 0.0, 0.8})
+        {
+          const RampHoldKernel k(t, paper_ramp, rule);
+          const RampHoldHistory later{paper_ramp.contact_time_s + delay, paper_ramp.ramp_rate_um_per_s,
+                                      paper_ramp.hold_depth_um - paper_ramp.ramp_rate_um_per_s * delay,
+                                      paper_ramp.indenter_radius_um};
+          const auto f = k.force_and_derivatives(100, 300, 5, solid, prony, delay);
+          const auto g = RampHoldKernel(t, later, rule).force_and_derivatives(100, 300, 5, solid, prony);
+          for (unsigned int j = 0; j < RampHoldKernel::delay_derivative; ++j)
+            EXPECT_NEAR(f[j], g[j], 1e-12 * std::abs(g[0])) << word(solid_models(), solid) << ", t = " << t << ", " << j;
+          const double h = 1e-5;
+          const double difference = (k.force_and_derivatives(100, 300, 5, solid, prony, delay + h)[0] -
+                                     k.force_and_derivatives(100, 300, 5, solid, prony, delay - h)[0]) / (2 * h);
+          EXPECT_NEAR(f[RampHoldKernel::delay_derivative], difference, 1e-8 * f[0])
+            << word(solid_models(), solid) << ", t = " << t << ", delay " << delay;
+        }
+}
+
 TEST(SphericalIndentation, PronyDerivativesAreTheDifferenceQuotients)
 {
   // ∂F/∂w_i and ∂F/∂ln τ_i of the analytic gradient against central differences (step 1e-5,

@@ -65,17 +65,24 @@ namespace jointcal
     }
 
     // The force [nN] of a solid (SolidRelaxation.h) for μ, λ [kPa] and D = (λ + 2μ) K0/μ_f [µm²/s],
-    // and its analytic derivatives by ln K0, ln μ, ln λ, then by each Prony weight w_i and ln τ_i:
-    // F(t) = (16/3) μ √R Σ_k w_k P_k V_k with P_k = r∞ + (1 − r∞) g(D c_k) for a draining solid
-    // (r∞ alone for one that does not) and V_k = G(t − s_k)/μ (M48)–(M50).
-    using Derivatives = std::array<double, 4 + 2 * max_prony_terms>;
+    // and its analytic derivatives by ln K0, ln μ, ln λ, then by each Prony weight w_i and ln τ_i,
+    // then by the delay δ [s]: F(t) = (16/3) μ √R Σ_k w_k P_k V_k with P_k = r∞ + (1 − r∞) g(D c_k)
+    // for a draining solid (r∞ alone for one that does not) and V_k = G(t − s_k)/μ (M48)–(M50).
+    // delay_s: the contact δ later and the hold V δ shallower, the ramp's end unchanged (a contact
+    // point V δ deeper): the span u = min(t, t_e) − t_c shrinks by δ, w_k ∝ u^{3/2}, t − s_k =
+    // t − t_c − δ − u x_k, c_k = (t − s_k)/(R V u). A contact delayed past t is not modelled before
+    // the kernel's own contact (the force stays zero there).
+    using Derivatives = std::array<double, 5 + 2 * max_prony_terms>;
+    static constexpr unsigned int delay_derivative = 4 + 2 * max_prony_terms;
     Derivatives force_and_derivatives(double mu, double lambda, double D, SolidModel solid = SolidModel::poroelastic,
-                                      const PronySeries &prony = {}) const;
+                                      const PronySeries &prony = {}, double delay_s = 0) const;
 
   private:
     double sqrt_R_ = 0;                // √R [µm^{1/2}]
     std::vector<double> weight_, lag_; // w_k [µm^{3/2}], c_k [s/µm²]; none before contact
     std::vector<double> elapsed_;      // t − s_k [s]
+    std::vector<double> fraction_;     // x_k = (s_k − t_c)/u
+    double since_contact_ = 0, span_ = 0, RV_ = 0; // t − t_c [s], u [s], R V [µm²/s]
   };
 
   // Force [nN] at time t [s] for shear modulus mu [kPa], Poisson ratio nu and consolidation

@@ -4,7 +4,7 @@
 // Ceres residual of one sample of a curve with the closed-form spherical-indentation model, with
 // its analytic Jacobian: parameters log10 K0 [µm²], log10 μ [kPa], log10 λ [kPa], the curve's
 // peak factor, for a viscous solid the Prony weights w_i and log10 τ_i [s] (one block each), and,
-// when asked, the curve's contact shift [µm] (its derivative by central differences) and the
+// when asked, the curve's contact shift [µm] and the
 // baseline's offset [fraction of the measured peak] that the contact's fit needs beside it.
 // The model's peak force, which every sample of a peak-normalised curve divides by, is computed
 // once per evaluation point (ClosedFormPeaks) instead of once per sample.
@@ -35,26 +35,30 @@ namespace jointcal
   public:
     ClosedFormForce(double t, const IndentationCurve &c, double fluid_viscosity, SolidModel solid,
                     unsigned int prony_terms, bool contact_free, const UnitInterval &rule)
-      : t_(t), history_{c.contact_time_s, c.ramp_rate_um_per_s, c.peak_depth_um, c.metadata.indenter_radius_um}
-      , rule_(rule), kernel_(t, history_, rule), viscosity_(fluid_viscosity), solid_(solid)
+      : kernel_(t, {c.contact_time_s, c.ramp_rate_um_per_s, c.peak_depth_um, c.metadata.indenter_radius_um}, rule)
+      , ramp_rate_(c.ramp_rate_um_per_s), viscosity_(fluid_viscosity), solid_(solid)
       , terms_(relaxes(solid) ? prony_terms : 0), contact_free_(contact_free)
     {}
 
     ClosedFormValue operator()(const ClosedFormPoint &x) const
     {
       const double ln10 = std::log(10.0);
-      const RampHoldKernel::Derivatives f = at(x, x[contact_slot]);
+      const double K0 = std::pow(10.0, x[0]), mu = std::pow(10.0, x[1]), lambda = std::pow(10.0, x[2]);
+      const double D = (lambda + 2.0 * mu) * K0 / viscosity_; // consolidation coefficient [µm²/s]
+      PronySeries prony;
+      for (unsigned int i = 0; i < terms_; ++i)
+        prony.weight.push_back(x[3 + i]), prony.tau_s.push_back(std::pow(10.0, x[3 + max_prony_terms + i]));
+      // A contact shift Δ [µm] delays the contact by Δ/V (RampHoldKernel::force_and_derivatives).
+      const RampHoldKernel::Derivatives f =
+        kernel_.force_and_derivatives(mu, lambda, D, solid_, prony, x[contact_slot] / ramp_rate_);
       ClosedFormValue v{};
       v[0] = f[0];
       for (unsigned int k = 1; k < 4; ++k)
         v[k] = f[k] * ln10; // d/dlog10 = ln 10 d/dln
       for (unsigned int i = 0; i < terms_; ++i)
         v[1 + 3 + i] = f[4 + i], v[1 + 3 + max_prony_terms + i] = f[4 + max_prony_terms + i] * ln10;
-      if (contact_free_) // central difference: the contact moves the kernel's nodes
-        {
-          const double h = 1e-4; // [µm], against depths of micrometres
-          v[1 + contact_slot] = (at(x, x[contact_slot] + h)[0] - at(x, x[contact_slot] - h)[0]) / (2 * h);
-        }
+      if (contact_free_)
+        v[1 + contact_slot] = f[RampHoldKernel::delay_derivative] / ramp_rate_;
       return v;
     }
 
@@ -69,25 +73,8 @@ namespace jointcal
     }
 
   private:
-    RampHoldKernel::Derivatives at(const ClosedFormPoint &x, const double shift_um) const
-    {
-      const double K0 = std::pow(10.0, x[0]), mu = std::pow(10.0, x[1]), lambda = std::pow(10.0, x[2]);
-      const double D = (lambda + 2.0 * mu) * K0 / viscosity_; // consolidation coefficient [µm²/s]
-      PronySeries prony;
-      for (unsigned int i = 0; i < terms_; ++i)
-        prony.weight.push_back(x[3 + i]), prony.tau_s.push_back(std::pow(10.0, x[3 + max_prony_terms + i]));
-      if (shift_um == 0)
-        return kernel_.force_and_derivatives(mu, lambda, D, solid_, prony);
-      const RampHoldHistory h{history_.contact_time_s + shift_um / history_.ramp_rate_um_per_s,
-                              history_.ramp_rate_um_per_s, history_.hold_depth_um - shift_um,
-                              history_.indenter_radius_um};
-      return RampHoldKernel(t_, h, rule_).force_and_derivatives(mu, lambda, D, solid_, prony);
-    }
-
-    double t_;
-    RampHoldHistory history_;
-    const UnitInterval &rule_;
-    RampHoldKernel kernel_; // at the prepared contact
+    RampHoldKernel kernel_;
+    double ramp_rate_; // V [µm/s]
     double viscosity_;
     SolidModel solid_;
     unsigned int terms_;
