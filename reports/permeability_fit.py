@@ -41,6 +41,9 @@ def draw_recorded(ax, recorded):
     title = f"{text(c.attrs['name'])}: contact point ({method}) at recorded depth {depth:.4g} um"
     if "contact_point_uncertainty95_um" in c.attrs:
         title += f" +- {c.attrs['contact_point_uncertainty95_um']:.2g}"
+    if "contact_point_fitted_recorded_depth_um" in c.attrs:  # --fit-contact
+        title += (f", fitted {c.attrs['contact_point_fitted_recorded_depth_um']:.4g}"
+                  f" +- {c.attrs['contact_point_fitted_half_width95_um']:.2g}")
     ax.set_title(title, fontsize=8)
     ax.legend(fontsize=7)
 
