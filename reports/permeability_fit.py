@@ -38,7 +38,8 @@ def draw_recorded(ax, recorded):
     ax.set_ylabel("force as recorded [uN]")
     method = text(c.attrs["contact_point_method"])
     depth = c.attrs["contact_point_recorded_depth_um"]
-    title = f"{text(c.attrs['name'])}: contact point ({method}) at recorded depth {depth:.4g} um"
+    name = text(c.attrs["name"]).rsplit("/", 1)[-1]  # a file's path as its name: the file alone
+    title = f"{name}\ncontact point ({method}) at recorded depth {depth:.4g} um"
     if "contact_point_uncertainty95_um" in c.attrs:
         title += f" +- {c.attrs['contact_point_uncertainty95_um']:.2g}"
     if "contact_point_fitted_recorded_depth_um" in c.attrs:  # --fit-contact

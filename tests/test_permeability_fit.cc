@@ -367,6 +367,46 @@ TEST(PermeabilityFit, AFittedContactPointRecoversAViscousGel)
   EXPECT_TRUE(r.curves[0].contact_effect_log10.empty()); // in the covariance, not added beside it
 }
 
+// A viscous time τ = 100 s a quarter of the poroelastic time a²/D ≈ 370 s of a 25 µm sphere at 5 µm:
+// on that curve alone K0 and w_1 trade off (correlation −0.999) and K0's interval spans ±0.08
+// decades. A second curve of the same gel with a 5 µm sphere at 1 µm (a²/D ≈ 15 s) separates the two
+// times: fitted jointly, K0's interval narrows by more than 10 and every estimate holds its truth.
+TEST(PermeabilityFit, CurvesAtTwoRadiiSeparateThePoroelasticAndViscousTimes)
+{
+  const MaterialParameters m = gel();
+  const PronySeries truth{{0.5}, {100.0}};
+  auto curve = [&](const std::string &name, double radius, double depth, double rate, unsigned int seed) {
+    Sampling s;
+    s.rate_hz = 2, s.noise = 0.002, s.seed = seed, s.hold_s = 300;
+    s.hold_depth_um = depth, s.ramp_rate_um_per_s = rate;
+    const RampHoldHistory h{s.approach_s, rate, depth, radius};
+    const UnitInterval rule(24);
+    IndentationCurve c = synthetic_curve(name, s, radius, [&](double t) {
+      return RampHoldKernel(t, h, rule).force_and_derivatives(m.shear_modulus, m.lame_lambda, m.consolidation_coefficient(),
+                                                              SolidModel::poroviscoelastic, truth)[0];
+    });
+    c.metadata.indenter_radius_um = radius;
+    prepare_curve(c, {ContactPointMethod::depth, BaselineMethod::none}, 10);
+    return c;
+  };
+  const IndentationCurve large = curve("R25", 25, 5, 0.1, 21), small = curve("R5", 5, 1, 0.02, 22);
+  PermeabilityFitOptions o;
+  o.solid = SolidModel::poroviscoelastic;
+  o.profile_points = 0;
+  const PermeabilityFitResult alone = fit_permeability({large}, start_from(gel(), 1e-2), o);
+  const PermeabilityFitResult joint = fit_permeability({large, small}, start_from(gel(), 1e-2), o);
+  EXPECT_LT(alone.statistics.correlation(0, 1), -0.99); // log10 K0 and w_1
+  const double width_alone = std::log10(estimate(alone, "K0").upper / estimate(alone, "K0").lower);
+  const double width_joint = std::log10(estimate(joint, "K0").upper / estimate(joint, "K0").lower);
+  EXPECT_GT(width_alone, 10 * width_joint) << width_alone << " against " << width_joint;
+  for (const auto &[name, value] : {std::pair<std::string, double>{"K0", 1e-3}, {"w_1", 0.5}, {"tau_1", 100.0}})
+    {
+      const ParameterEstimate &e = estimate(joint, name);
+      EXPECT_LT(e.lower, value) << name << " = " << e.value;
+      EXPECT_GT(e.upper, value) << name << " = " << e.value;
+    }
+}
+
 TEST(PermeabilityFit, PoroelasticCurveKeepsThePoroelasticModel)
 {
   // On a curve without a viscous solid the Prony weight goes to (near) zero, K0 stays inside its
