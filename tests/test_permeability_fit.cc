@@ -55,15 +55,6 @@ namespace
     return c;
   }
 
-  // The model's fit as the comparison sees it.
-  ModelEvidence evidence(const PermeabilityFitResult &r, const std::string &name)
-  {
-    std::vector<std::vector<double>> e(1);
-    for (std::size_t i = 0; i < r.curves[0].data.size(); ++i)
-      e[0].push_back(r.curves[0].model[i] - r.curves[0].data[i]);
-    return model_evidence(name, unsigned(r.statistics.names.size()), r.rms_residual, e);
-  }
-
   MaterialParameters start_from(MaterialParameters m, double K0)
   {
     m.initial_permeability = K0;
@@ -320,7 +311,7 @@ TEST(PermeabilityFit, PoroviscoelasticCurveIsRecoveredWithinItsIntervals)
   const PermeabilityFitResult pe = fit_permeability({c}, start_from(gel(), 1e-2), {});
   EXPECT_GT(pe.noise.rho, 0.5);
   EXPECT_GT(pe.rms_residual, 3 * pve.rms_residual);
-  std::vector<ModelEvidence> models = {evidence(pe, "poroelastic"), evidence(pve, "poroviscoelastic")};
+  std::vector<ModelEvidence> models = {model_evidence(pe, "poroelastic"), model_evidence(pve, "poroviscoelastic")};
   EXPECT_EQ(choose_model(models), 1u);
 }
 
@@ -421,6 +412,6 @@ TEST(PermeabilityFit, PoroelasticCurveKeepsThePoroelasticModel)
   EXPECT_LT(estimate(pve, "w_1").value, 0.02);
   EXPECT_LT(estimate(pe, "K0").lower, 1e-3);
   EXPECT_GT(estimate(pe, "K0").upper, 1e-3);
-  std::vector<ModelEvidence> models = {evidence(pe, "poroelastic"), evidence(pve, "poroviscoelastic")};
+  std::vector<ModelEvidence> models = {model_evidence(pe, "poroelastic"), model_evidence(pve, "poroviscoelastic")};
   EXPECT_EQ(choose_model(models), 0u);
 }

@@ -49,23 +49,6 @@ namespace jointcal
       return word(solid_models(), m) +
              (relaxes(m) ? " (" + std::to_string(terms) + " Prony term" + (terms == 1 ? ")" : "s)") : std::string());
     }
-
-    // One model's fit as the comparison sees it.
-    ModelEvidence evidence_of(const PermeabilityFitResult &r, const std::string &name)
-    {
-      std::vector<std::vector<double>> residuals;
-      for (const auto &c : r.curves)
-        {
-          residuals.emplace_back();
-          for (std::size_t i = 0; i < c.data.size(); ++i)
-            residuals.back().push_back(c.model[i] - c.data[i]);
-        }
-      ModelEvidence e = model_evidence(name, unsigned(r.statistics.names.size()), r.rms_residual, residuals);
-      for (const auto &k : r.estimates)
-        if (k.name == "K0")
-          e.K0 = k.value, e.K0_lower = k.lower, e.K0_upper = k.upper;
-      return e;
-    }
   } // namespace
 
   int run_fit_permeability(const FitPermeabilitySettings &s)
@@ -132,7 +115,7 @@ namespace jointcal
           std::fprintf(stderr, "fitting %zu curve(s) with the %s %s model\n", curves.size(),
                        word(indentation_models(), o.model).c_str(), name.c_str());
         fits.push_back(fit_permeability(curves, start, om));
-        evidence.push_back(evidence_of(fits.back(), name));
+        evidence.push_back(model_evidence(fits.back(), name));
         if (models.size() > 1)
           std::printf("model %s:\n", name.c_str());
         print_permeability_fit(fits.back(), om, stdout);

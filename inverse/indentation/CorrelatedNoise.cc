@@ -37,9 +37,9 @@ namespace jointcal
   }
 
   ModelEvidence model_evidence(const std::string &model, const unsigned int parameters, const double rms,
-                               const std::vector<std::vector<double>> &residuals)
+                               const Ar1Noise &noise)
   {
-    ModelEvidence m{model, parameters, rms, ar1_noise(residuals)};
+    ModelEvidence m{model, parameters, rms, noise};
     const double n = m.noise.samples, k = parameters + 2.0; // + ρ and σ_u
     m.aic = -2 * m.noise.log_likelihood + 2 * k;
     m.bic = -2 * m.noise.log_likelihood + k * std::log(n);

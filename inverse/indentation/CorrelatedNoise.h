@@ -39,8 +39,8 @@ namespace jointcal
     bool preferred = false;
   };
 
-  ModelEvidence model_evidence(const std::string &model, unsigned int parameters, double rms,
-                               const std::vector<std::vector<double>> &residuals);
+  // noise: the model's residuals as AR(1) noise (ar1_noise).
+  ModelEvidence model_evidence(const std::string &model, unsigned int parameters, double rms, const Ar1Noise &noise);
 
   // Marks the model of smallest AR(1) BIC preferred; among models within 2 of it, the one of
   // fewest parameters (the data do not tell them apart, so the simpler stands). Returns its index.

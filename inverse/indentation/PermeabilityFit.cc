@@ -461,14 +461,12 @@ namespace jointcal
     }
 
     // Lag-1 autocorrelation of each curve's residuals: near 0 for noise, near 1 when the model misses the shape.
-    void warn_of_correlated_residuals(PermeabilityFitResult &result)
+    void warn_of_correlated_residuals(PermeabilityFitResult &result, const std::vector<std::vector<double>> &residuals)
     {
-      for (auto &f : result.curves)
+      for (std::size_t c = 0; c < result.curves.size(); ++c)
         {
-          std::vector<double> e(f.data.size());
-          for (std::size_t i = 0; i < f.data.size(); ++i)
-            e[i] = f.model[i] - f.data[i];
-          f.lag1_autocorrelation = ar1_noise({e}).rho;
+          CurveFit &f = result.curves[c];
+          f.lag1_autocorrelation = ar1_noise({residuals[c]}).rho;
           if (f.lag1_autocorrelation > 0.5)
             {
               char w[400];
@@ -600,6 +598,15 @@ namespace jointcal
     }
   } // namespace
 
+  ModelEvidence model_evidence(const PermeabilityFitResult &r, const std::string &model)
+  {
+    ModelEvidence e = model_evidence(model, unsigned(r.statistics.names.size()), r.rms_residual, r.noise);
+    for (const auto &k : r.estimates)
+      if (k.name == "K0")
+        e.K0 = k.value, e.K0_lower = k.lower, e.K0_upper = k.upper;
+    return e;
+  }
+
   PermeabilityFitResult fit_permeability(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
                                          const PermeabilityFitOptions &o)
   {
@@ -629,7 +636,8 @@ namespace jointcal
     result.rms_residual = std::sqrt(s.rss / s.observations);
     // Residuals a model leaves along a curve are correlated: the intervals and the profile's
     // threshold take the AR(1) noise's long-run variance (M52), not the independent s².
-    result.noise = ar1_noise(residuals_by_curve(curves, r));
+    const std::vector<std::vector<double>> residuals = residuals_by_curve(curves, r);
+    result.noise = ar1_noise(residuals);
     s.scale_variance(result.noise.variance_factor());
     for (unsigned int k = 0; k < s.rank; ++k)
       result.determined.push_back(s.combination(k));
@@ -667,7 +675,7 @@ namespace jointcal
 
     // What the user must know.
     add_contact_point_effect(result, curves, p, r, J, o);
-    warn_of_correlated_residuals(result);
+    warn_of_correlated_residuals(result, residuals);
     if (!result.converged)
       result.warnings.push_back("the optimizer did not converge: " + summary.message);
     warn_of_rank_deficiency(result, o);

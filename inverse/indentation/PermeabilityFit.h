@@ -126,6 +126,10 @@ namespace jointcal
     double seconds = 0;
   };
 
+  // A fit as the comparison of models sees it (CorrelatedNoise.h): its free parameters, RMS, AR(1)
+  // noise and K0 estimate.
+  ModelEvidence model_evidence(const PermeabilityFitResult &r, const std::string &model);
+
   PermeabilityFitResult fit_permeability(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
                                          const PermeabilityFitOptions &options);
 } // namespace jointcal
