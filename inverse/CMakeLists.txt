@@ -25,6 +25,7 @@ add_library(jointcal_inverse
   indentation/SyntheticCurve.cc
   indentation/FeResidual.cc
   indentation/PermeabilityFitOutput.cc
+  indentation/EachCurveFit.cc
   humerus/GrowthTargets.cc
   humerus/MeanMaps.cc
   humerus/LoadFit.cc

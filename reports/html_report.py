@@ -24,6 +24,7 @@ import forward_indentation
 import forward_verification
 import growth_fit
 import hypothesis_comparison
+import permeability_each
 import permeability_fit
 import result_tree
 import sensitivity
@@ -32,7 +33,7 @@ import tradeoff_humerus
 import tradeoff_indentation
 from report_parts import text
 
-RESULT_TYPES = (sensitivity, permeability_fit, growth_fit, hypothesis_comparison, tradeoff_indentation, tradeoff_humerus, surface_map,
+RESULT_TYPES = (sensitivity, permeability_fit, permeability_each, growth_fit, hypothesis_comparison, tradeoff_indentation, tradeoff_humerus, surface_map,
                 forward_verification, forward_humerus, forward_indentation)
 STYLE = """body{font-family:sans-serif;margin:1.5em auto;max-width:1250px;padding:0 1em;color:#222}
 h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}

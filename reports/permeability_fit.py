@@ -12,7 +12,9 @@ import figure_file
 from report_parts import Table, interval, lines, number, text
 
 RESULT_TYPE = "fit-permeability"
-SEGMENTS = (("approach", "0.85"), ("ramp", "tab:blue"), ("hold", "tab:green"), ("unloading", "tab:red"))
+SEGMENTS = (("preconditioning", "tab:purple"), ("approach", "0.85"), ("ramp", "tab:blue"), ("hold", "tab:green"),
+            ("unloading", "tab:red"))
+CUT = ("preconditioning", "unloading")
 
 
 def recognises(f):
@@ -24,15 +26,15 @@ def curves(f):
 
 
 def draw_recorded(ax, recorded):
-    """Every curve's recorded force against time; the first's segments shaded (the unloading cut)
+    """Every curve's recorded force against time; the first's segments shaded (the preconditioning and unloading cut)
     and its contact point in the title."""
     for c in recorded:
         r = c["recorded"]
         ax.plot(r["time_s"][()], r["force_uN"][()], "-", lw=0.8, label=f"{text(c.attrs['name'])} as recorded")
     c = recorded[0]
     for segment, colour in SEGMENTS:
-        if c.attrs[f"{segment}_samples"] > 0:
-            label = segment + (" (cut)" if segment == "unloading" else "")
+        if c.attrs.get(f"{segment}_samples", 0) > 0:  # files before 0.1 hold no preconditioning
+            label = segment + (" (cut)" if segment in CUT else "")
             ax.axvspan(c.attrs[f"{segment}_start_s"], c.attrs[f"{segment}_end_s"], color=colour, alpha=0.15, label=label)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("force as recorded [uN]")

@@ -7,6 +7,7 @@ add_executable(jointcal_tests
   test_verification.cc
   test_parameters.cc
   test_newton.cc
+  test_each_curve_fit.cc
   test_indentation_reader.cc
   test_spherical_indentation.cc
   test_permeability_fit.cc

@@ -56,8 +56,71 @@ with h5py.File(sys.argv[2]) as h5:
     assert h5["model_comparison"].attrs["preferred"] == 1
     assert h5["inputs"].attrs["solid"] == "poroviscoelastic"
 PY
-# Refusals of the solid's options: exit status 2 and one line. The fidelity words --model once took
-# point to --fidelity.
+# The bundled testing machine's record (names over units, compression negative, a second load
+# channel reading 0, preconditioning, a start in contact under a preload): read as it is, and K0
+# recovered within its interval combined with the extrapolated contact point's share.
+machine=$source/data/indentation/testing-machine-export.csv
+"$jointcal" fit-permeability "$machine" --radius 1500 --config "$source/configs/gel.prm" --free K0,mu --absolute \
+  --quiet --figure "" --profile-points 0 --output "$dir/machine.h5" --summary "$dir/machine.json" > "$dir/machine.txt"
+/usr/bin/python3 - "$dir/machine.json" <<'PY'
+import json, math, sys
+j = json.load(open(sys.argv[1]))
+c = j["curves"][0]
+assert c["format"] == "CSV with a units row", c["format"]
+notes = "\n".join(c["notes"])
+for said in ("force from column 'Load 1' of 'Load 1', 'Load 2' (the only one that varies)",
+             "compression recorded as negative depth and force (detected): both reversed",
+             "preconditioning before t = ", "the record starts in contact under a preload of "):
+    assert said in notes, (said, notes)
+assert c["segments"]["preconditioning"]["samples"] > 100, c["segments"]
+k = j["estimates"]["K0"]
+contact = c["contact_point"]["uncertainty95_of_log10"]["log10_K0"]
+half_width = math.log10(k["upper95"] / k["value"])
+assert abs(math.log10(k["value"])) <= math.hypot(half_width, contact), (k, contact)
+PY
+# --each: every curve of a directory on its own; a broken file is a failed row (exit status 1) that
+# stops nothing; the JSON summary holds each row and the group statistics; --resume refits nothing.
+mkdir "$dir/curves"
+for seed in 1 2 3; do
+  "$jointcal" forward indentation --csv "$dir/curves/gel$seed.csv" --K0 1e-3 --mu 100 --lambda 100 --rate-hz 2 \
+    --seed $seed > /dev/null
+done
+printf 'time_s,depth_um,force_uN\n0,0,0\n1,x,1\n' > "$dir/curves/broken.csv"
+each() {
+  set +e
+  "$jointcal" fit-permeability --each "$dir/curves" --config "$source/configs/gel.prm" --quiet --figure "" \
+    --profile-points 0 --output "$dir/each.h5" --summary "$dir/each.json" "$@" > "$dir/each.txt"
+  status=$?
+  set -e
+  [ "$status" -eq 1 ] || { echo "--each: exit status $status"; cat "$dir/each.txt"; exit 1; }
+}
+each
+/usr/bin/python3 - "$dir/each.json" "$dir/each.csv" "$dir/curves/broken.csv" <<'PY'
+import csv, json, sys
+j = json.load(open(sys.argv[1]))
+assert j["counts"] == {"curves": 4, "fitted": 3, "not_converged": 0, "failed": 1, "resumed": 0}, j["counts"]
+rows = [j["rows"][k] for k in sorted(j["rows"])]
+assert rows[0]["message"] == sys.argv[3] + ":3: column 'depth_um': 'x' is not a number", rows[0]
+for r in rows[1:]:
+    k = r["estimates"]["K0"]
+    assert r["status"] == "fitted" and k["lower95"] <= 1e-3 <= k["upper95"], r
+g = j["group_statistics"]["K0"]
+assert g["n"] == 3 and g["scale"] == "log10" and g["lower95_of_mean"] <= 1e-3 <= g["upper95_of_mean"], g
+table = list(csv.DictReader(open(sys.argv[2])))
+assert len(table) == 4 and table[0]["status"] == "failed" and abs(float(table[1]["K0 [um^2]"]) / rows[1]["estimates"]["K0"]["value"] - 1) < 1e-9, table[1]
+PY
+each --resume
+grep -q "(4 resumed)" "$dir/each.txt" || { cat "$dir/each.txt"; exit 1; }
+# The columns chosen by name: an unknown one is refused naming the file's columns.
+set +e
+message=$("$jointcal" fit-permeability "$machine" --columns "force=Load 3" --quiet --figure "" --output "$dir/c.h5" 2>&1)
+status=$?
+set -e
+[ "$status" -eq 2 ] || { echo "--columns: exit status $status"; exit 1; }
+[ "$message" = "jointcal: $machine:2: option --columns: no column 'Load 3' (the columns are 'Elapsed Time', 'Disp', 'Load 1', 'Load 2')" ] ||
+  { echo "$message"; exit 1; }
+# Refusals of the options: exit status 2 and one line. The fidelity words --model once took point to
+# --fidelity.
 refused() {
   local expected=$1 message status
   shift
@@ -75,6 +138,8 @@ refused "option --prony: 1 to 3 terms" --model poroviscoelastic --prony 4
 refused "option --free: the viscoelastic model has no fluid, so no permeability K0 to fit" --model viscoelastic --free K0,mu
 refused "option --model: the FE level has a poroelastic solid only; fit a viscous solid with --fidelity closed-form" \
   --model poroviscoelastic --fidelity fe
+refused "option --columns: 'force' is not QUANTITY=NAME with QUANTITY time, depth or force (e.g. --columns force='Load 2')" \
+  --columns force
 # Bad input: one line naming the file and line, exit status 2.
 printf 'time_s,depth_um,force_uN\n0,0,0\n1,x,1\n' > "$dir/bad.csv"
 set +e

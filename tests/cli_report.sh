@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # SPDX-FileCopyrightText: 2026 the jointcal developers
 # End-to-end: small results of every type (forward verify, forward indentation, forward humerus,
-# fit-permeability, fit-growth, compare, tradeoff indentation and humerus, morphometrics, synthetic
+# fit-permeability (joint and --each), fit-growth, compare, tradeoff indentation and humerus, morphometrics, synthetic
 # sensitivity results of each method and two real ones, a file of no known type), the page of
 # each (written by one index of them all; `jointcal report` of two, one compared byte for byte),
 # each page loaded in headless Chromium (check_report_pages.py: it loads, every image decodes, the
@@ -21,6 +21,11 @@ quick_humerus=(--time-step 0.25)
 "$jointcal" forward humerus "${quick_humerus[@]}" --output "$out/cycle.h5" > /dev/null 2>&1
 "$jointcal" fit-permeability "$out/gel.csv" --config "$source/configs/gel.prm" --quiet --figure "" \
   --output "$out/fit.h5" > /dev/null
+mkdir "$out/curves"
+cp "$out/gel.csv" "$out/curves/a.csv"
+printf 'time_s,depth_um,force_uN\n0,0,0\n1,x,1\n' > "$out/curves/broken.csv"
+"$jointcal" fit-permeability --each "$out/curves" --config "$source/configs/gel.prm" --quiet --figure "" \
+  --profile-points 0 --output "$out/each.h5" > /dev/null || [ $? -eq 1 ] # 1: a curve failed
 "$jointcal" fit-growth "${quick_humerus[@]}" --global-evaluations 6 --local-evaluations 4 --map-points 3 \
   --profile-points 3 --quiet --figure "" --output "$out/growth.h5" > /dev/null
 printf 'paper - k_b,k_m\nalpha - k_b,k_m,alpha\n' > "$out/hypotheses.txt"
@@ -42,7 +47,7 @@ printf 'paper - k_b,k_m\nalpha - k_b,k_m,alpha\n' > "$out/hypotheses.txt"
 import h5py, sys
 d = sys.argv[1]
 types = {"terzaghi": "forward verify", "curve": "forward indentation", "cycle": "forward humerus",
-         "fit": "fit-permeability", "growth": "fit-growth", "tradeoff": "tradeoff indentation",
+         "fit": "fit-permeability", "each": "fit-permeability --each", "growth": "fit-growth", "tradeoff": "tradeoff indentation",
          "tradeoff-humerus": "tradeoff humerus", "morphometrics": "morphometrics"}
 for name, kind in types.items():
     with h5py.File(f"{d}/{name}.h5", "r") as f:
@@ -68,6 +73,7 @@ expect terzaghi 1 checks,steps,inputs-inputs
 expect curve 1 curve,settings,inputs-inputs
 expect cycle 1 extremes,cost,inputs-inputs
 expect fit 1 estimates,fit-quality,curves,inputs-inputs,inputs-inputs-file0
+expect each 2 curves,group-statistics
 expect growth 1 estimates,fit-quality,chi2-terms,cycles,inputs-inputs
 expect compare 1 ranking,nested
 expect tradeoff 1 levels,inputs-inputs

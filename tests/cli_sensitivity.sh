@@ -54,6 +54,6 @@ check "jointcal: option --level: the indentation scene has levels closed-form an
   "$jointcal" sensitivity indentation --level exact --output "$dir/x.h5"
 # (mpirun adds its own lines after the program's)
 out=$( ($mpi -np 2 "$jointcal" stats "$dir/r.csv" 2>&1 || true) | head -1)
-[ "$out" = "jointcal stats: runs on one rank; under mpirun only \`sensitivity\`, \`fit-growth\`, \`compare\` and \`tradeoff\` spread their evaluations" ] ||
+[ "$out" = "jointcal stats: runs on one rank; under mpirun only \`sensitivity\`, \`fit-growth\`, \`compare\`, \`tradeoff\` and \`fit-permeability --each\` spread their evaluations" ] ||
   { echo "got: $out"; exit 1; }
 echo "sensitivity CLI: ranks 1, 2, 3 and a resume across ranks agree; bad input named"

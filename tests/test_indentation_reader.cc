@@ -7,14 +7,18 @@
 #include "forward/MaterialParameters.h"
 #include "forward/ParameterFile.h"
 #include "forward/indentation/SphericalIndentation.h"
+#include "inverse/indentation/CurveColumns.h"
 #include "inverse/indentation/CurveMetadataFile.h"
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/indentation/SyntheticCurve.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 using namespace jointcal;
 
@@ -86,15 +90,36 @@ namespace
     return m;
   }
 
-  IndentationCurve instrument_curve(unsigned int seed)
+  IndentationCurve instrument_curve(const Sampling &s)
   {
-    const Sampling s = instrument_sampling(seed);
     const MaterialParameters m = instrument_material();
     const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, 239.0};
     const UnitInterval rule(24);
     return synthetic_curve("export", s, 239.0, [&](double t) {
       return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(), m.consolidation_coefficient(), rule);
     });
+  }
+
+  IndentationCurve instrument_curve(unsigned int seed) { return instrument_curve(instrument_sampling(seed)); }
+
+  // The curve written by the project's writer of a testing machine's table, read back.
+  IndentationCurve through_testing_machine_table(const IndentationCurve &written, const std::string &name,
+                                                 const std::array<std::string, 3> &columns = {},
+                                                 bool second_channel = false)
+  {
+    const std::string file = testing::TempDir() + name;
+    write_testing_machine_table(file, written, second_channel);
+    auto curves = read_indentation_curves(file, {}, columns);
+    EXPECT_EQ(curves.size(), 1u);
+    return curves.front();
+  }
+
+  bool has_note(const IndentationCurve &c, const std::string &start)
+  {
+    for (const auto &n : c.prepared.notes)
+      if (n.rfind(start, 0) == 0)
+        return true;
+    return false;
   }
 } // namespace
 
@@ -252,29 +277,64 @@ TEST(IndentationReader, NoisyRestingApproachAndHoldGlitch)
   // The depth's own zero: the last zero crossing before the ramp, within a few noise samples of 2 s.
   EXPECT_NEAR(by_depth.time_s[by_depth.contact], 2.0, 0.1);
   EXPECT_NEAR(by_depth.contact_time_s, 2.0, 0.05);
+  IndentationCurve dropouts = c;
   prepare_curve(c, {}, 10);
   ASSERT_TRUE(c.prepared.contact_estimate);
   EXPECT_NEAR(c.prepared.contact_estimate->depth_um, 0.0, 2 * c.prepared.contact_estimate->uncertainty_um);
   EXPECT_NEAR(c.contact_time_s, 2.0, 0.05);
+  // A dropout of the depth to zero inside the hold is a glitch: nothing is cut and the contact
+  // stays. A 3-sample spike in the rest is one too (no preconditioning is cut).
+  dropouts.depth_um[glitch + 600] = 0;
+  IndentationCurve spike = dropouts;
+  for (std::size_t i = 30; i < 33; ++i)
+    spike.depth_um[i] += 1.0;
+  for (IndentationCurve *g : {&dropouts, &spike})
+    {
+      prepare_curve(*g, {}, 10);
+      EXPECT_EQ(g->prepared.segments.preconditioning.samples(), 0u);
+      EXPECT_FALSE(g->prepared.starts_in_contact);
+      EXPECT_EQ(g->time_s.size(), recorded);
+    }
+  EXPECT_DOUBLE_EQ(dropouts.prepared.contact_shift_um, c.prepared.contact_shift_um);
+}
+
+// An approach shorter than the preload test's window (6 samples) over a load cell reading 2 µN at
+// zero load is an approach, not a record starting in contact: the contact is detected inside the
+// record and the offset subtracted as its baseline.
+TEST(IndentationReader, AShortApproachIsNoPreload)
+{
+  Sampling s = instrument_sampling(6);
+  s.approach_s = 0.1, s.approach_start_depth_um = -0.022; // 6 samples at 60 Hz, 0.22 um/s
+  s.drift_nN_per_s = 0;
+  IndentationCurve c = instrument_curve(s);
+  prepare_curve(c, {}, 10);
+  const CurvePreparation &p = c.prepared;
+  EXPECT_FALSE(p.starts_in_contact);
+  ASSERT_TRUE(p.contact_estimate);
+  std::printf("short approach: contact %.5f +- %.5f um, baseline %.1f +- %.1f nN\n", p.contact_shift_um,
+              p.contact_estimate->uncertainty_um, p.baseline_nN, p.contact_estimate->baseline_uncertainty_nN);
+  EXPECT_NEAR(p.contact_shift_um, 0.15, 2 * p.contact_estimate->uncertainty_um);
+  EXPECT_NEAR(p.baseline_nN, 2000, 2 * p.contact_estimate->baseline_uncertainty_nN);
 }
 
 TEST(IndentationReader, BadInputNamesFileAndLine)
 {
   const std::string dir = testing::TempDir();
   EXPECT_EQ(error_of("h.csv", "0,0,0\n1,1,1\n"), dir + "h.csv:1: missing header row (first row is '0,0,0')");
-  EXPECT_EQ(error_of("c.csv", "time_s,force_uN\n0,0\n"), dir + "c.csv:1: missing column 'depth_<unit>'");
+  EXPECT_EQ(error_of("c.csv", "time_s,force_uN\n0,0\n"),
+            dir + "c.csv:1: missing column 'depth_<unit>' (or name it with --columns depth=NAME)");
   EXPECT_EQ(error_of("u.csv", "time_h,depth_um,force_uN\n"),
-            dir + "u.csv:1: unknown unit 'h' in column 'time_h' (known: s, ms)");
-  EXPECT_EQ(error_of("ub.txt", "Time (min)\tDepth (nm)\tLoad (\xB5N)\n"),
-            dir + "ub.txt:1: unknown unit 'min' in column 'Time (min)' (known: s, ms)");
+            dir + "u.csv:1: unknown unit 'h' in column 'time_h' (known: s, sec, ms, min)");
+  EXPECT_EQ(error_of("ub.txt", "Time (h)\tDepth (nm)\tLoad (\xB5N)\n"),
+            dir + "ub.txt:1: unknown unit 'h' in column 'Time (h)' (known: s, sec, ms, min)");
   EXPECT_EQ(error_of("ul.txt", "Time (s)\tDepth (nm)\tLoad (\xB5N)\n0\t1\tx\n"),
             dir + "ul.txt:2: column 'Load (uN)': 'x' is not a number");
   EXPECT_EQ(error_of("np.txt", "Number of Points = 99999999999999999999\nTime (s)\tDepth (nm)\tLoad (uN)\n"),
             dir + "np.txt:1: 'Number of Points = 99999999999999999999' is not a count of rows");
   EXPECT_EQ(error_of("s.csv", "time,depth_um,force_uN\n"),
-            dir + "s.csv:1: column 'time' has no unit (e.g. time_s or time (s))");
-  EXPECT_EQ(error_of("two.csv", "time_s,depth_um,force_uN,load_nN\n"),
-            dir + "two.csv:1: two force columns ('force_uN' and 'load_nN')");
+            dir + "s.csv:1: column 'time' has no unit (e.g. time_s or time (s), or a units row under the names)");
+  EXPECT_EQ(error_of("two.csv", "time_s,depth_um,force_uN,load_nN\n0,0,0,0\n1,1,1,2\n"),
+            dir + "two.csv:1: several force columns ('force_uN', 'load_nN'); choose one with --columns force=NAME");
   EXPECT_EQ(error_of("none.txt", "an export\nwith no header\n"),
             dir + "none.txt: no header row naming the time, depth and force columns with their units (e.g. "
                   "'time_s,depth_um,force_uN' or 'Time (s)', 'Depth (nm)', 'Load (uN)')");
@@ -299,18 +359,161 @@ TEST(IndentationReader, BadInputNamesFileAndLine)
   EXPECT_EQ(error_of("utf16.txt", std::string("\xFF\xFE" "T\0i\0", 6)),
             dir + "utf16.txt: UTF-16 text; export or save the file as UTF-8 or Latin-1 text");
   EXPECT_EQ(error_of("missing/none.csv", ""), dir + "missing/none.csv: cannot open the file");
-  // The detected contact point needs a force that rises along the ramp.
+  // The detected contact point needs a force that rises along the ramp (a falling one would be
+  // taken for a compression recorded negative unless the sign is stated).
   auto curves = read_indentation_curves(write("norise.csv", "time_s,depth_um,force_uN,curve\n0,0,1,X\n1,0.25,1,X\n"
                                                             "2,0.5,1,X\n3,0.75,0.5,X\n4,1,0.5,X\n5,1,0.5,X\n6,1,0.5,X\n"));
   try
     {
-      prepare_curve(curves[0], {}, 2);
+      prepare_curve(curves[0], {ContactPointMethod::detect, BaselineMethod::approach, CompressionSign::positive}, 2);
       FAIL();
     }
   catch (const InputError &e)
     {
       EXPECT_EQ(std::string(e.what()), dir + "norise.csv:2: curve 'X': contact point: the force does not rise along the ramp");
     }
+}
+
+// A testing machine's table as the project's writer makes it (a preamble, quoted names over a
+// units row Sec, mm, N, g, compression negative, a second load channel) reads back to the written
+// precision, its compression reversed with a note, and prepares like the curve itself: the same
+// contact point to the written precision. Two varying load channels need --columns.
+TEST(IndentationReader, ReadsATestingMachineTable)
+{
+  const IndentationCurve written = instrument_curve(4);
+  IndentationCurve c = through_testing_machine_table(written, "machine.csv");
+  EXPECT_EQ(c.format, "CSV with a units row");
+  EXPECT_EQ(c.line.front(), 4u);
+  ASSERT_EQ(c.time_s.size(), written.time_s.size());
+  for (std::size_t i = 0; i < c.time_s.size(); i += 97)
+    {
+      EXPECT_NEAR(c.time_s[i], written.time_s[i], 1e-9 * written.time_s[i]);
+      EXPECT_NEAR(c.depth_um[i], -written.depth_um[i], 1e-9 * 4.4);
+      EXPECT_NEAR(c.force_nN[i], -written.force_nN[i], 1e-9 * std::abs(written.force_nN[i]));
+    }
+  EXPECT_TRUE(has_note(c, "force from column 'Load 1' of 'Load 1', 'Load 2' (the only one that varies)"));
+  IndentationCurve direct = written;
+  prepare_curve(direct, {}, 10);
+  prepare_curve(c, {}, 10);
+  EXPECT_TRUE(has_note(c, "compression recorded as negative depth and force (detected): both reversed"));
+  EXPECT_EQ(c.prepared.depth_sign, -1);
+  EXPECT_EQ(c.prepared.force_sign, -1);
+  EXPECT_NEAR(c.prepared.contact_shift_um, direct.prepared.contact_shift_um, 1e-6);
+  EXPECT_NEAR(c.ramp_rate_um_per_s, direct.ramp_rate_um_per_s, 1e-6 * direct.ramp_rate_um_per_s);
+  IndentationCurve stated = through_testing_machine_table(written, "machine.csv");
+  prepare_curve(stated, {ContactPointMethod::detect, BaselineMethod::approach, CompressionSign::negative}, 10);
+  EXPECT_TRUE(has_note(stated, "compression recorded as negative depth and force (--compression negative)"));
+  EXPECT_DOUBLE_EQ(stated.prepared.contact_shift_um, c.prepared.contact_shift_um);
+
+  const std::string dir = testing::TempDir();
+  write_testing_machine_table(dir + "two-loads.csv", written, true);
+  try
+    {
+      read_indentation_curves(dir + "two-loads.csv");
+      ADD_FAILURE() << "two varying load channels were read without --columns";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), dir + "two-loads.csv:2: several force columns ('Load 1', 'Load 2'); choose one "
+                                             "with --columns force=NAME");
+    }
+  const IndentationCurve grams = through_testing_machine_table(written, "grams.csv", {"", "", "Load 2"}, true);
+  for (std::size_t i = 0; i < grams.time_s.size(); i += 97)
+    EXPECT_NEAR(grams.force_nN[i], -written.force_nN[i], 1e-9 * std::abs(written.force_nN[i]));
+}
+
+// Units rows, testing machines' names and units, row-count declarations and column choices: what
+// they read as, and the one-line refusals naming file and line.
+TEST(IndentationReader, UnitsRowsAndColumnChoices)
+{
+  const std::string dir = testing::TempDir();
+  const auto c = read_indentation_curves(write("names.csv", "\"Test Time\",\"Position\",\"Load\"\n"
+                                                            "\"(min)\",\"[um]\",\"(g)\"\n0,0,0\n0.5,1,2\n"));
+  EXPECT_DOUBLE_EQ(c[0].time_s[1], 30.0);
+  EXPECT_DOUBLE_EQ(c[0].depth_um[1], 1.0);
+  EXPECT_DOUBLE_EQ(c[0].force_nN[1], 2 * 9.80665e6); // grams-force
+  EXPECT_EQ(c[0].line.front(), 3u);
+  const std::string table = "Elapsed Time;Step Time;Disp;Load 2\nsec;sec;mm;N\n0;0;0;0\n1;1;0,001;0,5\n2;0;0,002;1\n";
+  const auto steps = read_indentation_curves(write("steps.csv", table));
+  EXPECT_DOUBLE_EQ(steps[0].time_s[2], 2.0); // the elapsed time: the step time restarts
+  EXPECT_EQ(steps[0].prepared.notes.front(),
+            "time from column 'Elapsed Time' of 'Elapsed Time', 'Step Time' (the only one that increases throughout)");
+  EXPECT_DOUBLE_EQ(steps[0].force_nN[1], 5e8);
+  EXPECT_EQ(error_of("nodata.csv", "\"Elapsed Time\",\"Disp\",\"Load\"\n\"Sec\",\"mm\",\"N\"\n"),
+            dir + "nodata.csv:2: no data rows after the header");
+  EXPECT_EQ(error_of("unit.csv", "Elapsed Time,Disp,Load\n0,0,0\n"),
+            dir + "unit.csv:1: column 'Elapsed Time' has no unit (e.g. time_s or time (s), or a units row under the names)");
+  EXPECT_EQ(error_of("unit2.csv", "Elapsed Time,Disp,Load\nSec,feet,N\n0,0,0\n"),
+            dir + "unit2.csv:2: unknown unit 'feet' in column 'Disp' (known: um, nm, mm, m)");
+  EXPECT_EQ(error_of("count.csv", "Points: 5\nElapsed Time,Disp,Load\nSec,mm,N\n0,0,0\n1,1,1\n2,1,1\n"),
+            dir + "count.csv:1: the export declares 5 points, the file holds 3 rows (a truncated or edited export?)");
+  try
+    {
+      read_indentation_curves(write("choose.csv", table), {}, {"", "", "Load 3"});
+      ADD_FAILURE();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_EQ(std::string(e.what()), dir + "choose.csv:1: option --columns: no column 'Load 3' (the columns are "
+                                             "'Elapsed Time', 'Step Time', 'Disp', 'Load 2')");
+    }
+  for (const auto &[list, message] : std::vector<std::pair<std::string, std::string>>{
+         {"force", "option --columns: 'force' is not QUANTITY=NAME with QUANTITY time, depth or force (e.g. "
+                   "--columns force='Load 2')"},
+         {"load=Load 2", "option --columns: 'load=Load 2' is not QUANTITY=NAME with QUANTITY time, depth or force "
+                         "(e.g. --columns force='Load 2')"},
+         {"force=A,force=B", "option --columns: force is chosen twice"}})
+    try
+      {
+        parse_column_choice(list);
+        ADD_FAILURE() << list;
+      }
+    catch (const InputError &e)
+      {
+        EXPECT_EQ(std::string(e.what()), message);
+      }
+  EXPECT_EQ(parse_column_choice(" depth = Disp ,force=Load 2")[2], "Load 2");
+}
+
+// A record that starts in contact under a preload (no approach) and is preceded by preconditioning
+// cycles: the cycles are cut with a note, the start in contact is said, and the contact point
+// (recorded depth 0.15 µm, 1 µm before the first sample's true depth) is extrapolated within its
+// 95 % interval in most noise draws (at least 34 of 40, the binomial 1 % quantile); the baseline is
+// the force as recorded.
+TEST(IndentationReader, PreconditioningAndAPreloadBeforeTheRamp)
+{
+  const unsigned int draws = 40;
+  unsigned int covered = 0;
+  for (unsigned int seed = 1; seed <= draws; ++seed)
+    {
+      Sampling s = instrument_sampling(seed);
+      s.baseline_nN = 0, s.drift_nN_per_s = 0; // a load cell zeroed before contact
+      s.preload_depth_um = 1.0;
+      s.precondition_cycles = 3, s.precondition_depth_um = 0.5;
+      IndentationCurve c = instrument_curve(s);
+      const std::size_t cycle_samples = std::size_t(std::floor(3 * 2 * 0.5 / 0.22 * 60));
+      prepare_curve(c, {}, 10);
+      const CurvePreparation &p = c.prepared;
+      // Cut where the last cycle's descent is back within half the 2 %-of-range tolerance of its foot.
+      EXPECT_LE(p.segments.preconditioning.samples(), cycle_samples);
+      EXPECT_GE(p.segments.preconditioning.samples(), cycle_samples - 20);
+      EXPECT_TRUE(has_note(c, "preconditioning before t = "));
+      EXPECT_TRUE(p.starts_in_contact) << seed;
+      EXPECT_TRUE(has_note(c, "the record starts in contact under a preload of "));
+      ASSERT_TRUE(p.contact_estimate);
+      EXPECT_LT(p.contact_estimate->uncertainty_um, 0.02); // under half a percent of the 4.4 µm depth
+      EXPECT_NEAR(p.contact_shift_um, 0.15, 2 * p.contact_estimate->uncertainty_um) << seed;
+      covered += std::abs(p.contact_shift_um - 0.15) <= p.contact_estimate->uncertainty_um;
+      EXPECT_EQ(p.baseline_source, BaselineSource::none);
+      EXPECT_EQ(c.contact, 0u);
+      // The ramp began 1 µm / 0.22 µm/s before the record's first sample after the cycles (the
+      // first at or after 2 s + 1 µm / 0.22 µm/s of the generator's clock).
+      const double first_depth = (std::ceil((2 + 1 / 0.22) * 60) / 60 - 2) * 0.22;
+      EXPECT_NEAR(c.contact_time_s, cycle_samples / 60.0 - first_depth / 0.22,
+                  2 * p.contact_estimate->uncertainty_um / 0.22);
+    }
+  std::printf("preload contact within its 95 %% uncertainty in %u of %u draws\n", covered, draws);
+  EXPECT_GE(covered, 34u);
 }
 
 // A depth resting at its recorded zero before the ramp, with the contact point a little below it

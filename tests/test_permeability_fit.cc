@@ -286,6 +286,61 @@ TEST(PermeabilityFit, FitsAnInstrumentExportEndToEnd)
       << r.statistics.names[k] << " = " << r.statistics.estimate(k);
 }
 
+// A testing machine's record as a user has it: a 3 mm ball pressed 30 µm into a gel, the record
+// starting in contact under a 3 µm preload after two preconditioning cycles, compression negative,
+// written by the project's writer as names and units rows (Sec, mm, N) with an unconnected second
+// load channel. Read, reversed, cut, its contact extrapolated before the record and fitted with
+// absolute forces: K0 and μ are recovered within their statistical intervals combined with the
+// uncertainty the extrapolated contact adds, and again with the contact fitted (--fit-contact).
+TEST(PermeabilityFit, FitsATestingMachineRecordEndToEnd)
+{
+  MaterialParameters m = gel();
+  m.initial_permeability = 1.0; // D = 340 µm²/s: a²/D ≈ 130 s at R = 1.5 mm, 30 µm
+  Sampling s;
+  s.rate_hz = 10, s.ramp_rate_um_per_s = 1, s.hold_depth_um = 30, s.hold_s = 300, s.unload_s = 5;
+  s.approach_s = 0, s.preload_depth_um = 3, s.precondition_cycles = 2, s.precondition_depth_um = 3;
+  s.noise = 0.003, s.depth_noise_um = 0.02, s.seed = 7;
+  const double radius = 1500;
+  const RampHoldHistory h{s.approach_s, s.ramp_rate_um_per_s, s.hold_depth_um, radius};
+  const UnitInterval rule(24);
+  const std::string file = testing::TempDir() + "testing-machine.csv";
+  write_testing_machine_table(file, synthetic_curve("machine", s, radius, [&](double t) {
+                                return spherical_ramp_hold_force(t, h, m.shear_modulus, m.poisson_ratio(),
+                                                                 m.consolidation_coefficient(), rule);
+                              }));
+  CurveMetadata metadata;
+  metadata.indenter_radius_um = radius;
+  std::vector<IndentationCurve> curves = read_indentation_curves(file, metadata);
+  prepare_curve(curves[0], {}, 10);
+  const CurvePreparation &p = curves[0].prepared;
+  EXPECT_EQ(p.depth_sign, -1);
+  EXPECT_TRUE(p.starts_in_contact);
+  EXPECT_GT(p.segments.preconditioning.samples(), 100u);
+  ASSERT_TRUE(p.contact_estimate);
+  EXPECT_NEAR(p.contact_shift_um, 0.0, 2 * p.contact_estimate->uncertainty_um);
+
+  PermeabilityFitOptions o;
+  o.free = {"K0", "mu"};
+  o.absolute_force = true;
+  o.profile_points = 0;
+  const double truth[2] = {0.0, 2.0};
+  const PermeabilityFitResult r = fit_permeability(curves, start_from(gel(), 1e-1), o);
+  EXPECT_TRUE(r.converged) << r.termination;
+  EXPECT_NEAR(r.rms_residual, 0.003, 0.0005);
+  ASSERT_EQ(r.curves[0].contact_effect_log10.size(), 2u);
+  for (unsigned int k = 0; k < 2; ++k)
+    EXPECT_LE(std::abs(r.statistics.estimate(k) - truth[k]),
+              std::hypot(r.statistics.half_width(k), r.curves[0].contact_effect_log10[k]))
+      << r.statistics.names[k] << " = " << r.statistics.estimate(k);
+  o.fit_contact = true;
+  const PermeabilityFitResult fitted = fit_permeability(curves, start_from(gel(), 1e-1), o);
+  EXPECT_TRUE(fitted.converged) << fitted.termination;
+  for (unsigned int k = 0; k < 2; ++k)
+    EXPECT_LE(std::abs(fitted.statistics.estimate(k) - truth[k]), fitted.statistics.half_width(k))
+      << fitted.statistics.names[k] << " = " << fitted.statistics.estimate(k);
+  EXPECT_NEAR(fitted.curves[0].fitted_contact_um, 0.0, fitted.curves[0].fitted_contact_half_width_um);
+}
+
 TEST(PermeabilityFit, PoroviscoelasticCurveIsRecoveredWithinItsIntervals)
 {
   // The gel with a viscous solid well apart from its poroelastic time (τ = 5 s against a²/D ≈ 370 s):

@@ -29,3 +29,10 @@ fine="--fidelity fe --element 1 --penalty 100 --first-step 0.25 --rate-hz 10 --n
   --model poroviscoelastic --prony-weights 0.5 --prony-times 3 \
   --K0 1e-2 --mu 100 --lambda 100 --radius 239 --depth 4.4 --ramp-rate 0.22 --hold 60 --unload 10 --rate-hz 60 \
   --approach 2 --approach-from -0.44 --noise 0.003 --depth-noise 0.001 --baseline 2 --drift 0.0005 --depth-offset 0.15
+# A testing machine's record (names and units rows, Sec/mm/N, compression negative, an unconnected
+# second load channel): a 3 mm ball pressed 30 um into the gel with K0 = 1 um^2 (a^2/D = 130 s), the
+# record starting in contact under a 3 um preload after two preconditioning cycles of 3 um; 10 Hz,
+# a 30 s ramp, a 300 s hold, a 5 s unloading; force noise 0.3 % of the peak, depth noise 20 nm.
+"$jointcal" forward indentation --format testing-machine --seed 15 --csv "$here/testing-machine-export.csv" \
+  --K0 1 --mu 100 --lambda 100 --radius 1500 --depth 30 --ramp-rate 1 --hold 300 --unload 5 --rate-hz 10 \
+  --approach 0 --preload-depth 3 --precondition-cycles 2 --precondition-depth 3 --noise 0.003 --depth-noise 0.02

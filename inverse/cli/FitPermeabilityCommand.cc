@@ -5,7 +5,12 @@
 #include "forward/io/InputIdentity.h"
 #include "forward/io/RunRecord.h"
 #include "forward/ParameterFile.h"
+#include "inverse/indentation/CurveColumns.h"
 #include "inverse/indentation/CurveMetadataFile.h"
+#include "inverse/indentation/EachCurveFit.h"
+#include "inverse/EvaluationPool.h"
+#include "inverse/ResultTree.h"
+#include "inverse/Version.h"
 #include "inverse/indentation/IndentationReader.h"
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/PermeabilityFitOutput.h"
@@ -14,6 +19,9 @@
 #include "forward/io/AtomicFile.h"
 
 #include <algorithm>
+#include <array>
+#include <filesystem>
+#include <thread>
 #include <fstream>
 #include <map>
 #include <iostream>
@@ -44,50 +52,136 @@ namespace jointcal
       return MaterialParameters::from_file(config);
     }
 
-    std::string model_name(SolidModel m, unsigned int terms)
+    // One set of options per solid model, each checked before any curve is read.
+    std::vector<PermeabilityFitOptions> model_options(const FitPermeabilitySettings &s)
     {
-      return word(solid_models(), m) +
-             (relaxes(m) ? " (" + std::to_string(terms) + " Prony term" + (terms == 1 ? ")" : "s)") : std::string());
+      PermeabilityFitOptions o = s.options;
+      o.free = split_list(s.free);
+      const bool fe = o.model == IndentationModelKind::fe;
+      if (fe && !s.scan_given)
+        o.scan_points = 6;
+      if (fe && !s.profile_given)
+        o.profile_points = 11;
+      o.progress = !s.quiet && !s.each;
+      if (fe && !s.each)
+        o.journal = s.output + ".journal";
+      o.resume = s.resume;
+      if (s.resume && !fe && !s.each)
+        std::fprintf(stderr, "note: --resume applies to FE fits and --each only; a closed-form fit is not journaled\n");
+      o.validate();
+      o.fe.validate();
+      std::vector<PermeabilityFitOptions> options;
+      for (const SolidModel m : solid_models_of(s.models))
+        {
+          PermeabilityFitOptions om = o;
+          om.solid = m;
+          if (!drains(m) && !s.free_given) // a solid without fluid has no K0 to fit
+            om.free.erase(std::remove(om.free.begin(), om.free.end(), "K0"), om.free.end());
+          om.validate();
+          options.push_back(om);
+        }
+      return options;
+    }
+
+    CurveSources curve_sources(const FitPermeabilitySettings &s)
+    {
+      CurveSources c;
+      c.files = s.each ? curve_files_in(s.files) : s.files;
+      c.defaults.indenter_radius_um = s.radius;
+      c.defaults.sample_thickness_um = s.thickness.value_or(0); // 0: not stated
+      c.metadata = s.metadata;
+      c.columns = parse_column_choice(s.columns);
+      c.corrections = s.corrections;
+      c.min_hold = s.min_hold;
+      return c;
+    }
+
+    // What changes a fit besides the curve: the journal identity of --each and the result's record.
+    nlohmann::json resolved_inputs(const FitPermeabilitySettings &s, const std::vector<PermeabilityFitOptions> &options,
+                                   const MaterialParameters &start)
+    {
+      const PermeabilityFitOptions &o = options.front();
+      nlohmann::json r = {{"material", identity(start)}, {"model", word(indentation_models(), o.model)},
+                          {"solid", s.models}};
+      if (o.model == IndentationModelKind::fe)
+        r["fe"] = identity(o.fe);
+      if (std::any_of(options.begin(), options.end(), [](const auto &m) { return relaxes(m.solid); }))
+        r["prony_terms"] = o.prony_terms;
+      if (s.each)
+        r["each"] = {{"free", o.free}, {"absolute", o.absolute_force}, {"loss", word(robust_losses(), o.loss)},
+                     {"loss_scale", o.loss_scale}, {"fit_contact", o.fit_contact}, {"radius_um", s.radius},
+                     {"thickness_um", s.thickness.value_or(0)}, {"metadata", s.metadata.empty() ? "" : file_hash(s.metadata)},
+                     {"columns", s.columns}, {"compression", int(s.corrections.compression)},
+                     {"contact_point", int(s.corrections.contact_point)}, {"baseline", int(s.corrections.baseline)},
+                     {"min_hold", s.min_hold}, {"scan_points", o.scan_points}, {"profile_points", o.profile_points},
+                     {"max_iterations", o.max_iterations}, {"fd_step_log10", o.fd_step_log10},
+                     {"quadrature_points", o.quadrature_points}};
+      return r;
+    }
+
+    // --each: every curve on its own, the table and the group statistics.
+    int run_each(const FitPermeabilitySettings &s, std::vector<PermeabilityFitOptions> options,
+                 const MaterialParameters &start, const nlohmann::json &resolved)
+    {
+      EachCurveSettings e;
+      e.sources = curve_sources(s);
+      e.start = start;
+      const unsigned int cores = std::max(1u, std::thread::hardware_concurrency());
+      e.threads = s.threads > 0 ? s.threads
+                  : options.front().model == IndentationModelKind::fe || mpi_ranks() > 1 ? 1u
+                                                                                            : cores;
+      for (PermeabilityFitOptions &o : options)
+        o.threads = e.threads > 1 ? 1 : o.threads;
+      e.models = options;
+      e.journal = s.output + ".journal";
+      e.identity = resolved;
+      e.resume = s.resume;
+      e.progress = !s.quiet;
+      nlohmann::json tree = fit_each_curve(e);
+      if (mpi_rank() != 0)
+        return 0;
+      tree["command_line"] = invocation(), tree["version"] = version_string(), tree["date"] = run_date_utc();
+      tree["inputs"] = {{"resolved_parameters", resolved.dump()}, {"files", e.sources.files},
+                        {"threads", e.threads}, {"ranks", mpi_ranks()}};
+      write_result_tree(s.output, tree);
+      std::vector<std::string> outputs = {s.output};
+      const std::string table = s.table.empty() ? std::filesystem::path(s.output).replace_extension(".csv").string() : s.table;
+      write_each_curve_table(table, tree);
+      outputs.push_back(table);
+      print_each_curve_fits(tree, stdout);
+      draw_report_figure("permeability_each.py", s.output, s.figure, outputs);
+      if (!s.summary.empty())
+        {
+          nlohmann::json summary = tree; // without the curves drawn in the figure
+          for (auto &[name, row] : summary["rows"].items())
+            row.erase("figure");
+          write_json_summary(s.summary, summary, outputs);
+        }
+      print_outputs(outputs);
+      const nlohmann::json &n = tree["counts"];
+      return n["failed"].get<unsigned>() + n["not_converged"].get<unsigned>() == 0 ? 0 : 1;
     }
   } // namespace
 
   int run_fit_permeability(const FitPermeabilitySettings &s)
   {
-    require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}});
-    PermeabilityFitOptions o = s.options;
-    o.free = split_list(s.free);
-    if (o.model == IndentationModelKind::fe && !s.scan_given)
-      o.scan_points = 6;
-    if (o.model == IndentationModelKind::fe && !s.profile_given)
-      o.profile_points = 11;
-    o.progress = !s.quiet;
-    if (o.model == IndentationModelKind::fe)
-      o.journal = s.output + ".journal";
-    o.resume = s.resume;
-    if (s.resume && o.model != IndentationModelKind::fe)
-      std::fprintf(stderr, "note: --resume applies to FE fits only; a closed-form fit is not journaled\n");
-    o.validate();
-    o.fe.validate();
-    // One set of options per solid model, each checked before any curve is read.
-    const std::vector<SolidModel> models = solid_models_of(s.models);
-    std::vector<PermeabilityFitOptions> options;
-    for (const SolidModel m : models)
-      {
-        PermeabilityFitOptions om = o;
-        om.solid = m;
-        if (!drains(m) && !s.free_given) // a solid without fluid has no K0 to fit
-          om.free.erase(std::remove(om.free.begin(), om.free.end(), "K0"), om.free.end());
-        om.validate();
-        options.push_back(om);
-      }
+    require_writable({{"--output", s.output}, {"--summary", s.summary}, {"--figure", s.figure}, {"--table", s.table}});
+    const std::vector<PermeabilityFitOptions> options = model_options(s);
+    if (!s.each)
+      for (const std::string &f : s.files)
+        if (std::filesystem::is_directory(f))
+          throw InputError(f + ": a directory; give --each to fit every curve in it on its own");
+    FitInputs inputs{s.files, "", invocation(), s.config, {}};
+    const MaterialParameters start = material_from(s.config, inputs.configuration);
+    inputs.resolved = resolved_inputs(s, options, start);
+    if (s.each)
+      return run_each(s, options, start, inputs.resolved);
 
+    const CurveSources sources = curve_sources(s);
     std::vector<IndentationCurve> curves;
-    CurveMetadata defaults;
-    defaults.indenter_radius_um = s.radius;
-    defaults.sample_thickness_um = s.thickness.value_or(0); // 0: not stated
-    for (const auto &f : s.files)
+    for (const auto &f : sources.files)
       {
-        auto c = read_indentation_curves(f, defaults);
+        auto c = read_indentation_curves(f, sources.defaults, sources.columns);
         curves.insert(curves.end(), c.begin(), c.end());
       }
     if (!s.metadata.empty())
@@ -97,37 +191,24 @@ namespace jointcal
         prepare_curve(c, s.corrections, s.min_hold);
         print_curve_preparation(c, stdout);
       }
-
-    FitInputs inputs{s.files, "", invocation(), s.config, {}};
-    const MaterialParameters start = material_from(s.config, inputs.configuration);
-    inputs.resolved = {{"material", identity(start)}, {"model", word(indentation_models(), o.model)}};
-    if (o.model == IndentationModelKind::fe)
-      inputs.resolved["fe"] = identity(o.fe);
-    inputs.resolved["solid"] = s.models;
-    if (std::any_of(models.begin(), models.end(), relaxes))
-      inputs.resolved["prony_terms"] = o.prony_terms;
-    std::vector<PermeabilityFitResult> fits;
-    std::vector<ModelEvidence> evidence;
-    for (const PermeabilityFitOptions &om : options)
+    if (!s.quiet)
       {
-        const std::string name = model_name(om.solid, om.prony_terms);
-        if (!s.quiet)
-          std::fprintf(stderr, "fitting %zu curve(s) with the %s %s model\n", curves.size(),
-                       word(indentation_models(), o.model).c_str(), name.c_str());
-        fits.push_back(fit_permeability(curves, start, om));
-        evidence.push_back(model_evidence(fits.back(), name));
-        if (models.size() > 1)
-          std::printf("model %s:\n", name.c_str());
-        print_permeability_fit(fits.back(), om, stdout);
+        std::string names;
+        for (const PermeabilityFitOptions &om : options)
+          names += (names.empty() ? "" : ", ") + solid_model_name(om);
+        std::fprintf(stderr, "fitting %zu curve(s) with the %s %s model%s\n", curves.size(),
+                     word(indentation_models(), options.front().model).c_str(), names.c_str(),
+                     options.size() > 1 ? "s" : "");
       }
-    const std::size_t chosen = models.size() > 1 ? choose_model(evidence) : 0;
-    PermeabilityFitResult &r = fits[chosen];
-    o = options[chosen];
-    if (models.size() > 1)
-      {
-        r.comparison = evidence;
-        print_model_comparison(evidence, stdout);
-      }
+    ComparedFits fits = fit_and_compare(curves, start, options, [&](std::size_t i, const PermeabilityFitResult &r) {
+      if (options.size() > 1)
+        std::printf("model %s:\n", solid_model_name(options[i]).c_str());
+      print_permeability_fit(r, options[i], stdout);
+    });
+    const PermeabilityFitResult &r = fits.preferred();
+    const PermeabilityFitOptions &o = options[fits.chosen];
+    if (options.size() > 1)
+      print_model_comparison(fits.evidence, stdout);
     if (r.resumed_solves > 0)
       std::printf("resumed %u of the %zu FE solves from %s\n", r.resumed_solves, r.fe_solves.size(), o.journal.c_str());
 
@@ -145,10 +226,17 @@ namespace jointcal
     auto s = std::make_shared<FitPermeabilitySettings>();
     auto *cmd = app.add_subcommand("fit-permeability", "Ceres fit of the permeability K0 (and on request mu, lambda) "
                                                        "to indentation force-relaxation curves");
-    cmd->add_option("CURVES", s->files, "curve files, fitted jointly: CSV (time_s, depth_um, force_uN[, curve]), any "
+    cmd->add_option("CURVES", s->files, "curve files, fitted jointly (with --each: on their own, and directories "
+                                        "stand for their files): CSV (time_s, depth_um, force_uN[, curve]), any "
                                         "delimited text naming its columns' units, or a TriboScan text export "
                                         "(data/README.md)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()->check(CLI::ExistingPath);
+    cmd->add_flag("--each", s->each, "fit every curve on its own (over threads and MPI ranks): a table of the "
+                                     "estimates, their group statistics and a report page; --resume skips finished "
+                                     "curves");
+    cmd->add_option("--threads", s->threads, "--each: curves fitted at once on each rank (default: the cores, 1 under "
+                                             "mpirun or with --fidelity fe)");
+    cmd->add_option("--table", s->table, "--each: the CSV table (default: OUTPUT with .csv)");
     cmd->add_option("--config", s->config, "parameter file (.prm): start values and the fluid viscosity")->check(CLI::ExistingFile);
     cmd->add_option("--model", s->models, "the solid, or several to compare, comma-separated: poroelastic (default) | "
                                           "viscoelastic | poroviscoelastic (closed form: separable)");
@@ -180,6 +268,16 @@ namespace jointcal
                     "approach (default: subtract the approach's force baseline at contact) | none; a "
                     "baseline_force_uN in --metadata overrides both")
       ->transform(CLI::CheckedTransformer(baseline));
+    cmd->add_option("--columns", s->columns,
+                    "the columns to read by name, e.g. time='Elapsed Time',force='Load 2' (default: the columns the "
+                    "header names; where several name one quantity, the only one the data single out)");
+    const std::map<std::string, CompressionSign> compression = {{"detect", CompressionSign::detect},
+                                                                {"positive", CompressionSign::positive},
+                                                                {"negative", CompressionSign::negative}};
+    cmd->add_option("--compression", s->corrections.compression,
+                    "detect (default: from the depth and force at the largest force) | positive | negative (depth and "
+                    "force of compression recorded negative, as many testing machines do)")
+      ->transform(CLI::CheckedTransformer(compression));
     cmd->add_option("--min-hold", s->min_hold, "fewest hold samples a curve must have (default 10)");
     cmd->add_option("--profile-points", s->options.profile_points,
                     "points of the profile over log10 K0 (0: none; default 101, fe 11)");
@@ -197,8 +295,8 @@ namespace jointcal
     cmd->add_option("--output", s->output, "HDF5 result file (default permeability-fit.h5)");
     cmd->add_option("--summary", s->summary, "JSON summary file");
     cmd->add_option("--figure", s->figure, "figure of the fit and the profile (PNG; empty: none)");
-    cmd->add_flag("--resume", s->resume, "fe: continue an interrupted fit from OUTPUT.journal without repeating "
-                                         "its finished FE solves");
+    cmd->add_flag("--resume", s->resume, "fe or --each: continue an interrupted fit from OUTPUT.journal without "
+                                         "repeating its finished FE solves or curves");
     cmd->add_flag("--quiet", s->quiet, "no per-iteration progress");
     cmd->callback([s, &status, cmd]() {
       s->scan_given = cmd->count("--scan-points") > 0;

@@ -20,6 +20,7 @@ namespace jointcal
     std::string metadata, config, output = "permeability-fit.h5", summary, figure = "permeability-fit.png";
     std::string free = "K0";
     std::string models = "poroelastic"; // solid models, comma-separated: several are compared
+    std::string columns;                // time=NAME,depth=NAME,force=NAME (empty: from the header and data)
     bool free_given = false;
     double radius = 25;                 // [µm]
     std::optional<double> thickness;    // [µm]; unset: not stated (a half-space)
@@ -27,6 +28,9 @@ namespace jointcal
     CurveCorrections corrections;
     PermeabilityFitOptions options;
     bool quiet = false, resume = false;
+    bool each = false;                  // every curve on its own
+    unsigned int threads = 0;           // --each: curves at once per rank (0: the cores, or 1 under MPI and FE)
+    std::string table;                  // --each: CSV table (empty: OUTPUT with .csv)
     bool scan_given = false, profile_given = false; // else the model's defaults
   };
 

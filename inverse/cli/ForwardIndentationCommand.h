@@ -3,7 +3,8 @@
 #pragma once
 // `jointcal forward indentation`: one ramp-hold indentation curve at given parameters, sampled
 // like an instrument (approach, unloading, noise, baseline drift, depth offset) and written as the
-// project CSV or a TriboScan text export (the generator of the bundled data), and on request an
+// project CSV, a TriboScan text export or a testing machine's table (the generator of the bundled
+// data), and on request an
 // HDF5 result (the run record, the generator settings, the curve).
 
 #include "forward/MaterialParameters.h"
@@ -16,15 +17,17 @@
 
 namespace jointcal
 {
-  // How a synthetic curve is written: the project CSV, or a TriboScan text export.
+  // How a synthetic curve is written: the project CSV, a TriboScan text export, or a testing machine's table.
   enum class CurveFormat
   {
     csv,
-    triboscan
+    triboscan,
+    testing_machine
   };
   inline const Words<CurveFormat> &curve_formats()
   {
-    static const Words<CurveFormat> words{{"csv", CurveFormat::csv}, {"triboscan", CurveFormat::triboscan}};
+    static const Words<CurveFormat> words{
+      {"csv", CurveFormat::csv}, {"triboscan", CurveFormat::triboscan}, {"testing-machine", CurveFormat::testing_machine}};
     return words;
   }
 

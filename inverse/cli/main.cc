@@ -62,12 +62,19 @@ namespace
     return ok ? 0 : 1;
   }
 
-  // The commands that spread their evaluations over MPI ranks; any other runs on one.
-  const std::vector<std::string> distributed_commands = {"sensitivity", "fit-growth", "compare", "tradeoff"};
+  // The commands that spread their evaluations over MPI ranks (fit-permeability with --each, its
+  // curves); any other runs on one.
+  const std::vector<std::string> distributed_commands = {"sensitivity", "fit-growth", "compare", "tradeoff",
+                                                         "fit-permeability --each"};
 
-  bool distributes_over_ranks(const std::string &command)
+  bool distributes_over_ranks(int argc, char **argv)
   {
-    return std::find(distributed_commands.begin(), distributed_commands.end(), command) != distributed_commands.end();
+    if (argc < 2)
+      return false;
+    const std::string command = argv[1];
+    const bool each = command == "fit-permeability" &&
+                      std::any_of(argv + 2, argv + argc, [](const char *a) { return std::string(a) == "--each"; });
+    return each || std::find(distributed_commands.begin(), distributed_commands.end(), command) != distributed_commands.end();
   }
 
   // "`a`, `b` and `c`": the distributed commands, as the refusal of a one-rank command names them.
@@ -137,7 +144,7 @@ int main(int argc, char **argv)
   // fit and a sensitivity), or to refuse a one-rank command under a launcher: starting it takes
   // longer than a closed-form permeability fit (BENCHMARKS.md). Without it, mpi_rank() is 0 and
   // mpi_ranks() 1 (EvaluationPool.h).
-  const bool distributed = argc > 1 && distributes_over_ranks(argv[1]);
+  const bool distributed = distributes_over_ranks(argc, argv);
   std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
   if (distributed || (argc > 1 && std::string(argv[1]) == "demo") || under_mpi_launcher())
     mpi.emplace(argc, argv, dealii::numbers::invalid_unsigned_int);

@@ -12,6 +12,11 @@
 //    samples around contact and the ramp up to 30 % of its force rise: d0 is the contact point,
 //    with a 95 % interval from the fit's covariance (the local offset b included; independent
 //    noise assumed). Without approach samples (fewer than 10) the baseline is b alone.
+// A record that starts in contact under a preload (the force rises with the depth from its first
+// samples) has neither approach nor onset to see: its contact point is extrapolated before the
+// first depth by the Hertzian onset fitted with the force as recorded (b = 0, the load cell's zero)
+// up to 80 % of the ramp's force rise; its uncertainty adds the shift of d0 when that window is
+// halved (a bound on the bias of the shape) to the statistical half-width.
 
 #include <cstddef>
 #include <string>
@@ -34,6 +39,7 @@ namespace jointcal
     double onset_rms_nN = 0;              // RMS residual of the onset fit
     std::size_t approach_samples = 0;     // used for the baseline (0: none; the baseline is then 0)
     std::size_t onset_samples = 0;        // used for the onset fit
+    bool starts_in_contact = false;       // a preload at the first sample: d0 lies before the record
   };
 
   // From the samples [0, ramp_end) (approach and loading ramp, depth increasing); throws InputError

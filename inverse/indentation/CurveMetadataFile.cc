@@ -11,7 +11,7 @@
 
 namespace jointcal
 {
-  void read_curve_metadata(const std::string &file, std::vector<IndentationCurve> &curves)
+  void read_curve_metadata(const std::string &file, std::vector<IndentationCurve> &curves, const bool every_curve_read)
   {
     std::ifstream in(file);
     if (!in)
@@ -62,7 +62,7 @@ namespace jointcal
                 apply(entry, c.metadata, "curve '" + name + "': ");
                 found = true;
               }
-          if (!found)
+          if (!found && every_curve_read)
             throw InputError(file + ": curve '" + name + "' is not in the data");
         }
   }

@@ -12,6 +12,8 @@
 
 namespace jointcal
 {
-  // Overrides the curves' metadata from FILE; throws InputError naming the file and key.
-  void read_curve_metadata(const std::string &file, std::vector<IndentationCurve> &curves);
+  // Overrides the curves' metadata from FILE; throws InputError naming the file and key, and, when
+  // every_curve_read, for an entry of "curves" that names no curve of the data (false: some file
+  // could not be read, and the entry may be one of its curves).
+  void read_curve_metadata(const std::string &file, std::vector<IndentationCurve> &curves, bool every_curve_read = true);
 } // namespace jointcal

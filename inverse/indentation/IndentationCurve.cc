@@ -42,33 +42,79 @@ namespace jointcal
       return s;
     }
 
-    // The unloading: where the depth, after reaching its hold, falls below the hold level for good.
-    // The plateau starts at the first sample within 1 % of the depth range of the largest depth and
-    // ends at the last within 5 %; the hold level is its median depth, and the hold ends at its last
-    // sample within 5 robust SDs of the depth noise (at least 0.1 % of the range) of that level, so
-    // that a glitch inside the hold does not end it. Returns the first sample of the unloading (the
-    // size when there is none).
-    std::size_t unloading_start(const IndentationCurve &c, std::size_t &plateau)
+    // The indentation's plateau: it starts at the first sample within 1 % of the depth range of the
+    // largest depth and ends at the last within 5 %; its level is its median depth, and the depth
+    // noise the robust SD about that level.
+    struct Plateau
+    {
+      std::size_t first = 0, end = 0; // [first, end)
+      double level = 0, noise = 0, range = 0;
+    };
+
+    Plateau find_plateau(const IndentationCurve &c)
     {
       const std::vector<double> &d = c.depth_um;
       const std::size_t n = d.size();
       const double d_max = *std::max_element(d.begin(), d.end()), range = d_max - *std::min_element(d.begin(), d.end());
       if (!(range > 0))
         throw InputError(at(c, n - 1) + "the depth never changes: no ramp");
-      plateau = std::find_if(d.begin(), d.end(), [&](double x) { return x >= d_max - 0.01 * range; }) - d.begin();
-      std::size_t end = n; // one past the plateau's last sample
-      while (d[end - 1] < d_max - 0.05 * range)
-        --end;
-      if (end == n)
-        return n;
-      const double level = median(std::vector<double>(d.begin() + plateau, d.begin() + end));
+      Plateau p;
+      p.range = range;
+      p.end = n;
+      while (d[p.end - 1] < d_max - 0.05 * range)
+        --p.end;
+      p.first = std::find_if(d.begin(), d.end(), [&](double x) { return x >= d_max - 0.01 * range; }) - d.begin();
+      p.level = median(std::vector<double>(d.begin() + p.first, d.begin() + p.end));
       std::vector<double> deviation;
-      for (std::size_t i = plateau; i < end; ++i)
-        deviation.push_back(std::abs(d[i] - level));
-      const double tolerance = std::max(5 * 1.4826 * median(deviation), 1e-3 * range);
-      while (end > plateau + 1 && d[end - 1] < level - tolerance)
+      for (std::size_t i = p.first; i < p.end; ++i)
+        deviation.push_back(std::abs(d[i] - p.level));
+      p.noise = 1.4826 * median(deviation);
+      return p;
+    }
+
+    // The unloading: where the depth, after reaching its hold, falls below the hold level for good:
+    // the hold ends at the plateau's last sample within 5 robust SDs of the depth noise (at least
+    // 0.1 % of the range) of its level, so that a glitch inside the hold does not end it. Returns
+    // the first sample of the unloading (the size when there is none).
+    std::size_t unloading_start(const IndentationCurve &c, const Plateau &p)
+    {
+      if (p.end == c.depth_um.size())
+        return p.end;
+      const double tolerance = std::max(5 * p.noise, 1e-3 * p.range);
+      std::size_t end = p.end;
+      while (end > p.first + 1 && c.depth_um[end - 1] < p.level - tolerance)
         --end;
       return end;
+    }
+
+    // Preconditioning: cycles or dwells before the indentation (below its depth), where the depth
+    // rose above the foot of the indentation's ramp by more than 10 depth-noise SDs and 2 % of the
+    // range for at least 5 samples in a row (a shorter spike is a glitch). Walking back from the
+    // plateau, the least depth so far is the foot; the latest sample of such a run ends the
+    // preconditioning, and the record starts where the depth is back within half of that margin.
+    // Returns that first sample (0: no preconditioning).
+    std::size_t preconditioning_end(const IndentationCurve &c, const Plateau &p)
+    {
+      constexpr std::size_t min_run = 5;
+      const std::vector<double> &d = c.depth_um;
+      const double tolerance = std::max(10 * p.noise, 0.02 * p.range);
+      double foot = d[p.first];
+      std::size_t run = 0, latest = 0;
+      bool found = false;
+      for (std::size_t i = p.first; i-- > 0 && !found;)
+        if (d[i] > foot + tolerance)
+          {
+            latest = run == 0 ? i : latest;
+            found = ++run >= min_run;
+          }
+        else
+          run = 0, foot = std::min(foot, d[i]);
+      if (!found)
+        return 0;
+      std::size_t start = latest + 1;
+      while (start < p.first && d[start] > foot + 0.5 * tolerance)
+        ++start;
+      return start;
     }
 
     void cut_from(IndentationCurve &c, std::size_t from)
@@ -76,6 +122,13 @@ namespace jointcal
       for (auto *v : {&c.time_s, &c.depth_um, &c.force_nN})
         v->resize(from);
       c.line.resize(from);
+    }
+
+    void cut_before(IndentationCurve &c, std::size_t first)
+    {
+      for (auto *v : {&c.time_s, &c.depth_um, &c.force_nN})
+        v->erase(v->begin(), v->begin() + first);
+      c.line.erase(c.line.begin(), c.line.begin() + first);
     }
 
     // Contact index, ramp end, and the idealised history (a linear ramp fitted to the ramp samples,
@@ -161,11 +214,58 @@ namespace jointcal
 
   namespace
   {
-    // 1. The unloading and anything after it are cut; returns the plateau's first sample.
+    // 0. Compression positive: the depth and force at the sample of the largest force excursion
+    // from the first sample, against the first, give their signs (or the corrections set them).
+    void orient_compression(IndentationCurve &c, const CompressionSign sign)
+    {
+      CurvePreparation &p = c.prepared;
+      if (sign == CompressionSign::negative)
+        p.depth_sign = p.force_sign = -1;
+      else if (sign == CompressionSign::detect)
+        {
+          const std::vector<double> &F = c.force_nN;
+          std::size_t k = 0;
+          for (std::size_t i = 1; i < F.size(); ++i)
+            if (std::abs(F[i] - F[0]) > std::abs(F[k] - F[0]))
+              k = i;
+          p.force_sign = F[k] < F[0] ? -1 : 1;
+          p.depth_sign = c.depth_um[k] < c.depth_um[0] ? -1 : 1;
+        }
+      for (double &d : c.depth_um)
+        d *= p.depth_sign;
+      for (double &f : c.force_nN)
+        f *= p.force_sign;
+      const char *how = sign == CompressionSign::negative ? " (--compression negative)" : " (detected)";
+      if (p.depth_sign < 0 && p.force_sign < 0)
+        p.notes.push_back(std::string("compression recorded as negative depth and force") + how + ": both reversed");
+      else if (p.depth_sign < 0)
+        p.notes.push_back(std::string("depth recorded as negative into the sample") + how + ": reversed");
+      else if (p.force_sign < 0)
+        p.notes.push_back(std::string("compressive force recorded as negative") + how + ": reversed");
+    }
+
+    // 1. Preconditioning before the indentation is cut.
+    void cut_preconditioning(IndentationCurve &c)
+    {
+      const Plateau plateau = find_plateau(c);
+      const std::size_t start = preconditioning_end(c, plateau);
+      c.prepared.segments.preconditioning = segment(c, 0, start);
+      if (start == 0)
+        return;
+      const double highest = *std::max_element(c.depth_um.begin(), c.depth_um.begin() + start);
+      c.prepared.notes.push_back(format("preconditioning before t = %.4g s cut (%zu samples; the depth rose to %.4g "
+                                        "um above the ramp's foot, %.0f %% of the depth range)",
+                                        c.time_s[start], start, highest - c.depth_um[start],
+                                        100 * (highest - c.depth_um[start]) / plateau.range));
+      cut_before(c, start);
+    }
+
+    // 2. The unloading and anything after it are cut; returns the plateau's first sample.
     std::size_t cut_unloading(IndentationCurve &c)
     {
-      std::size_t plateau = 0;
-      const std::size_t unload = unloading_start(c, plateau);
+      const Plateau found = find_plateau(c);
+      const std::size_t plateau = found.first;
+      const std::size_t unload = unloading_start(c, found);
       c.prepared.segments.unloading = segment(c, unload, c.time_s.size());
       if (unload < c.time_s.size())
         {
@@ -176,14 +276,14 @@ namespace jointcal
       return plateau;
     }
 
-    // 2. The contact point: the metadata's, else detected from the force on samples [0, ramp_end),
+    // 3. The contact point: the metadata's, else detected from the force on samples [0, ramp_end),
     // else the recorded depth's zero.
     void set_contact_point(IndentationCurve &c, const ContactPointMethod method, const std::size_t ramp_end)
     {
       CurvePreparation &p = c.prepared;
       if (c.metadata.contact_point_um)
         {
-          p.contact_shift_um = *c.metadata.contact_point_um;
+          p.contact_shift_um = p.depth_sign * *c.metadata.contact_point_um; // given as recorded
           p.contact_source = ContactSource::metadata;
           p.notes.push_back(format("contact point from the metadata: recorded depth %.4g um", p.contact_shift_um));
           return;
@@ -194,6 +294,16 @@ namespace jointcal
       p.contact_estimate = e;
       p.contact_shift_um = e.depth_um;
       p.contact_source = ContactSource::detected;
+      p.starts_in_contact = e.starts_in_contact;
+      if (e.starts_in_contact)
+        {
+          p.notes.push_back(format("the record starts in contact under a preload of %.4g uN (no approach): contact "
+                                   "point extrapolated to recorded depth %.4g +- %.2g um (95 %%, with the shift when the fit's window is "
+                                   "halved; Hertzian onset with the force as recorded, whose zero is the baseline), %.4g um before the first "
+                                   "sample; the loading before the record is taken to be the ramp's",
+                                   1e-3 * c.force_nN[0], e.depth_um, e.uncertainty_um, c.depth_um[0] - e.depth_um));
+          return;
+        }
       p.notes.push_back(format("contact point detected at recorded depth %.4g +- %.2g um (95 %%; Hertzian onset, "
                                "force departs from the baseline at %.4g um)",
                                e.depth_um, e.uncertainty_um, e.departure_depth_um));
@@ -202,18 +312,19 @@ namespace jointcal
                           "alone, and no noise or drift is estimated from an approach");
     }
 
-    // 3. The baseline force: the metadata's, else the onset fit's at contact (a detected contact
-    // point), else the mean force before the contact point, else none.
+    // 4. The baseline force: the metadata's, else the onset fit's at contact (a detected contact
+    // point; none for a record that starts in contact), else the mean force before the contact
+    // point, else none.
     void set_baseline(IndentationCurve &c, const BaselineMethod method)
     {
       CurvePreparation &p = c.prepared;
       if (c.metadata.baseline_force_nN)
         {
-          p.baseline_nN = *c.metadata.baseline_force_nN;
+          p.baseline_nN = p.force_sign * *c.metadata.baseline_force_nN; // given as recorded
           p.baseline_source = BaselineSource::metadata;
           return;
         }
-      if (method != BaselineMethod::approach)
+      if (method != BaselineMethod::approach || p.starts_in_contact)
         return;
       if (p.contact_estimate)
         {
@@ -249,7 +360,9 @@ namespace jointcal
     if (c.time_s.size() < 3)
       throw InputError(at(c, c.time_s.size()) + std::to_string(c.time_s.size()) + " samples: no ramp and hold");
     CurvePreparation &p = c.prepared;
+    orient_compression(c, corrections.compression);
     p.recorded_time_s = c.time_s, p.recorded_depth_um = c.depth_um, p.recorded_force_nN = c.force_nN;
+    cut_preconditioning(c);
     const std::size_t plateau = cut_unloading(c);
     set_contact_point(c, corrections.contact_point, plateau + 1);
     set_baseline(c, corrections.baseline);
@@ -257,7 +370,7 @@ namespace jointcal
       d -= p.contact_shift_um;
     for (double &f : c.force_nN)
       f -= p.baseline_nN;
-    derive_ramp_history(c, min_hold_samples); // 4. the ramp-hold history the models see
+    derive_ramp_history(c, min_hold_samples); // 5. the ramp-hold history the models see
   }
 
   IndentationCurve with_contact_moved(const IndentationCurve &curve, const double depth_um, const double force_nN)

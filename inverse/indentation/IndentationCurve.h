@@ -2,9 +2,10 @@
 // SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // A measured indentation force-relaxation curve in internal units (s, µm, nN), its metadata, and
-// its preparation for the fit: the segments of the depth signal (approach, loading ramp, hold,
-// unloading; the unloading and what follows it cut), the contact point and baseline force, and the
-// idealised ramp-hold history the models see.
+// its preparation for the fit: compression made positive, the segments of the depth signal
+// (preconditioning, approach, loading ramp, hold, unloading; the preconditioning, the unloading and
+// what follows it cut), the contact point (extrapolated when the record starts in contact under a
+// preload) and baseline force, and the idealised ramp-hold history the models see.
 
 #include "inverse/indentation/ContactPoint.h"
 
@@ -36,10 +37,19 @@ namespace jointcal
     none      // the force as recorded
   };
 
+  // The sign of compression in the record (testing machines often record it negative).
+  enum class CompressionSign
+  {
+    detect,   // from the data: depth and force at the largest force excursion, against the first sample
+    positive, // as recorded
+    negative  // depth and force both reversed
+  };
+
   struct CurveCorrections
   {
     ContactPointMethod contact_point = ContactPointMethod::detect;
     BaselineMethod baseline = BaselineMethod::approach;
+    CompressionSign compression = CompressionSign::detect;
   };
 
   // Where a prepared curve's contact point and baseline came from.
@@ -70,6 +80,7 @@ namespace jointcal
   struct CurveSegments
   {
     Segment approach, ramp, hold, unloading; // unloading: as recorded, before the cut
+    Segment preconditioning;                  // before the indentation, cut (indices of the record)
     bool unloading_found() const { return unloading.samples() > 0; }
   };
 
@@ -80,10 +91,12 @@ namespace jointcal
     std::optional<ContactPointEstimate> contact_estimate; // when detected from the force
     ContactSource contact_source = ContactSource::recorded_depth_zero;
     BaselineSource baseline_source = BaselineSource::none;
+    int depth_sign = 1, force_sign = 1; // −1: the record's compression was negative, reversed
+    bool starts_in_contact = false;     // no approach: the record begins under a preload
     double contact_shift_um = 0;  // subtracted from the recorded depth (the contact point)
     double baseline_nN = 0;       // subtracted from the recorded force
     std::vector<std::string> notes;
-    std::vector<double> recorded_time_s, recorded_depth_um, recorded_force_nN; // as read, before any cut
+    std::vector<double> recorded_time_s, recorded_depth_um, recorded_force_nN; // before any cut (compression positive)
   };
 
   struct IndentationCurve

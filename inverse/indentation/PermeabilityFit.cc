@@ -696,4 +696,31 @@ namespace jointcal
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
     return result;
   }
+
+  std::string solid_model_name(const PermeabilityFitOptions &o)
+  {
+    return word(solid_models(), o.solid) + (relaxes(o.solid) ? " (" + std::to_string(o.prony_terms) + " Prony term" +
+                                                                  (o.prony_terms == 1 ? ")" : "s)")
+                                                            : std::string());
+  }
+
+  ComparedFits fit_and_compare(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
+                               const std::vector<PermeabilityFitOptions> &options,
+                               const std::function<void(std::size_t, const PermeabilityFitResult &)> &fitted)
+  {
+    ComparedFits c;
+    for (std::size_t i = 0; i < options.size(); ++i)
+      {
+        c.fits.push_back(fit_permeability(curves, start, options[i]));
+        c.evidence.push_back(model_evidence(c.fits.back(), solid_model_name(options[i])));
+        if (fitted)
+          fitted(i, c.fits.back());
+      }
+    if (options.size() > 1)
+      {
+        c.chosen = choose_model(c.evidence);
+        c.fits[c.chosen].comparison = c.evidence;
+      }
+    return c;
+  }
 } // namespace jointcal

@@ -14,6 +14,7 @@
 #include "inverse/indentation/IndentationCurve.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,6 +56,7 @@ namespace jointcal
     unsigned int scan_points = 21;           // start: best of a scan of log10 K0 over its bounds (0: none)
     unsigned int profile_points = 101;       // over the bounds of log10 K0 (0: none)
     unsigned int quadrature_points = 24;     // of the closed-form ramp integral
+    unsigned int threads = 2;                // Ceres's, for the Jacobians (1 where curves are fitted in parallel)
     bool progress = false;                   // one line per iteration on stderr
     std::string journal;                     // FE: evaluation journal file (empty: none; EvaluationJournal.h)
     bool resume = false;                     // FE: take the solves the journal already holds instead of solving
@@ -132,4 +134,21 @@ namespace jointcal
 
   PermeabilityFitResult fit_permeability(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
                                          const PermeabilityFitOptions &options);
+
+  // "poroelastic", "poroviscoelastic (2 Prony terms)", ...: a fit's solid as the printout names it.
+  std::string solid_model_name(const PermeabilityFitOptions &o);
+
+  // Each solid model's fit to the same curves (options: one per model) and which the data support:
+  // with several models, the one choose_model() prefers by its AR(1) BIC. fitted(i, fit) is called
+  // as each fit ends (e.g. to print it).
+  struct ComparedFits
+  {
+    std::vector<PermeabilityFitResult> fits;
+    std::vector<ModelEvidence> evidence;
+    std::size_t chosen = 0;
+    const PermeabilityFitResult &preferred() const { return fits[chosen]; }
+  };
+  ComparedFits fit_and_compare(const std::vector<IndentationCurve> &curves, const MaterialParameters &start,
+                               const std::vector<PermeabilityFitOptions> &options,
+                               const std::function<void(std::size_t, const PermeabilityFitResult &)> &fitted = {});
 } // namespace jointcal

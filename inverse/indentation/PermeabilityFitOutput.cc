@@ -18,11 +18,13 @@ namespace jointcal
 {
   namespace
   {
-    const char *const segment_names[4] = {"approach", "ramp", "hold", "unloading"};
+    constexpr unsigned int segment_kinds = 5;
+    const char *const segment_names[segment_kinds] = {"preconditioning", "approach", "ramp", "hold", "unloading"};
     const Segment &segment(const CurveSegments &s, unsigned int k)
     {
-      return k == 0 ? s.approach : k == 1 ? s.ramp : k == 2 ? s.hold : s.unloading;
+      return k == 0 ? s.preconditioning : k == 1 ? s.approach : k == 2 ? s.ramp : k == 3 ? s.hold : s.unloading;
     }
+    bool is_cut(unsigned int k) { return k == 0 || k == 4; }
 
   } // namespace
 
@@ -30,12 +32,12 @@ namespace jointcal
   {
     std::fprintf(out, "curve %s (%s, %s):", c.name.c_str(), c.source.c_str(), c.format.c_str());
     const char *separator = "";
-    for (unsigned int k = 0; k < 4; ++k)
+    for (unsigned int k = 0; k < segment_kinds; ++k)
       {
         const Segment &s = segment(c.prepared.segments, k);
         if (s.samples() > 0)
           std::fprintf(out, "%s %s %.4g-%.4g s (%zu samples%s)", separator, segment_names[k], s.start_s, s.end_s,
-                       s.samples(), k == 3 ? ", cut" : "");
+                       s.samples(), is_cut(k) ? ", cut" : "");
         separator = s.samples() > 0 ? "," : separator;
       }
     std::fprintf(out, "\n");
@@ -237,7 +239,10 @@ namespace jointcal
       g.set_attribute("residual_lag1_autocorrelation", f.lag1_autocorrelation);
       g.set_attribute("source", f.source);
       g.set_attribute("format", f.format);
-      for (unsigned int k = 0; k < 4; ++k)
+      g.set_attribute("depth_sign_as_recorded", f.prepared.depth_sign); // −1: compression recorded negative
+      g.set_attribute("force_sign_as_recorded", f.prepared.force_sign);
+      g.set_attribute("starts_in_contact", int(f.prepared.starts_in_contact));
+      for (unsigned int k = 0; k < segment_kinds; ++k)
         {
           const Segment &s = segment(f.prepared.segments, k);
           g.set_attribute(std::string(segment_names[k]) + "_start_s", s.start_s);
@@ -376,7 +381,7 @@ namespace jointcal
                                 {"baseline_source", to_string(f.prepared.baseline_source)}, {"notes", f.prepared.notes},
                                 {"hold_relaxation", f.hold_relaxation}, {"peak_factor", f.peak_factor},
                                 {"residual_lag1_autocorrelation", f.lag1_autocorrelation}};
-        for (unsigned int k = 0; k < 4; ++k)
+        for (unsigned int k = 0; k < segment_kinds; ++k)
           {
             const Segment &s = segment(f.prepared.segments, k);
             curve["segments"][segment_names[k]] = {{"start_s", s.start_s}, {"end_s", s.end_s}, {"samples", s.samples()}};

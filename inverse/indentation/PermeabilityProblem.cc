@@ -144,7 +144,7 @@ namespace jointcal
     options.function_tolerance = fe ? 1e-6 : 1e-12;
     options.gradient_tolerance = fe ? 1e-10 : 1e-14;
     options.parameter_tolerance = fe ? 1e-4 : 1e-10;
-    options.num_threads = 2;
+    options.num_threads = int(o.threads);
     options.logging_type = ceres::SILENT;
     if (callback)
       {

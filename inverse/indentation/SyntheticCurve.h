@@ -2,9 +2,10 @@
 // SPDX-FileCopyrightText: 2026 the jointcal developers
 #pragma once
 // Sampled indentation curves made from a model at known parameters, as an instrument records them:
-// an approach (the depth may start below zero), the ramp, the hold and an unloading, with Gaussian
-// force and depth noise, a force baseline with drift, and a depth signal whose zero may be off the
-// true contact. For the bundled data and the tests of the readers and the fit.
+// an approach (the depth may start below zero) or a start in contact under a preload, the ramp,
+// the hold and an unloading, preconditioning cycles before them, with Gaussian force and depth
+// noise, a force baseline with drift, and a depth signal whose zero may be off the true contact.
+// For the bundled data and the tests of the readers and the fit.
 
 #include "inverse/indentation/IndentationCurve.h"
 
@@ -29,11 +30,15 @@ namespace jointcal
     double baseline_nN = 0;            // force reading at zero load
     double drift_nN_per_s = 0;         // its drift
     double depth_offset_um = 0;        // recorded depth − true depth (the instrument's zero off contact)
+    double preload_depth_um = 0;       // > 0: the record starts in contact at this true depth of the ramp
+    unsigned int precondition_cycles = 0; // triangular cycles before the record, at the ramp rate, up from its
+    double precondition_depth_um = 0;     // first depth by this much (force: the end of the hold's, ∝ depth^{3/2})
     unsigned int seed = 1;
     void validate() const;             // throws InputError naming the option
   };
 
-  // model(t) → force [nN] at t [s] (contact at t = approach_s), for t up to the end of the hold.
+  // model(t) → force [nN] at t [s] (contact at t = approach_s), for t up to the end of the hold. A
+  // preload or preconditioning shifts the record's clock: it starts at 0 with its first sample.
   IndentationCurve synthetic_curve(const std::string &name, const Sampling &s, double indenter_radius_um,
                                    const std::function<double(double)> &model);
 
@@ -44,4 +49,9 @@ namespace jointcal
   // `Number of Points = N`, the tab-separated header `Depth (nm)  Load (µN)  Time (s)` with µ as
   // the Latin-1 byte 0xB5, and the rows separated by blank lines.
   void write_triboscan_export(const std::string &file, const IndentationCurve &curve);
+  // Writes one curve as a testing machine's table: a preamble line, the quoted names `Elapsed
+  // Time, Disp, Load 1, Load 2` over a quoted units row `Sec, mm, N, g`, compression negative;
+  // Load 1 in newtons, Load 2 the same load in grams-force when second_channel, else an
+  // unconnected channel reading 0.
+  void write_testing_machine_table(const std::string &file, const IndentationCurve &curve, bool second_channel = false);
 } // namespace jointcal
