@@ -41,7 +41,8 @@ namespace jointcal
 
   RampHoldKernel::Derivatives RampHoldKernel::force_and_derivatives(const double mu, const double lambda, const double D,
                                                                     const SolidModel solid, const PronySeries &prony,
-                                                                    const double delay_s) const
+                                                                    const double delay_s,
+                                                                    const bool delay_derivative_wanted) const
   {
     const bool delayed = delay_s != 0;
     const double u = span_ - delay_s;
@@ -63,7 +64,10 @@ namespace jointcal
         if (draining)
           {
             const double tau = D * lag, root = std::sqrt(tau);
-            const double fast = 0.491 * std::exp(-0.908 * root), slow = 0.509 * std::exp(-1.679 * tau);
+            // e^(−1.679 τ) below 3e-20 of P is dropped: it would only round, and an exp that
+            // underflows takes glibc's slow path.
+            const double fast = 0.491 * std::exp(-0.908 * root);
+            const double slow = 1.679 * tau < 45 ? 0.509 * std::exp(-1.679 * tau) : 0.0;
             P = r_inf + (1.0 - r_inf) * (fast + slow);
             dP_dr = 1.0 - (fast + slow);
             tau_dg = -0.5 * 0.908 * root * fast - 1.679 * tau * slow; // τ g'(τ)
@@ -80,6 +84,8 @@ namespace jointcal
         integral += w * P * V;
         drained += w * dP_dr * V;
         relaxing += w * (1.0 - r_inf) * tau_dg * V;
+        if (!delay_derivative_wanted)
+          continue;
         // ∂/∂δ: w by −(3/2) w/u, t − s_k by x_k − 1, c_k by (x_k − 1 + (t − s_k)/u)/(R V u);
         // ∂P/∂c = (1 − r∞) D g'(τ) = (1 − r∞) τ g'(τ)/c.
         const double d_elapsed = fraction_[k] - 1, d_lag = (d_elapsed + elapsed / u) / (RV_ * u);

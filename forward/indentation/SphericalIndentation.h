@@ -71,11 +71,13 @@ namespace jointcal
     // delay_s: the contact δ later and the hold V δ shallower, the ramp's end unchanged (a contact
     // point V δ deeper): the span u = min(t, t_e) − t_c shrinks by δ, w_k ∝ u^{3/2}, t − s_k =
     // t − t_c − δ − u x_k, c_k = (t − s_k)/(R V u). A contact delayed past t is not modelled before
-    // the kernel's own contact (the force stays zero there).
+    // the kernel's own contact (the force stays zero there). The derivative by δ is 0 unless
+    // delay_derivative_wanted (it costs two divisions per node).
     using Derivatives = std::array<double, 5 + 2 * max_prony_terms>;
     static constexpr unsigned int delay_derivative = 4 + 2 * max_prony_terms;
     Derivatives force_and_derivatives(double mu, double lambda, double D, SolidModel solid = SolidModel::poroelastic,
-                                      const PronySeries &prony = {}, double delay_s = 0) const;
+                                      const PronySeries &prony = {}, double delay_s = 0,
+                                      bool delay_derivative_wanted = true) const;
 
   private:
     double sqrt_R_ = 0;                // √R [µm^{1/2}]

@@ -50,7 +50,7 @@ namespace jointcal
         prony.weight.push_back(x[3 + i]), prony.tau_s.push_back(std::pow(10.0, x[3 + max_prony_terms + i]));
       // A contact shift Δ [µm] delays the contact by Δ/V (RampHoldKernel::force_and_derivatives).
       const RampHoldKernel::Derivatives f =
-        kernel_.force_and_derivatives(mu, lambda, D, solid_, prony, x[contact_slot] / ramp_rate_);
+        kernel_.force_and_derivatives(mu, lambda, D, solid_, prony, x[contact_slot] / ramp_rate_, contact_free_);
       ClosedFormValue v{};
       v[0] = f[0];
       for (unsigned int k = 1; k < 4; ++k)
