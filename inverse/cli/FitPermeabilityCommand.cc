@@ -270,7 +270,8 @@ namespace jointcal
       ->transform(CLI::CheckedTransformer(baseline));
     cmd->add_option("--columns", s->columns,
                     "the columns to read by name, e.g. time='Elapsed Time',force='Load 2' (default: the columns the "
-                    "header names; where several name one quantity, the only one the data single out)");
+                    "header names; where several name one quantity, the plain name before a synonym, then the "
+                    "only one the data single out)");
     const std::map<std::string, CompressionSign> compression = {{"detect", CompressionSign::detect},
                                                                 {"positive", CompressionSign::positive},
                                                                 {"negative", CompressionSign::negative}};
