@@ -79,7 +79,8 @@ half_width = math.log10(k["upper95"] / k["value"])
 assert abs(math.log10(k["value"])) <= math.hypot(half_width, contact), (k, contact)
 PY
 # --each: every curve of a directory on its own; a broken file is a failed row (exit status 1) that
-# stops nothing; the JSON summary holds each row and the group statistics; --resume refits nothing.
+# stops nothing; the JSON summary holds each row and the group statistics; --resume refits nothing;
+# 3 MPI ranks write the same table.
 mkdir "$dir/curves"
 for seed in 1 2 3; do
   "$jointcal" forward indentation --csv "$dir/curves/gel$seed.csv" --K0 1e-3 --mu 100 --lambda 100 --rate-hz 2 \
@@ -111,6 +112,15 @@ assert len(table) == 4 and table[0]["status"] == "failed" and abs(float(table[1]
 PY
 each --resume
 grep -q "(4 resumed)" "$dir/each.txt" || { cat "$dir/each.txt"; exit 1; }
+# The same curves over 3 ranks (one curve at a time each): the same table.
+mv "$dir/each.csv" "$dir/each-one-rank.csv"
+set +e
+mpirun --allow-run-as-root --oversubscribe -np 3 "$jointcal" fit-permeability --each "$dir/curves" --threads 1 \
+  --config "$source/configs/gel.prm" --quiet --figure "" --profile-points 0 --output "$dir/each.h5" > /dev/null 2>&1
+status=$?
+set -e
+[ "$status" -eq 1 ] || { echo "--each on 3 ranks: exit status $status"; exit 1; } # 1: the broken file
+cmp "$dir/each.csv" "$dir/each-one-rank.csv" || { diff "$dir/each.csv" "$dir/each-one-rank.csv" | head; exit 1; }
 # The columns chosen by name: an unknown one is refused naming the file's columns.
 set +e
 message=$("$jointcal" fit-permeability "$machine" --columns "force=Load 3" --quiet --figure "" --output "$dir/c.h5" 2>&1)
