@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -44,19 +45,27 @@ namespace
     return text;
   }
 
-  std::string error_of(const std::string &name, const std::string &text, std::size_t min_hold = 3)
+  // The InputError message f throws, or "no error".
+  std::string message_of(const std::function<void()> &f)
   {
     try
       {
-        auto curves = read_indentation_curves(write(name, text));
-        for (auto &c : curves)
-          prepare_curve(c, depth_zero, min_hold);
+        f();
       }
     catch (const InputError &e)
       {
         return e.what();
       }
     return "no error";
+  }
+
+  std::string error_of(const std::string &name, const std::string &text, std::size_t min_hold = 3)
+  {
+    return message_of([&] {
+      auto curves = read_indentation_curves(write(name, text));
+      for (auto &c : curves)
+        prepare_curve(c, depth_zero, min_hold);
+    });
   }
 
   // A curve like the TriboScan export of a real sphere indentation: R = 239 µm, 60 Hz, a 2 s
@@ -363,15 +372,10 @@ TEST(IndentationReader, BadInputNamesFileAndLine)
   // taken for a compression recorded negative unless the sign is stated).
   auto curves = read_indentation_curves(write("norise.csv", "time_s,depth_um,force_uN,curve\n0,0,1,X\n1,0.25,1,X\n"
                                                             "2,0.5,1,X\n3,0.75,0.5,X\n4,1,0.5,X\n5,1,0.5,X\n6,1,0.5,X\n"));
-  try
-    {
-      prepare_curve(curves[0], {ContactPointMethod::detect, BaselineMethod::approach, CompressionSign::positive}, 2);
-      FAIL();
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_EQ(std::string(e.what()), dir + "norise.csv:2: curve 'X': contact point: the force does not rise along the ramp");
-    }
+  EXPECT_EQ(message_of([&] {
+              prepare_curve(curves[0], {ContactPointMethod::detect, BaselineMethod::approach, CompressionSign::positive}, 2);
+            }),
+            dir + "norise.csv:2: curve 'X': contact point: the force does not rise along the ramp");
 }
 
 // A testing machine's table as the project's writer makes it (a preamble, quoted names over a
@@ -407,16 +411,8 @@ TEST(IndentationReader, ReadsATestingMachineTable)
 
   const std::string dir = testing::TempDir();
   write_testing_machine_table(dir + "two-loads.csv", written, true);
-  try
-    {
-      read_indentation_curves(dir + "two-loads.csv");
-      ADD_FAILURE() << "two varying load channels were read without --columns";
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_EQ(std::string(e.what()), dir + "two-loads.csv:2: several force columns ('Load 1', 'Load 2'); choose one "
-                                             "with --columns force=NAME");
-    }
+  EXPECT_EQ(message_of([&] { read_indentation_curves(dir + "two-loads.csv"); }),
+            dir + "two-loads.csv:2: several force columns ('Load 1', 'Load 2'); choose one with --columns force=NAME");
   const IndentationCurve grams = through_testing_machine_table(written, "grams.csv", {"", "", "Load 2"}, true);
   for (std::size_t i = 0; i < grams.time_s.size(); i += 97)
     EXPECT_NEAR(grams.force_nN[i], -written.force_nN[i], 1e-9 * std::abs(written.force_nN[i]));
@@ -447,31 +443,16 @@ TEST(IndentationReader, UnitsRowsAndColumnChoices)
             dir + "unit2.csv:2: unknown unit 'feet' in column 'Disp' (known: um, nm, mm, m)");
   EXPECT_EQ(error_of("count.csv", "Points: 5\nElapsed Time,Disp,Load\nSec,mm,N\n0,0,0\n1,1,1\n2,1,1\n"),
             dir + "count.csv:1: the export declares 5 points, the file holds 3 rows (a truncated or edited export?)");
-  try
-    {
-      read_indentation_curves(write("choose.csv", table), {}, {"", "", "Load 3"});
-      ADD_FAILURE();
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_EQ(std::string(e.what()), dir + "choose.csv:1: option --columns: no column 'Load 3' (the columns are "
-                                             "'Elapsed Time', 'Step Time', 'Disp', 'Load 2')");
-    }
+  EXPECT_EQ(message_of([&] { read_indentation_curves(write("choose.csv", table), {}, {"", "", "Load 3"}); }),
+            dir + "choose.csv:1: option --columns: no column 'Load 3' (the columns are 'Elapsed Time', 'Step Time', "
+                  "'Disp', 'Load 2')");
   for (const auto &[list, message] : std::vector<std::pair<std::string, std::string>>{
          {"force", "option --columns: 'force' is not QUANTITY=NAME with QUANTITY time, depth or force (e.g. "
                    "--columns force='Load 2')"},
          {"load=Load 2", "option --columns: 'load=Load 2' is not QUANTITY=NAME with QUANTITY time, depth or force "
                          "(e.g. --columns force='Load 2')"},
          {"force=A,force=B", "option --columns: force is chosen twice"}})
-    try
-      {
-        parse_column_choice(list);
-        ADD_FAILURE() << list;
-      }
-    catch (const InputError &e)
-      {
-        EXPECT_EQ(std::string(e.what()), message);
-      }
+    EXPECT_EQ(message_of([&] { parse_column_choice(list); }), message);
   EXPECT_EQ(parse_column_choice(" depth = Disp ,force=Load 2")[2], "Load 2");
 }
 
@@ -557,14 +538,7 @@ TEST(IndentationReader, MetadataSidecar)
   EXPECT_DOUBLE_EQ(curves[1].prepared.baseline_nN, 100.0);
   EXPECT_EQ(curves[1].contact, 1u); // recorded depth 0.25: the first beyond 0.2
   EXPECT_NEAR(curves[1].depth_um[1], 0.05, 1e-12);
-  try
-    {
-      read_curve_metadata(write("bad.json", R"({"radius": 50})"), curves);
-      FAIL();
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_EQ(std::string(e.what()), testing::TempDir() + "bad.json: unknown key 'radius' (known: indenter_radius_um, "
-                                                            "sample_thickness_um, contact_point_um, baseline_force_uN)");
-    }
+  EXPECT_EQ(message_of([&] { read_curve_metadata(write("bad.json", R"({"radius": 50})"), curves); }),
+            testing::TempDir() + "bad.json: unknown key 'radius' (known: indenter_radius_um, sample_thickness_um, "
+                                 "contact_point_um, baseline_force_uN)");
 }

@@ -4,6 +4,8 @@
 
 #include "forward/ParameterFile.h" // parse_number, InputError
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -14,6 +16,12 @@ namespace jointcal
     const auto b = s.find_first_not_of(" \t\r\"");
     const auto e = s.find_last_not_of(" \t\r\"");
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  }
+
+  std::string lower_case(std::string s)
+  {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
   }
 
   std::vector<std::string> split_cells(const std::string &line, const char delimiter)

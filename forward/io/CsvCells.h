@@ -12,6 +12,7 @@
 namespace jointcal
 {
   std::string csv_trim(const std::string &s);                       // without surrounding blanks and quotes
+  std::string lower_case(std::string s);                            // ASCII letters in lower case (names, units)
   // Cells of a delimited line, trimmed of blanks and quotes.
   std::vector<std::string> split_cells(const std::string &line, char delimiter);
   std::vector<std::string> split_csv_line(const std::string &line); // split_cells(line, ',')

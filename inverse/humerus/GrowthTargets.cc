@@ -19,12 +19,6 @@ namespace jointcal
 {
   namespace
   {
-    std::string lower(std::string s)
-    {
-      std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      return s;
-    }
-
     std::size_t column(const std::vector<std::string> &header, const std::string &name, const std::string &at)
     {
       const auto it = std::find(header.begin(), header.end(), name);
@@ -54,7 +48,7 @@ namespace jointcal
           const std::vector<std::string> cells = csv_row(text, header.size(), at);
           if (cells[u] != unit)
             continue;
-          const std::string group = lower(cells[g]);
+          const std::string group = lower_case(cells[g]);
           const auto k = std::find(fitted_metrics.begin(), fitted_metrics.end(), cells[m]);
           if (k == fitted_metrics.end() || (group != "control" && group != "gsk101"))
             continue;
@@ -85,7 +79,7 @@ namespace jointcal
                                 table.metrics.begin());
       std::vector<MetricValues> x;
       for (const auto &row : table.rows)
-        if (lower(row.group) == group)
+        if (lower_case(row.group) == group)
           {
             MetricValues v{};
             for (std::size_t k = 0; k < n_fitted_metrics; ++k)
@@ -118,7 +112,7 @@ namespace jointcal
       for (const char *group : {"control", "gsk101"})
         {
           const auto n = std::count_if(table.rows.begin(), table.rows.end(),
-                                       [&](const MorphometricsTable::Row &r) { return lower(r.group) == group; });
+                                       [&](const MorphometricsTable::Row &r) { return lower_case(r.group) == group; });
           if (n < 2)
             throw InputError(file + ": group '" + group + "' has " + std::to_string(n) + " " + unit +
                              "(s); a standard error needs 2");
@@ -135,7 +129,7 @@ namespace jointcal
             {
               std::size_t index = s.groups.size();
               for (std::size_t i = 0; i < s.groups.size(); ++i)
-                if (lower(s.groups[i]) == group)
+                if (lower_case(s.groups[i]) == group)
                   index = i;
               if (index == s.groups.size())
                 throw InputError(file + ": no group '" + group + "' (the fit needs control and gsk101)");

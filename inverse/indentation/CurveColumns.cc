@@ -16,8 +16,6 @@ namespace jointcal
 {
   namespace
   {
-    constexpr double gram_force_nN = 9.80665e6; // 1 gf = 9.80665 mN
-
     struct QuantityNames
     {
       CurveQuantity quantity;
@@ -46,12 +44,6 @@ namespace jointcal
         {"kg", 1e3 * gram_force_nN}, {"kgf", 1e3 * gram_force_nN}},
        "nN, uN, mN, N, kN, g, kg (grams- and kilograms-force)", "uN"},
     };
-
-    std::string lower(std::string s)
-    {
-      std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      return s;
-    }
 
     std::string trim(const std::string &s)
     {
@@ -110,14 +102,14 @@ namespace jointcal
         {
           const auto b = c.rfind(open);
           if (b != std::string::npos)
-            return {lower(trim(c.substr(0, b))), ascii_micro(trim(c.substr(b + 1, c.size() - b - 2)))};
+            return {lower_case(trim(c.substr(0, b))), ascii_micro(trim(c.substr(b + 1, c.size() - b - 2)))};
         }
-    if (named(lower(c)))
-      return {lower(c), ""};
+    if (named(lower_case(c)))
+      return {lower_case(c), ""};
     const auto underscore = c.rfind('_');
     if (underscore == std::string::npos)
-      return {lower(c), ""};
-    return {lower(c.substr(0, underscore)), ascii_micro(c.substr(underscore + 1))};
+      return {lower_case(c), ""};
+    return {lower_case(c.substr(0, underscore)), ascii_micro(c.substr(underscore + 1))};
   }
 
   std::string bare_unit(const std::string &cell)
@@ -130,7 +122,7 @@ namespace jointcal
 
   std::optional<CurveQuantity> quantity_named(const std::string &name)
   {
-    const QuantityNames *q = named(lower(trim(name)));
+    const QuantityNames *q = named(lower_case(trim(name)));
     return q ? std::optional<CurveQuantity>(q->quantity) : std::nullopt;
   }
 
@@ -138,7 +130,7 @@ namespace jointcal
 
   bool is_primary_name(const std::string &name)
   {
-    const std::string n = lower(trim(name));
+    const std::string n = lower_case(trim(name));
     for (const std::string &candidate : {n, without_channel(n)})
       for (const auto &q : quantities)
         if (std::find(q.names.begin(), q.names.begin() + q.primary, candidate) != q.names.begin() + q.primary)
@@ -146,7 +138,7 @@ namespace jointcal
     return false;
   }
 
-  bool is_unit_of(const CurveQuantity q, const std::string &unit) { return of(q).units.count(lower(unit)) > 0; }
+  bool is_unit_of(const CurveQuantity q, const std::string &unit) { return of(q).units.count(lower_case(unit)) > 0; }
 
   double unit_factor(const CurveQuantity q, const std::string &unit, const std::string &column, const std::string &at)
   {
@@ -154,7 +146,7 @@ namespace jointcal
     if (unit.empty())
       throw InputError(at + "column '" + column + "' has no unit (e.g. " + n.names.front() + "_" + n.example + " or " +
                        n.names.front() + " (" + n.example + "), or a units row under the names)");
-    const auto u = n.units.find(lower(unit));
+    const auto u = n.units.find(lower_case(unit));
     if (u == n.units.end())
       throw InputError(at + "unknown unit '" + unit + "' in column '" + column + "' (known: " + n.known + ")");
     return u->second;
@@ -167,7 +159,7 @@ namespace jointcal
     for (std::string item; std::getline(ss, item, ',');)
       {
         const auto equals = item.find('=');
-        const std::string key = lower(trim(item.substr(0, equals)));
+        const std::string key = lower_case(trim(item.substr(0, equals)));
         const std::string value = equals == std::string::npos ? "" : trim(item.substr(equals + 1));
         const auto q = std::find_if(std::begin(quantities), std::end(quantities),
                                     [&](const QuantityNames &n) { return key == to_string(n.quantity); });

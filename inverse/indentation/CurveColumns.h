@@ -15,6 +15,8 @@
 
 namespace jointcal
 {
+  constexpr double gram_force_nN = 9.80665e6; // a load cell's gram-force: 1 gf = 9.80665 mN
+
   enum class CurveQuantity
   {
     time,

@@ -11,6 +11,7 @@
 #include "inverse/RunOutputs.h"
 #include "inverse/indentation/CurveMetadataFile.h"
 #include "inverse/indentation/IndentationReader.h"
+#include "inverse/indentation/PermeabilityFitOutput.h"
 #include "inverse/statistics/GroupTests.h"
 
 #include <deal.II/base/timer.h>
@@ -72,12 +73,6 @@ namespace jointcal
       return {{"file", i.file}, {"fnv1a64", i.hash}, {"curve", i.read_error.empty() ? i.curve.name : ""}};
     }
     json key_of(const json &row) { return {{"file", row["file"]}, {"fnv1a64", row["fnv1a64"]}, {"curve", row["curve"]}}; }
-
-    std::string estimate_key(std::string name) // '/' would nest HDF5 groups
-    {
-      std::replace(name.begin(), name.end(), '/', '|');
-      return name;
-    }
 
     std::string joined(const std::vector<std::string> &lines)
     {
@@ -297,10 +292,6 @@ namespace jointcal
         for (const json &key : row["estimate_order"])
           if (!units.count(key))
             names.push_back(key), units[key] = row["estimates"][key.get<std::string>()]["unit"].get<std::string>();
-    auto shown = [](std::string name) { // as the fit names it
-      std::replace(name.begin(), name.end(), '|', '/');
-      return name;
-    };
     auto quoted = [](const std::string &t) {
       std::string q = "\"";
       for (const char c : t)
@@ -318,7 +309,7 @@ namespace jointcal
       out << "file,curve,status,model";
       for (const std::string &n : names)
         for (const char *part : {"", " lower95", " upper95"})
-          out << ',' << quoted(shown(n) + part + " [" + units[n] + "]");
+          out << ',' << quoted(estimate_name(n) + part + " [" + units[n] + "]");
       out << ",rms_percent,lag1_autocorrelation,notes,warnings,message\n";
       for (const auto &[i, row] : tree["rows"].items())
         {
@@ -373,8 +364,7 @@ namespace jointcal
     for (const std::string &key : order)
       {
         const json &g = tree["group_statistics"][key];
-        std::string name = key;
-        std::replace(name.begin(), name.end(), '|', '/');
+        const std::string name = estimate_name(key);
         const bool log = g["scale"] == "log10";
         std::fprintf(out, "  %-28s %s mean %-10.4g %-12s SD %.3g %s, 95 %% interval [%.4g, %.4g], n = %u\n",
                      name.c_str(), log ? "geometric" : "         ", value(g["mean"]), g["unit"].get<std::string>().c_str(),

@@ -17,12 +17,6 @@ namespace jointcal
 {
   namespace
   {
-    std::string lower(std::string s)
-    {
-      std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      return s;
-    }
-
     // The header: its line, delimiter and cells (µ as u), each cell's unit (its own or the units
     // row's; empty: none) and the line of the units row (0: none).
     struct Header
@@ -82,7 +76,7 @@ namespace jointcal
       const std::size_t sep = t.find_first_of("=:,;\t");
       if (sep == std::string::npos)
         return std::nullopt;
-      const std::string key = lower(csv_trim(t.substr(0, sep)));
+      const std::string key = lower_case(csv_trim(t.substr(0, sep)));
       if (std::find(std::begin(keys), std::end(keys), key) == std::end(keys))
         return std::nullopt;
       const std::size_t begin = t.find_first_not_of("=:,;\t ", sep);
@@ -190,7 +184,7 @@ namespace jointcal
       if (!chosen.empty())
         {
           for (int c = 0; c < int(h.cells.size()); ++c)
-            if (lower(h.cells[c]) == lower(chosen) || split_name_and_unit(h.cells[c]).name == lower(chosen))
+            if (lower_case(h.cells[c]) == lower_case(chosen) || split_name_and_unit(h.cells[c]).name == lower_case(chosen))
               return column(c);
           std::vector<int> all(h.cells.size());
           for (int c = 0; c < int(all.size()); ++c)
@@ -275,7 +269,7 @@ namespace jointcal
           }
         const auto [delimiter, named] = header_delimiter(text);
         const bool chosen_here = std::any_of(columns.begin(), columns.end(), [&](const std::string &name) {
-          return !name.empty() && lower(text).find(lower(name)) != std::string::npos;
+          return !name.empty() && lower_case(text).find(lower_case(name)) != std::string::npos;
         });
         if (named >= 2 || (named >= 1 && chosen_here))
           {

@@ -28,6 +28,18 @@ namespace jointcal
 
   } // namespace
 
+  std::string estimate_key(std::string name)
+  {
+    std::replace(name.begin(), name.end(), '/', '|');
+    return name;
+  }
+
+  std::string estimate_name(std::string key)
+  {
+    std::replace(key.begin(), key.end(), '|', '/');
+    return key;
+  }
+
   void print_curve_preparation(const IndentationCurve &c, std::FILE *out)
   {
     std::fprintf(out, "curve %s (%s, %s):", c.name.c_str(), c.source.c_str(), c.format.c_str());
@@ -198,9 +210,7 @@ namespace jointcal
       est.set_attribute("fluid_viscosity_kPa_s", r.material.fluid_viscosity);
       for (const auto &e : r.estimates)
         {
-          std::string key = e.name; // '/' would nest HDF5 groups
-          std::replace(key.begin(), key.end(), '/', '|');
-          auto g = est.create_group(key);
+          auto g = est.create_group(estimate_key(e.name));
           g.set_attribute("unit", e.unit);
           g.set_attribute("value", e.value);
           g.set_attribute("lower95", e.lower);

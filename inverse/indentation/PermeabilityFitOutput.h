@@ -24,6 +24,10 @@ namespace jointcal
     nlohmann::json resolved;        // the resolved starting material and model options
   };
 
+  // An estimate's name as an HDF5 group name ('/' would nest groups: written as '|'), and back.
+  std::string estimate_key(std::string name);
+  std::string estimate_name(std::string key);
+
   // The segments, contact point, baseline and notes of a prepared curve.
   void print_curve_preparation(const IndentationCurve &c, std::FILE *out);
   void print_permeability_fit(const PermeabilityFitResult &r, const PermeabilityFitOptions &o, std::FILE *out);

@@ -4,6 +4,7 @@
 
 #include "forward/ParameterFile.h"
 #include "forward/io/AtomicFile.h"
+#include "inverse/indentation/CurveColumns.h"
 
 #include <algorithm>
 #include <cmath>
@@ -115,7 +116,6 @@ namespace jointcal
       out << "\"Specimen\",\"" << c.name << "\",,\n"
           << "\"Elapsed Time\",\"Disp\",\"Load 1\",\"Load 2\"\n\"Sec\",\"mm\",\"N\",\"g\"\n";
       out.precision(10);
-      const double gram_force_nN = 9.80665e6;
       for (std::size_t i = 0; i < c.time_s.size(); ++i)
         out << c.time_s[i] << ',' << -1e-3 * c.depth_um[i] << ',' << -1e-9 * c.force_nN[i] << ','
             << (second_channel ? -c.force_nN[i] / gram_force_nN : 0.0) << '\n';
